@@ -1,0 +1,1 @@
+"""Replicated field kinds and their metadata."""

@@ -1,0 +1,74 @@
+"""The base of objects made of declared fields: definitions, states, execution control."""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+from behaviors.errors import BehaviorDefinitionError
+from behaviors.fields.bidirectional_field import BidirectionalField
+from behaviors.fields.field_spec import FieldSpec
+from behaviors.fields.modification_stamper import UNREPLICATED, ModificationStamper
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.fields.robot_owned_field import RobotOwnedField
+from behaviors.values.value_error import InvalidValueError
+
+
+class FieldHolder:
+    """Holds one replicated field per declared spec, in declaration order (base classes first).
+
+    Attributes:
+        fields: JSON name -> field (bidirectional or robot-owned).
+        stamper: writer id and time that stamp local writes of bidirectional fields.
+        role: the replica's role, checked on writes of robot-owned fields.
+    """
+
+    specs: ClassVar[tuple[FieldSpec, ...]] = ()
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        specs: dict[str, FieldSpec] = {}
+        for klass in reversed(cls.__mro__):
+            for value in vars(klass).values():
+                if isinstance(value, FieldSpec):
+                    specs.setdefault(value.json_name, value)
+        cls.specs = tuple(specs.values())
+
+    def __init__(
+        self,
+        stamper: ModificationStamper = UNREPLICATED,
+        role: ReplicaRole = ReplicaRole.ROBOT,
+        **values: Any,
+    ) -> None:
+        self.stamper = stamper
+        self.role = role
+        self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = {
+            spec.json_name: (
+                RobotOwnedField(spec.default)
+                if spec.owned_by_robot
+                else BidirectionalField(spec.default)
+            )
+            for spec in self.specs
+        }
+        by_name = {spec.lcm_name: spec for spec in self.specs}
+        for name, value in values.items():
+            spec = by_name.get(name)
+            if spec is None:
+                raise BehaviorDefinitionError(
+                    f"{type(self).__name__} has no field {name!r}; fields: {', '.join(by_name)}"
+                )
+            try:
+                self.fields[spec.json_name].value = spec.value_type.validate(value)
+            except InvalidValueError as error:
+                raise error.under(spec.json_name) from None
+
+    @classmethod
+    def spec(cls, json_name: str) -> FieldSpec:
+        """The spec of a field by JSON name; raises KeyError."""
+        for spec in cls.specs:
+            if spec.json_name == json_name:
+                return spec
+        raise KeyError(json_name)
+
+    def values(self) -> dict[str, Any]:
+        """JSON name -> current value of every field."""
+        return {name: field.value for name, field in self.fields.items()}

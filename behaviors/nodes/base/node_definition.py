@@ -1,0 +1,100 @@
+"""The persisted, authored part of every node: name, notes, children, parameters."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any, ClassVar
+
+from behaviors.fields.bidirectional_field import BidirectionalField
+from behaviors.fields.field_holder import FieldHolder
+from behaviors.fields.field_spec import FieldSpec
+from behaviors.fields.last_modified import LastModified
+from behaviors.fields.modification_stamper import UNREPLICATED, ModificationStamper
+from behaviors.values.record import lcm_class
+from behaviors.values.scalar_types import Text
+from behaviors.values.value_error import InvalidValueError
+
+
+class NodeDefinition(FieldHolder):
+    """Authored content of one node, as bidirectional fields, plus its child definitions.
+
+    Subclasses declare ``json_type``, ``stem`` (shared by the four files of the node type) and
+    their parameters as ``FieldSpec`` class attributes; JSON
+    and LCM conversion follow from the declarations.
+
+    Attributes:
+        children: child definitions in order.
+        file_reference: the library path this subtree was loaded from when it came from a
+            ``{"file": ...}`` reference, so it saves back to its own file; None otherwise.
+    """
+
+    json_type: ClassVar[str] = ""
+    stem: ClassVar[str] = ""
+    is_leaf: ClassVar[bool] = False
+
+    name = FieldSpec("name", Text(), "", "the node's name; a file's root is named by its path")
+    notes = FieldSpec("notes", Text(), "", "free text for people")
+
+    def __init__(self, stamper: ModificationStamper = UNREPLICATED, **values: Any) -> None:
+        super().__init__(stamper, **values)
+        self.children: list[NodeDefinition] = []
+        self.file_reference: str | None = None
+
+    @classmethod
+    def lcm_type_name(cls) -> str:
+        """Name of the LCM struct carrying this definition, e.g. ``wait_action_definition_t``."""
+        return cls.stem + "_definition_t"
+
+    def walk(self) -> Iterator[NodeDefinition]:
+        """This node and every node below it, depth first."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def leaves(self) -> Iterator[NodeDefinition]:
+        """The leaves below this node (or this node if it is one), depth first."""
+        return (node for node in self.walk() if node.is_leaf)
+
+    def to_lcm(self) -> Any:
+        """The LCM message of this definition (children travel as topology, not here)."""
+        message = lcm_class(self.lcm_type_name())()
+        records = []
+        for spec in self.specs:
+            field = self.fields[spec.json_name]
+            spec.value_type.to_lcm(message, spec.lcm_name, field.value)
+            records.append(_record_to_lcm(field.modified))  # type: ignore[union-attr]
+        message.modified_length = len(records)
+        message.modified = records
+        return message
+
+    @classmethod
+    def from_lcm(cls, message: Any, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
+        """A definition from its LCM message; raises InvalidValueError naming the field."""
+        if len(message.modified) != len(cls.specs):
+            raise InvalidValueError(
+                f"{cls.lcm_type_name()} carries {len(message.modified)} "
+                f"modification records for {len(cls.specs)} fields"
+            )
+        definition = cls(stamper)
+        for spec, record in zip(cls.specs, message.modified):
+            try:
+                value = spec.value_type.from_lcm(message, spec.lcm_name)
+            except InvalidValueError as error:
+                raise error.under(spec.json_name) from None
+            definition.fields[spec.json_name] = BidirectionalField(value, _record_from_lcm(record))
+        return definition
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(name={self.name!r}, children={len(self.children)})"
+
+
+def _record_to_lcm(record: LastModified) -> Any:
+    message = lcm_class("last_modified_t")()
+    message.number = record.number
+    message.timestamp_s = record.timestamp_s
+    message.writer_id = record.writer_id
+    return message
+
+
+def _record_from_lcm(message: Any) -> LastModified:
+    return LastModified(message.number, message.timestamp_s, message.writer_id)

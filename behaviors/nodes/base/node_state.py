@@ -1,0 +1,102 @@
+"""The runtime part of every node: identity, activity, logs, and robot-owned status."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any, ClassVar
+
+from behaviors.fields.field_holder import FieldHolder
+from behaviors.fields.field_spec import StatusSpec
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.fields.robot_owned_field import RobotOwnedField
+from behaviors.nodes.base.common_values import LOG_MESSAGE, LOG_MESSAGES
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.values.record import lcm_class
+from behaviors.values.scalar_types import Boolean
+from behaviors.values.value_error import InvalidValueError
+
+MAX_LOG_MESSAGES = 20
+
+
+class NodeState(FieldHolder):
+    """Runtime state over one definition.
+
+    Written by the robot: every ``StatusSpec`` field (here ``isActive`` and the recent log
+    messages). Written by either side: the definition's fields. The node id is assigned once, by
+    whichever replica created the node, and never changes.
+
+    Attributes:
+        definition: the authored content this state runs.
+        id: the node's id, unique across replicas.
+        children: child states, in the same order as ``definition.children``.
+        parent: the parent state, or None for the root.
+    """
+
+    definition_type: ClassVar[type[NodeDefinition]] = NodeDefinition
+
+    is_active = StatusSpec(
+        "isActive", Boolean(), False, "whether the node is on the branch being executed"
+    )
+    recent_log_messages = StatusSpec(
+        "recentLogMessages", LOG_MESSAGES, (), f"the last {MAX_LOG_MESSAGES} messages of this node"
+    )
+
+    def __init__(
+        self, definition: NodeDefinition, node_id: int, role: ReplicaRole = ReplicaRole.ROBOT
+    ) -> None:
+        if not isinstance(definition, self.definition_type):
+            raise TypeError(
+                f"{type(self).__name__} runs a {self.definition_type.__name__}, "
+                f"not a {type(definition).__name__}"
+            )
+        super().__init__(definition.stamper, role)
+        self.definition = definition
+        self.id = node_id
+        self.children: list[NodeState] = []
+        self.parent: NodeState | None = None
+
+    @classmethod
+    def lcm_type_name(cls) -> str:
+        """Name of the LCM struct carrying this state, e.g. ``wait_action_state_t``."""
+        return cls.definition_type.stem + "_state_t"
+
+    def log(self, level: str, message: str, time_s: float) -> None:
+        """Append a message to this node's recent log (robot side only)."""
+        entry = LOG_MESSAGE.validate({"level": level, "message": message, "timeS": time_s})
+        self.recent_log_messages = (*self.recent_log_messages, entry)[-MAX_LOG_MESSAGES:]
+
+    def walk(self) -> Iterator[NodeState]:
+        """This state and every state below it, depth first."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def to_lcm(self) -> Any:
+        """The full typed payload: id, status, and definition."""
+        message = lcm_class(self.lcm_type_name())()
+        message.id = self.id
+        for spec in self.specs:
+            spec.value_type.to_lcm(message, spec.lcm_name, self.fields[spec.json_name].value)
+        message.definition = self.definition.to_lcm()
+        return message
+
+    def mirror_lcm(self, message: Any) -> None:
+        """Take the robot's status from a received payload (operator side); all or nothing."""
+        values = {}
+        for spec in self.specs:
+            try:
+                values[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
+            except InvalidValueError as error:
+                raise error.under(spec.json_name) from None
+        for name, value in values.items():
+            field = self.fields[name]
+            assert isinstance(field, RobotOwnedField)
+            field.mirror(value)
+
+    @property
+    def name(self) -> str:
+        """The definition's name."""
+        return str(self.definition.name)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(id={self.id}, name={self.name!r})"

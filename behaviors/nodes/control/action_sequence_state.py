@@ -1,0 +1,12 @@
+"""Runtime state of the ActionSequence node type."""
+
+from __future__ import annotations
+
+from behaviors.nodes.base.node_state import NodeState
+from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
+
+
+class ActionSequenceState(NodeState):
+    """Runtime state of an action sequence; it adds nothing to the base status."""
+
+    definition_type = ActionSequenceDefinition

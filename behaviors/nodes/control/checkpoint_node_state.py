@@ -1,0 +1,12 @@
+"""Runtime state of the CheckpointNode node type."""
+
+from __future__ import annotations
+
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.control.checkpoint_node_definition import CheckpointNodeDefinition
+
+
+class CheckpointNodeState(ActionNodeState):
+    """Runtime state of a checkpoint; it adds nothing to the leaf status."""
+
+    definition_type = CheckpointNodeDefinition

@@ -1,0 +1,12 @@
+"""Runtime state of the WaitAction node type."""
+
+from __future__ import annotations
+
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
+
+
+class WaitActionState(ActionNodeState):
+    """Runtime state of a wait; elapsed and nominal times are the leaf status."""
+
+    definition_type = WaitActionDefinition

@@ -1,0 +1,132 @@
+"""The ``.lcm`` sources of node payloads and the tree message, derived from the field specs.
+
+Run ``python -m behaviors.registry.lcm_schema`` after changing a node type's fields to rewrite
+them in ``lcmtypes/``; a test fails while the committed sources and the specs disagree.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from behaviors.fields.field_holder import FieldHolder
+from behaviors.registry.node_registry import NODE_TYPES
+from behaviors.tree.execution_control import ExecutionControl
+
+LCM_FOLDER = Path(__file__).resolve().parents[2] / "lcmtypes"
+HEADER = (
+    "// Generated from the behavior field specs by behaviors/registry/lcm_schema.py; do not edit.\n"
+)
+
+LAST_MODIFIED = [
+    "int64_t number;       // modification number, 0 = never written",
+    "double timestamp_s;   // time of the write in the agreed (robot) time frame [s]",
+    "int64_t writer_id;    // id of the replica that wrote",
+]
+
+
+def _struct(name: str, lines: list[str], doc: str) -> str:
+    body = "".join(f"  {line}\n" for line in lines)
+    return f"{HEADER}// {doc}\npackage lcmtypes;\n\nstruct {name}\n{{\n{body}}}\n"
+
+
+def _field_lines(holder: type[FieldHolder], nested: dict[str, list[str]]) -> list[str]:
+    lines = []
+    for spec in holder.specs:
+        nested.update(spec.value_type.nested_lcm_types())
+        declarations = spec.value_type.lcm_declarations(spec.lcm_name)
+        declarations[-1] += f"  // {spec.json_name}: {spec.doc}" if spec.doc else ""
+        lines += declarations
+    return lines
+
+
+def lcm_sources() -> dict[str, str]:
+    """File name -> text of every generated ``.lcm`` source."""
+    nested: dict[str, list[str]] = {}
+    sources = {
+        "last_modified_t.lcm": _struct(
+            "last_modified_t", LAST_MODIFIED, "The last-modified record of a bidirectional field."
+        )
+    }
+    for row in NODE_TYPES:
+        definition, state = row.definition_class, row.state_class
+        lines = _field_lines(definition, nested) + [
+            "int16_t modified_length;",
+            "last_modified_t modified[modified_length];  // one per field, in field order",
+        ]
+        sources[definition.lcm_type_name() + ".lcm"] = _struct(
+            definition.lcm_type_name(), lines, f"Definition of a {row.json_type}."
+        )
+        lines = (
+            ["int64_t id;  // node id, unique across replicas"]
+            + _field_lines(state, nested)
+            + [f"{definition.lcm_type_name()} definition;"]
+        )
+        sources[state.lcm_type_name() + ".lcm"] = _struct(
+            state.lcm_type_name(), lines, f"Full payload of a {row.json_type} node."
+        )
+    sources["execution_control_t.lcm"] = _struct(
+        "execution_control_t",
+        _field_lines(ExecutionControl, nested)
+        + [
+            "int16_t modified_length;",
+            "last_modified_t modified[modified_length];",
+            "int64_t manual_step_request;    // sequence number of the latest manual-step request",
+            "int64_t failure_reset_request;  // sequence number of the latest failure reset",
+        ],
+        "The root's execution fields.",
+    )
+    for name, lines in nested.items():
+        sources[name + ".lcm"] = _struct(name, lines, "A nested value of behavior definitions.")
+    sources["behavior_node_header_t.lcm"] = _struct(
+        "behavior_node_header_t",
+        [
+            "int64_t id;",
+            "int32_t number_of_children;",
+            "last_modified_t children_modified;  // the child list's own record",
+            "boolean has_full_payload;   // its typed payload is in the per-type array",
+            "boolean needs_full_data;    // the sender asks its peers for this node's full payload",
+        ],
+        "Generic part of every node in a tree message, in depth-first order.",
+    )
+    arrays = []
+    for row in NODE_TYPES:
+        arrays += [
+            f"int32_t {row.stem}_length;",
+            f"{row.state_class.lcm_type_name()} {row.stem}[{row.stem}_length];",
+        ]
+    sources["behavior_tree_t.lcm"] = _struct(
+        "behavior_tree_t",
+        [
+            "int64_t utime;              // sender's time [us]",
+            "int64_t sender_id;          // replica id",
+            "int8_t sender_role;         // 0 robot, 1 operator",
+            "int64_t update_number;      // per-tree, increments every publication",
+            "int64_t root_id;",
+            "last_modified_t root_modified;",
+            "int64_t next_id;",
+            "last_modified_t next_id_modified;",
+            "execution_control_t execution_control;",
+            "int32_t number_of_nodes;",
+            "int8_t types[number_of_nodes];                    // registry type byte, depth first",
+            "behavior_node_header_t nodes[number_of_nodes];   // depth first",
+            *arrays,
+        ],
+        "One replica's tree, published at 30 Hz on BEHAVIOR_TREE.",
+    )
+    return dict(sorted(sources.items()))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--folder", type=Path, default=LCM_FOLDER)
+    args = parser.parse_args()
+    for name, text in lcm_sources().items():
+        path = args.folder / name
+        if not path.is_file() or path.read_text() != text:
+            path.write_text(text)
+            print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

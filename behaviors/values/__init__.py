@@ -1,0 +1,1 @@
+"""Field value types: checking, JSON, and LCM conversion."""

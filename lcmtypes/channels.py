@@ -1,0 +1,75 @@
+"""LCM channel names of the stack, the only place they are spelled out."""
+
+from __future__ import annotations
+
+# Simulator (the hardware's stand-in) and estimation.
+SIM_SENSORS = "SIM_SENSORS"  # sim_sensors_t: joint encoders, IMU, force/torque, every tick
+JOINT_COMMAND = "JOINT_COMMAND"  # joint_command_t: controller -> sim, every tick
+ROBOT_STATE = "ROBOT_STATE"  # robot_state_estimate_t: estimator -> everyone, every tick
+CAMERA_COLOR = "CAMERA_COLOR"  # camera_image_t: head camera color, at camera rate
+CAMERA_DEPTH = "CAMERA_DEPTH"  # depth_image_t: head camera depth, same utime as the color image
+GROUND_TRUTH = "GROUND_TRUTH"  # ground_truth_t: sim truth, for metrics and tests only
+SIM_CONTROL = "SIM_CONTROL"  # sim_control_t: reset / pause / resume / push
+
+# Whole-body controller command API, one channel per body part.
+CONTROLLER_FOOTSTEPS = "CONTROLLER_FOOTSTEPS"  # footstep_list_t
+CONTROLLER_ARM_TRAJECTORY = "CONTROLLER_ARM_TRAJECTORY"  # arm_trajectory_t
+CONTROLLER_HAND_POSE_TRAJECTORY = "CONTROLLER_HAND_POSE_TRAJECTORY"  # hand_pose_trajectory_t
+CONTROLLER_CHEST_TRAJECTORY = "CONTROLLER_CHEST_TRAJECTORY"  # chest_trajectory_t
+CONTROLLER_PELVIS_TRAJECTORY = "CONTROLLER_PELVIS_TRAJECTORY"  # pelvis_trajectory_t
+CONTROLLER_NECK_TRAJECTORY = "CONTROLLER_NECK_TRAJECTORY"  # neck_trajectory_t
+CONTROLLER_FOOT_TRAJECTORY = "CONTROLLER_FOOT_TRAJECTORY"  # foot_trajectory_t
+CONTROLLER_HAND_COMMAND = "CONTROLLER_HAND_COMMAND"  # dexterous_hand_command_t
+CONTROLLER_GRIPPER_COMMAND = "CONTROLLER_GRIPPER_COMMAND"  # gripper_command_t
+CONTROLLER_WHOLE_BODY_TRAJECTORY = "CONTROLLER_WHOLE_BODY_TRAJECTORY"  # whole_body_trajectory_t
+CONTROLLER_MODE = "CONTROLLER_MODE"  # controller_mode_t: WALKING / DAMPING / STOP requests
+
+# Whole-body controller status.
+CONTROLLER_STATUS = "CONTROLLER_STATUS"  # controller_status_t: every tick
+FOOTSTEP_STATUS = "FOOTSTEP_STATUS"  # footstep_status_t: on lift-off and touchdown
+TASK_STATUS = "TASK_STATUS"  # task_status_t: all motion tasks, every tick
+
+# Behavior replication between the robot and the operators (types of the behavior layer).
+BEHAVIOR_TREE = "BEHAVIOR_TREE"  # behavior_tree_t: one per replica per tick, 30 Hz
+CLOCK_PING = "CLOCK_PING"  # clock_ping_t: 5 Hz per peer
+CLOCK_PONG = "CLOCK_PONG"  # clock_pong_t: one per ping heard
+
+# Every process.
+HEARTBEAT = "HEARTBEAT"  # heartbeat_t: 2 Hz per process
+
+# Perception.
+DETECTIONS = "DETECTIONS"  # detection_list_t: one per processed image
+POINT_CLOUD = "POINT_CLOUD"  # point_cloud_t: world-frame, voxel-downsampled
+PERCEPTION_CONFIG = "PERCEPTION_CONFIG"  # perception_config_t: detector model and classes
+
+# Channel -> name of the lcmtypes class published on it; tools and tests check against this.
+CHANNEL_TYPES: dict[str, str] = {
+    SIM_SENSORS: "sim_sensors_t",
+    JOINT_COMMAND: "joint_command_t",
+    ROBOT_STATE: "robot_state_estimate_t",
+    CAMERA_COLOR: "camera_image_t",
+    CAMERA_DEPTH: "depth_image_t",
+    GROUND_TRUTH: "ground_truth_t",
+    SIM_CONTROL: "sim_control_t",
+    CONTROLLER_FOOTSTEPS: "footstep_list_t",
+    CONTROLLER_ARM_TRAJECTORY: "arm_trajectory_t",
+    CONTROLLER_HAND_POSE_TRAJECTORY: "hand_pose_trajectory_t",
+    CONTROLLER_CHEST_TRAJECTORY: "chest_trajectory_t",
+    CONTROLLER_PELVIS_TRAJECTORY: "pelvis_trajectory_t",
+    CONTROLLER_NECK_TRAJECTORY: "neck_trajectory_t",
+    CONTROLLER_FOOT_TRAJECTORY: "foot_trajectory_t",
+    CONTROLLER_HAND_COMMAND: "dexterous_hand_command_t",
+    CONTROLLER_GRIPPER_COMMAND: "gripper_command_t",
+    CONTROLLER_WHOLE_BODY_TRAJECTORY: "whole_body_trajectory_t",
+    CONTROLLER_MODE: "controller_mode_t",
+    CONTROLLER_STATUS: "controller_status_t",
+    FOOTSTEP_STATUS: "footstep_status_t",
+    TASK_STATUS: "task_status_t",
+    BEHAVIOR_TREE: "behavior_tree_t",
+    CLOCK_PING: "clock_ping_t",
+    CLOCK_PONG: "clock_pong_t",
+    HEARTBEAT: "heartbeat_t",
+    DETECTIONS: "detection_list_t",
+    POINT_CLOUD: "point_cloud_t",
+    PERCEPTION_CONFIG: "perception_config_t",
+}

@@ -1,0 +1,1 @@
+"""The Dear PyGui operator app (imported as operator_ui)."""

@@ -1,0 +1,1 @@
+"""Robot-host processes: sim, estimation, control, perception, behavior execution, scene."""
