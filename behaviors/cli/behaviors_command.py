@@ -94,15 +94,16 @@ def parser() -> argparse.ArgumentParser:
         help="library root for FILE names and file references (default: behaviors/library)",
     )
     file_help = "a library name such as door/DoorTraversal.json, or a path"
+    every = "; none: every file of the library"
     command = commands.add_parser("validate", parents=[library], help="check behavior files")
-    command.add_argument("files", nargs="+", metavar="FILE", help=file_help)
+    command.add_argument("files", nargs="*", metavar="FILE", help=file_help + every)
     command.set_defaults(run=validate)
     command = commands.add_parser("show", parents=[library], help="print a tree as an outline")
     command.add_argument("file", metavar="FILE", help=file_help)
     command.add_argument("--brief", action="store_true", help="names and types only")
     command.set_defaults(run=show)
     command = commands.add_parser("format", parents=[library], help="rewrite in canonical form")
-    command.add_argument("files", nargs="+", metavar="FILE", help=file_help)
+    command.add_argument("files", nargs="*", metavar="FILE", help=file_help + every)
     command.add_argument(
         "--check", action="store_true", help="change nothing; exit 1 where a file would change"
     )
@@ -116,6 +117,8 @@ def main(argv: list[str] | None = None) -> int:
     """Run bin/behaviors."""
     args = parser().parse_args(argv)
     loader = BehaviorFileLoader(BehaviorLibrary(args.library))
+    if getattr(args, "files", None) == []:
+        args.files = loader.library.files()
     return int(args.run(args, loader))
 
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import difflib
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -99,14 +98,13 @@ class BehaviorFileLoader:
             self._problem(label, "$", f"cannot read the file: {error}")
             return None
         try:
-            raw = json.loads(
-                text, object_pairs_hook=_reject_duplicates, parse_constant=lambda constant: math.nan
-            )
+            raw = json.loads(text, object_pairs_hook=_reject_duplicates, parse_constant=float)
         except _DuplicateKeyError as error:
             self._problem(label, "$", f"key '{error}' appears twice in one object; keep one")
             return None
         except json.JSONDecodeError as error:
-            where = "truncated" if error.pos >= len(text.rstrip()) else "invalid"
+            cut_off = error.pos >= len(text.rstrip()) or error.msg.startswith("Unterminated")
+            where = "truncated" if cut_off else "invalid"
             self._problem(
                 label, "$", f"{where} JSON at line {error.lineno} column {error.colno}: {error.msg}"
             )
@@ -135,7 +133,7 @@ class BehaviorFileLoader:
         cls = row.definition_class
         definition = cls(self.stamper)
         self._origin[id(definition)] = (file, path)
-        known = [*STRUCTURE_KEYS, *(spec.json_name for spec in cls.specs)]
+        known = list(dict.fromkeys([*STRUCTURE_KEYS, *(spec.json_name for spec in cls.specs)]))
         for key in raw:
             if key not in known:
                 close = difflib.get_close_matches(key, known, n=1)

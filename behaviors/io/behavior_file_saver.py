@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -41,8 +42,8 @@ def render_files(root: NodeDefinition, path: Path, library: BehaviorLibrary) -> 
     return files
 
 
-def write_atomically(path: Path, text: str) -> None:
-    """Replace a file's content all at once: a crash leaves the old file or the new one."""
+def _stage(path: Path, text: str) -> str:
+    """Write ``text`` to a temporary file beside ``path`` with the mode ``path`` has (or would)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
@@ -50,6 +51,25 @@ def write_atomically(path: Path, text: str) -> None:
             stream.write(text)
             stream.flush()
             os.fsync(stream.fileno())
+        os.chmod(temporary, _mode_for(path))
+    except BaseException:
+        os.unlink(temporary)
+        raise
+    return temporary
+
+
+def _mode_for(path: Path) -> int:
+    if path.exists():
+        return stat.S_IMODE(path.stat().st_mode)
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Replace a file's content all at once: a crash leaves the old file or the new one."""
+    temporary = _stage(path, text)
+    try:
         os.replace(temporary, path)
     except BaseException:
         os.unlink(temporary)
@@ -59,11 +79,18 @@ def write_atomically(path: Path, text: str) -> None:
 def save_tree(root: NodeDefinition, path: Path, library: BehaviorLibrary) -> list[Path]:
     """Write a tree and its referenced subtrees; return the files whose content changed.
 
-    All texts are rendered before anything is written, so a failure leaves every file as it was.
+    Every text is rendered and written to a temporary file before any file is replaced, so a
+    failure while preparing leaves every file as it was; each replacement itself is atomic.
     """
-    changed = []
-    for target, text in render_files(root, path, library).items():
-        if not target.is_file() or target.read_text(encoding="utf-8") != text:
-            write_atomically(target, text)
-            changed.append(target)
-    return changed
+    staged: list[tuple[str, Path]] = []
+    try:
+        for target, text in render_files(root, path, library).items():
+            if not target.is_file() or target.read_text(encoding="utf-8") != text:
+                staged.append((_stage(target, text), target))
+        for temporary, target in staged:
+            os.replace(temporary, target)
+    finally:
+        for temporary, _ in staged:
+            if os.path.exists(temporary):
+                os.unlink(temporary)
+    return [target for _, target in staged]

@@ -50,7 +50,10 @@ def lcm_sources() -> dict[str, str]:
     }
     for row in NODE_TYPES:
         definition, state = row.definition_class, row.state_class
-        lines = _field_lines(definition, nested) + [
+        lines = [
+            "int8_t type_byte;  // the node type's registry byte",
+            *_field_lines(definition, nested),
+        ] + [
             "int16_t modified_length;",
             "last_modified_t modified[modified_length];  // one per field, in field order",
         ]

@@ -88,6 +88,12 @@ class BehaviorTree:
     def insert(self, definition: NodeDefinition, parent: NodeState, index: int) -> NodeState:
         """Add a new subtree as child ``index`` of ``parent``."""
         self._check_can_hold(parent, index)
+        in_tree = {id(state.definition) for state in self}
+        if any(id(node) in in_tree for node in definition.walk()):
+            raise BehaviorTreeError(
+                f"'{definition.name}' (or a node below it) is already in the tree; move it, or "
+                "insert a copy"
+            )
         state = self.build(definition, parent)
         parent.children.insert(index, state)
         parent.definition.children.insert(index, definition)
@@ -110,10 +116,10 @@ class BehaviorTree:
             raise BehaviorTreeError(
                 f"cannot move '{state.name}' under itself ('{new_parent.name}' is below it)"
             )
+        self._check_can_hold(new_parent, index)
         old_index = parent.children.index(state)
         if new_parent is parent and index > old_index:
             index -= 1  # the index counted the node's own old slot
-        self._check_can_hold(new_parent, index, moving=state if new_parent is parent else None)
         del parent.children[old_index]
         del parent.definition.children[old_index]
         new_parent.children.insert(index, state)
@@ -133,9 +139,8 @@ class BehaviorTree:
             raise BehaviorTreeError("the root cannot be removed or moved; load another tree")
         return state.parent
 
-    def _check_can_hold(
-        self, parent: NodeState, index: int, moving: NodeState | None = None
-    ) -> None:
+    def _check_can_hold(self, parent: NodeState, index: int) -> None:
+        """Whether ``parent`` may take a child at ``index``, counted before any removal."""
         if self._by_id.get(parent.id) is not parent:
             raise BehaviorTreeError(f"parent '{parent.name}' (id {parent.id}) is not in this tree")
         if parent.definition.is_leaf:
@@ -143,6 +148,6 @@ class BehaviorTree:
                 f"'{parent.name}' is a {parent.definition.json_type}, a leaf; "
                 "leaves have no children"
             )
-        size = len(parent.children) - (1 if moving is not None else 0)
+        size = len(parent.children)
         if not 0 <= index <= size:
             raise BehaviorTreeError(f"index {index} out of range for '{parent.name}' (0..{size})")

@@ -4,14 +4,18 @@ from __future__ import annotations
 
 import difflib
 import math
+import numbers
 from typing import Any
 
 from behaviors.values.value_error import InvalidValueError
 from behaviors.values.value_type import ValueType
 
+INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
+
 
 def _is_number(raw: Any) -> bool:
-    return isinstance(raw, (int, float)) and not isinstance(raw, bool)
+    # numbers.Real admits numpy scalars; bool is an int in Python but never a number in a file
+    return isinstance(raw, numbers.Real) and not isinstance(raw, bool)
 
 
 class Number(ValueType):
@@ -32,7 +36,10 @@ class Number(ValueType):
     def from_json(self, raw: Any) -> float:
         if not _is_number(raw):
             raise InvalidValueError(f"expected {self.description}, got {_describe(raw)}")
-        value = float(raw)
+        try:
+            value = float(raw)
+        except OverflowError:
+            raise InvalidValueError(f"a {len(str(raw))}-digit number is too large") from None
         if not math.isfinite(value):
             raise InvalidValueError(
                 f"expected a finite number, got {raw!r}; NaN and infinity are not allowed"
@@ -55,18 +62,21 @@ class Number(ValueType):
 
 
 class Integer(ValueType):
-    """A whole number (counts, indices), optionally bounded below."""
+    """A whole number (counts, indices) that fits the wire's 32 bits, optionally bounded below."""
 
     def __init__(self, minimum: int | None = None) -> None:
-        self.minimum = minimum
+        self.minimum = INT32_MIN if minimum is None else minimum
         self.description = "a whole number"
 
     def from_json(self, raw: Any) -> int:
-        if isinstance(raw, bool) or not isinstance(raw, int):
+        if isinstance(raw, bool) or not isinstance(raw, numbers.Integral):
             raise InvalidValueError(f"expected {self.description}, got {_describe(raw)}")
-        if self.minimum is not None and raw < self.minimum:
-            raise InvalidValueError(f"expected at least {self.minimum}, got {raw}")
-        return raw
+        value = int(raw)
+        if value < self.minimum:
+            raise InvalidValueError(f"expected at least {self.minimum}, got {value}")
+        if value > INT32_MAX:
+            raise InvalidValueError(f"{value} is too large; at most {INT32_MAX}")
+        return value
 
     def to_json(self, value: int) -> int:
         return int(value)

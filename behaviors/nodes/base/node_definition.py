@@ -45,6 +45,29 @@ class NodeDefinition(FieldHolder):
         """Name of the LCM struct carrying this definition, e.g. ``wait_action_definition_t``."""
         return cls.stem + "_definition_t"
 
+    @classmethod
+    def type_byte(cls) -> int:
+        """The node type's byte in the registry, carried in every payload."""
+        from behaviors.registry.node_registry import by_json_type  # the registry imports us
+
+        return by_json_type(cls.json_type).type_byte
+
+    @classmethod
+    def check_type_byte(cls, message: Any) -> None:
+        """Refuse a payload of another node type whose struct has the same fields as ours.
+
+        LCM's fingerprint hashes field names and types, not struct names, so definitions with
+        the same fields (a sequence and a fallback) decode each other's bytes; the byte tells.
+        """
+        if message.type_byte != cls.type_byte():
+            from behaviors.registry.node_registry import by_type_byte
+
+            try:
+                other = by_type_byte(message.type_byte).json_type
+            except ValueError:
+                other = f"unknown type byte {message.type_byte}"
+            raise InvalidValueError(f"payload is a {other}, not a {cls.json_type}")
+
     def walk(self) -> Iterator[NodeDefinition]:
         """This node and every node below it, depth first."""
         yield self
@@ -58,6 +81,7 @@ class NodeDefinition(FieldHolder):
     def to_lcm(self) -> Any:
         """The LCM message of this definition (children travel as topology, not here)."""
         message = lcm_class(self.lcm_type_name())()
+        message.type_byte = self.type_byte()
         records = []
         for spec in self.specs:
             field = self.fields[spec.json_name]
@@ -70,6 +94,7 @@ class NodeDefinition(FieldHolder):
     @classmethod
     def from_lcm(cls, message: Any, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
         """A definition from its LCM message; raises InvalidValueError naming the field."""
+        cls.check_type_byte(message)
         if len(message.modified) != len(cls.specs):
             raise InvalidValueError(
                 f"{cls.lcm_type_name()} carries {len(message.modified)} "

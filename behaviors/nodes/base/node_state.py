@@ -82,6 +82,7 @@ class NodeState(FieldHolder):
 
     def mirror_lcm(self, message: Any) -> None:
         """Take the robot's status from a received payload (operator side); all or nothing."""
+        self.definition_type.check_type_byte(message.definition)
         values = {}
         for spec in self.specs:
             try:

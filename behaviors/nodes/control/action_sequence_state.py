@@ -7,6 +7,6 @@ from behaviors.nodes.control.action_sequence_definition import ActionSequenceDef
 
 
 class ActionSequenceState(NodeState):
-    """Runtime state of an action sequence; it adds nothing to the base status."""
+    """Runtime state of an action sequence: the base status, written by the robot."""
 
     definition_type = ActionSequenceDefinition

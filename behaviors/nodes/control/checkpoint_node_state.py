@@ -7,6 +7,6 @@ from behaviors.nodes.control.checkpoint_node_definition import CheckpointNodeDef
 
 
 class CheckpointNodeState(ActionNodeState):
-    """Runtime state of a checkpoint; it adds nothing to the leaf status."""
+    """Runtime state of a checkpoint: the leaf status, written by the robot."""
 
     definition_type = CheckpointNodeDefinition

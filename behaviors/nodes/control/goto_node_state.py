@@ -7,6 +7,6 @@ from behaviors.nodes.control.goto_node_definition import GotoNodeDefinition
 
 
 class GotoNodeState(ActionNodeState):
-    """Runtime state of a goto; it adds nothing to the leaf status."""
+    """Runtime state of a goto: the leaf status, written by the robot."""
 
     definition_type = GotoNodeDefinition

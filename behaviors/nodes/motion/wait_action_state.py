@@ -7,6 +7,6 @@ from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 
 
 class WaitActionState(ActionNodeState):
-    """Runtime state of a wait; elapsed and nominal times are the leaf status."""
+    """Runtime state of a wait: elapsed and nominal times, written by the robot."""
 
     definition_type = WaitActionDefinition

@@ -7,6 +7,6 @@ from behaviors.nodes.scene.building_exploration_definition import BuildingExplor
 
 
 class BuildingExplorationState(NodeState):
-    """Runtime state of a building exploration; it adds nothing to the base status."""
+    """Runtime state of a building exploration: the base status, written by the robot."""
 
     definition_type = BuildingExplorationDefinition
