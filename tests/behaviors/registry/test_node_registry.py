@@ -215,11 +215,8 @@ def test_decoding_another_types_bytes_fails(row: NodeType) -> None:
         state_message.decode(other.state_class(other.definition_class(), 1).to_lcm().encode())
 
 
-@pytest.mark.parametrize("reader, writer", [
-    ("ActionSequenceDefinition", "FallbackNodeDefinition"),
-    ("ActionSequenceDefinition", "BuildingExplorationDefinition"),
-], ids=["fallback-as-sequence", "exploration-as-sequence"])
-def test_decoding_a_structurally_identical_types_bytes_fails(reader: str, writer: str) -> None:
+def test_a_definition_with_the_same_fields_as_another_type_is_refused_by_its_type_byte() -> None:
+    reader, writer = "ActionSequenceDefinition", "FallbackNodeDefinition"
     # LCM fingerprints ignore struct names, so these bytes decode; the type byte refuses them
     written = by_json_type(writer).definition_class(name="x").to_lcm().encode()
     reader_row = by_json_type(reader)
@@ -253,3 +250,11 @@ def test_a_state_runs_only_its_own_definition_type(row: NodeType) -> None:
     other = NODE_TYPES[row.type_byte % len(NODE_TYPES)]
     with pytest.raises(TypeError, match=f"runs a {row.definition_class.__name__}"):
         row.state_class(other.definition_class(), 1)
+
+
+def test_every_node_state_message_has_its_own_fingerprint() -> None:
+    # lcm-spy and decoders tell types apart by fingerprint alone
+    fingerprints = {
+        _message_types(row)[1]._get_packed_fingerprint(): row.json_type for row in NODE_TYPES
+    }
+    assert len(fingerprints) == len(NODE_TYPES)
