@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
+"""Loopback-only multicast, used when LCM_DEFAULT_URL is unset; the receive buffer fits 1 MB."""
+
 # Simulator (the hardware's stand-in) and estimation.
 SIM_SENSORS = "SIM_SENSORS"  # sim_sensors_t: joint encoders, IMU, force/torque, every tick
 JOINT_COMMAND = "JOINT_COMMAND"  # joint_command_t: controller -> sim, every tick

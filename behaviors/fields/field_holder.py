@@ -7,6 +7,7 @@ from typing import Any, ClassVar
 from behaviors.errors import BehaviorDefinitionError
 from behaviors.fields.bidirectional_field import BidirectionalField
 from behaviors.fields.field_spec import FieldSpec
+from behaviors.fields.last_modified import LastModified
 from behaviors.fields.modification_stamper import UNREPLICATED, ModificationStamper
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.fields.robot_owned_field import RobotOwnedField
@@ -20,6 +21,7 @@ class FieldHolder:
         fields: JSON name -> field (bidirectional or robot-owned).
         stamper: writer id and time that stamp local writes of bidirectional fields.
         role: the replica's role, checked on writes of robot-owned fields.
+        revision: counts changes to any field, so derived data (hashes) can be cached.
     """
 
     specs: ClassVar[tuple[FieldSpec, ...]] = ()
@@ -39,6 +41,7 @@ class FieldHolder:
         role: ReplicaRole = ReplicaRole.ROBOT,
         **values: Any,
     ) -> None:
+        self.revision = 0
         self.stamper = stamper
         self.role = role
         self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = {
@@ -68,6 +71,32 @@ class FieldHolder:
             if spec.json_name == json_name:
                 return spec
         raise KeyError(json_name)
+
+    def stamp_all(self) -> None:
+        """Record a local write of every bidirectional field, as a new node's creator does.
+
+        A node made on one replica then carries records newer than the empty defaults another
+        replica builds before its payload arrives, so the payload wins there.
+        """
+        for field in self.fields.values():
+            if isinstance(field, BidirectionalField):
+                field.write(field.value, self.stamper)
+        self.revision += 1
+
+    def modified(self, json_name: str) -> LastModified:
+        """The last-modified record of a bidirectional field."""
+        field = self.fields[json_name]
+        assert isinstance(field, BidirectionalField), f"{json_name} is robot-owned status"
+        return field.modified
+
+    def merge_field(self, json_name: str, value: Any, modified: LastModified) -> bool:
+        """Merge a received write of one bidirectional field; return whether it won."""
+        field = self.fields[json_name]
+        assert isinstance(field, BidirectionalField)
+        if field.merge(value, modified):
+            self.revision += 1
+            return True
+        return False
 
     def values(self) -> dict[str, Any]:
         """JSON name -> current value of every field."""

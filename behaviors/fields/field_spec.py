@@ -49,6 +49,7 @@ class FieldSpec:
 
     def __set__(self, instance: Any, value: Any) -> None:
         instance.fields[self.json_name].write(self.value_type.validate(value), instance.stamper)
+        instance.revision += 1
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.json_name!r})"
@@ -61,3 +62,4 @@ class StatusSpec(FieldSpec):
 
     def __set__(self, instance: Any, value: Any) -> None:
         instance.fields[self.json_name].write(self.value_type.validate(value), instance.role)
+        instance.revision += 1

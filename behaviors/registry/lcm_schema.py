@@ -74,45 +74,42 @@ def lcm_sources() -> dict[str, str]:
         + [
             "int16_t modified_length;",
             "last_modified_t modified[modified_length];",
-            "int64_t manual_step_request;    // sequence number of the latest manual-step request",
-            "int64_t failure_reset_request;  // sequence number of the latest failure reset",
+            "int64_t manual_step_requests;    // how many manual steps this sender has requested",
+            "int64_t failure_reset_requests;  // how many failure resets this sender has requested",
         ],
         "The root's execution fields.",
     )
     for name, lines in nested.items():
         sources[name + ".lcm"] = _struct(name, lines, "A nested value of behavior definitions.")
-    sources["behavior_node_header_t.lcm"] = _struct(
-        "behavior_node_header_t",
-        [
-            "int64_t id;",
-            "int32_t number_of_children;",
-            "last_modified_t children_modified;  // the child list's own record",
-            "boolean has_full_payload;   // its typed payload is in the per-type array",
-            "boolean needs_full_data;    // the sender asks its peers for this node's full payload",
-        ],
-        "Generic part of every node in a tree message, in depth-first order.",
-    )
     arrays = []
     for row in NODE_TYPES:
         arrays += [
             f"int32_t {row.stem}_length;",
             f"{row.state_class.lcm_type_name()} {row.stem}[{row.stem}_length];",
         ]
+    per_node = "[number_of_nodes]"
     sources["behavior_tree_t.lcm"] = _struct(
         "behavior_tree_t",
         [
-            "int64_t utime;              // sender's time [us]",
+            "int64_t utime;              // sender's clock at publication [us]",
             "int64_t sender_id;          // replica id",
             "int8_t sender_role;         // 0 robot, 1 operator",
-            "int64_t update_number;      // per-tree, increments every publication",
+            "int64_t update_number;      // per sender, +1 every publication",
             "int64_t root_id;",
             "last_modified_t root_modified;",
-            "int64_t next_id;",
-            "last_modified_t next_id_modified;",
             "execution_control_t execution_control;",
-            "int32_t number_of_nodes;",
-            "int8_t types[number_of_nodes];                    // registry type byte, depth first",
-            "behavior_node_header_t nodes[number_of_nodes];   // depth first",
+            "int32_t number_of_nodes;    // the sender's nodes, depth first",
+            f"int64_t node_ids{per_node};",
+            f"int8_t type_bytes{per_node};  // registry type byte",
+            f"int32_t claim_counts{per_node};  // children this node's child list names",
+            f"int64_t claims_modified_numbers{per_node};  // the child list's last-modified record",
+            f"double claims_modified_timestamps_s{per_node};",
+            f"int64_t claims_modified_writers{per_node};",
+            f"int32_t content_hashes{per_node};  // hash of the definition's field records",
+            f"int32_t status_versions{per_node};  // robot: +1 whenever the node's status changes",
+            f"int8_t flags{per_node};  // 1: full payload below; 2: sender needs full data",
+            "int32_t number_of_claims;",
+            "int64_t claimed_children[number_of_claims];  // every child list, concatenated",
             *arrays,
         ],
         "One replica's tree, published at 30 Hz on BEHAVIOR_TREE.",

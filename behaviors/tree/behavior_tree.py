@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from itertools import count
 
 from behaviors.errors import BehaviorTreeError
@@ -45,6 +45,51 @@ class BehaviorTree:
         self._by_id[state.id] = state
         state.children = [self.build(child, state) for child in definition.children]
         return state
+
+    @classmethod
+    def from_states(
+        cls,
+        root: NodeState,
+        children_of: Mapping[int, list[int]],
+        states: Mapping[int, NodeState],
+        role: ReplicaRole,
+        new_id: Callable[[], int],
+    ) -> BehaviorTree:
+        """A tree of existing states laid out as ``children_of`` (see ``relayout``)."""
+        tree = cls.__new__(cls)
+        tree.role = role
+        tree._new_id = new_id
+        tree.relayout(root, children_of, states)
+        return tree
+
+    def relayout(
+        self,
+        root: NodeState,
+        children_of: Mapping[int, list[int]],
+        states: Mapping[int, NodeState],
+    ) -> None:
+        """Take a whole new topology at once (replication applies merged trees this way).
+
+        States are kept, not rebuilt, so whatever refers to a node (an executor, a widget)
+        survives being moved; every node not in ``children_of`` leaves the tree.
+
+        Args:
+            root: the root state.
+            children_of: node id -> child ids, for every node of the tree.
+            states: node id -> state, including every id in ``children_of``.
+        """
+        self.root = root
+        root.parent = None
+        self._by_id = {node_id: states[node_id] for node_id in children_of}
+        for node_id, children in children_of.items():
+            state = states[node_id]
+            state.children = [states[child] for child in children]
+            state.definition.children = [child.definition for child in state.children]
+            for child in state.children:
+                child.parent = state
+
+    def __contains__(self, node_id: object) -> bool:
+        return node_id in self._by_id
 
     def __iter__(self) -> Iterator[NodeState]:
         return self.root.walk()

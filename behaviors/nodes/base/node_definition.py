@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from typing import Any, ClassVar
 
@@ -68,6 +69,13 @@ class NodeDefinition(FieldHolder):
                 other = f"unknown type byte {message.type_byte}"
             raise InvalidValueError(f"payload is a {other}, not a {cls.json_type}")
 
+    def copy(self, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
+        """The same fields and records in a new definition without children."""
+        duplicate = type(self)(stamper)
+        for name, value in self.values().items():
+            duplicate.fields[name] = BidirectionalField(value, self.modified(name))
+        return duplicate
+
     def walk(self) -> Iterator[NodeDefinition]:
         """This node and every node below it, depth first."""
         yield self
@@ -86,7 +94,7 @@ class NodeDefinition(FieldHolder):
         for spec in self.specs:
             field = self.fields[spec.json_name]
             spec.value_type.to_lcm(message, spec.lcm_name, field.value)
-            records.append(_record_to_lcm(field.modified))  # type: ignore[union-attr]
+            records.append(_record_to_lcm(self.modified(spec.json_name)))
         message.modified_length = len(records)
         message.modified = records
         return message
@@ -122,4 +130,8 @@ def _record_to_lcm(record: LastModified) -> Any:
 
 
 def _record_from_lcm(message: Any) -> LastModified:
+    if message.number < 0 or not math.isfinite(message.timestamp_s):
+        raise InvalidValueError(
+            f"bad last-modified record: number {message.number}, timestamp {message.timestamp_s}"
+        )
     return LastModified(message.number, message.timestamp_s, message.writer_id)

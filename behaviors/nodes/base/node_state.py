@@ -73,26 +73,42 @@ class NodeState(FieldHolder):
 
     def to_lcm(self) -> Any:
         """The full typed payload: id, status, and definition."""
-        message = lcm_class(self.lcm_type_name())()
-        message.id = self.id
-        for spec in self.specs:
-            spec.value_type.to_lcm(message, spec.lcm_name, self.fields[spec.json_name].value)
-        message.definition = self.definition.to_lcm()
+        return self.payload_message(self.id, self.definition, self.values())
+
+    @classmethod
+    def payload_message(
+        cls, node_id: int, definition: NodeDefinition, status: dict[str, Any]
+    ) -> Any:
+        """The LCM payload of a node of this type from its parts."""
+        message = lcm_class(cls.lcm_type_name())()
+        message.id = node_id
+        for spec in cls.specs:
+            spec.value_type.to_lcm(message, spec.lcm_name, status[spec.json_name])
+        message.definition = definition.to_lcm()
         return message
 
-    def mirror_lcm(self, message: Any) -> None:
-        """Take the robot's status from a received payload (operator side); all or nothing."""
-        self.definition_type.check_type_byte(message.definition)
-        values = {}
-        for spec in self.specs:
+    @classmethod
+    def read_payload(cls, message: Any) -> tuple[NodeDefinition, dict[str, Any]]:
+        """The definition and status carried by a payload; raises InvalidValueError."""
+        definition = cls.definition_type.from_lcm(message.definition)
+        status = {}
+        for spec in cls.specs:
             try:
-                values[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
+                status[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
             except InvalidValueError as error:
                 raise error.under(spec.json_name) from None
-        for name, value in values.items():
+        return definition, status
+
+    def mirror(self, status: dict[str, Any]) -> None:
+        """Take the robot's status values (operator side)."""
+        for name, value in status.items():
             field = self.fields[name]
             assert isinstance(field, RobotOwnedField)
             field.mirror(value)
+
+    def mirror_lcm(self, message: Any) -> None:
+        """Take the robot's status from a received payload (operator side); all or nothing."""
+        self.mirror(self.read_payload(message)[1])
 
     @property
     def name(self) -> str:

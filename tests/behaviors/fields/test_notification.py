@@ -7,66 +7,80 @@ from hypothesis import strategies as st
 
 from behaviors.fields.notification import Notification
 
+OPERATOR_A, OPERATOR_B = 11, 22
 
-def test_local_requests_get_increasing_sequence_numbers() -> None:
+
+def taken(robot: Notification) -> int:
+    count = 0
+    while robot.take():
+        count += 1
+    return count
+
+
+def test_local_requests_are_counted() -> None:
     operator = Notification()
     assert [operator.request(), operator.request()] == [1, 2]
-    assert operator.pending
+    assert operator.pending == 2
 
 
 def test_a_received_request_is_applied_once() -> None:
     robot = Notification()
-    robot.receive(1)
-    assert robot.pending
-    assert robot.poll() is True
-    assert robot.poll() is False
-    assert not robot.pending
+    robot.receive(OPERATOR_A, 0)
+    robot.receive(OPERATOR_A, 1)
+    assert robot.pending == 1
+    assert robot.take() is True
+    assert robot.take() is False
 
 
-def test_the_same_sequence_received_again_is_not_replayed() -> None:
+def test_the_same_count_received_again_is_not_replayed() -> None:
     robot = Notification()
-    robot.receive(3)
-    robot.poll()
-    for _ in range(5):  # later snapshots keep carrying the old request
-        robot.receive(3)
-        assert robot.poll() is False
+    robot.receive(OPERATOR_A, 0)
+    robot.receive(OPERATOR_A, 3)
+    assert taken(robot) == 3
+    for _ in range(5):  # later snapshots keep carrying the old count
+        robot.receive(OPERATOR_A, 3)
+        assert robot.take() is False
 
 
-def test_an_older_sequence_after_a_newer_one_is_not_replayed() -> None:
+def test_an_older_count_after_a_newer_one_is_not_replayed() -> None:
     robot = Notification()
-    robot.receive(4)
-    robot.poll()
-    robot.receive(2)
-    assert robot.poll() is False
+    robot.receive(OPERATOR_A, 0)
+    robot.receive(OPERATOR_A, 4)
+    robot.receive(OPERATOR_A, 2)
+    assert taken(robot) == 4
 
 
-def test_a_request_after_an_applied_one_gets_a_newer_number() -> None:
+def test_requests_of_two_operators_at_once_are_both_applied() -> None:
     robot = Notification()
-    robot.receive(5)
-    robot.poll()
-    assert robot.request() == 6
+    robot.receive(OPERATOR_A, 0)
+    robot.receive(OPERATOR_B, 0)
+    robot.receive(OPERATOR_A, 1)
+    robot.receive(OPERATOR_B, 1)
+    assert taken(robot) == 2
 
 
-def test_a_new_request_from_an_operator_reaches_the_robot_once() -> None:
-    operator, robot = Notification(), Notification()
-    operator.receive(robot.requested)
-    robot.receive(operator.request())
+def test_a_sender_heard_first_starts_from_its_count() -> None:
+    # a restarted robot must not replay requests an earlier robot already applied
+    robot = Notification()
+    robot.receive(OPERATOR_A, 7)
+    assert robot.take() is False
+    robot.receive(OPERATOR_A, 8)
+    assert taken(robot) == 1
+
+
+def test_the_robots_own_requests_are_taken_too() -> None:
+    robot = Notification()
+    robot.request()
+    assert taken(robot) == 1
+
+
+@given(st.lists(st.integers(0, 6), min_size=1, max_size=30))
+def test_every_request_is_applied_exactly_once_whatever_arrives(counts: list[int]) -> None:
+    # an operator's count only grows; the robot sees any subsequence, duplicated and reordered
+    robot = Notification()
+    robot.receive(OPERATOR_A, 0)
     applied = 0
-    for _ in range(3):
-        robot.receive(operator.requested)
-        applied += robot.poll()
-    assert applied == 1
-
-
-@given(st.lists(st.integers(0, 6), max_size=30))
-def test_each_new_sequence_number_is_applied_exactly_once(received: list[int]) -> None:
-    robot = Notification()
-    applied, highest = 0, 0
-    expected = 0
-    for sequence in received:
-        robot.receive(sequence)
-        applied += robot.poll()
-        if sequence > highest:
-            highest, expected = sequence, expected + 1
-    assert applied == expected
-    assert robot.applied == highest
+    for count in counts:
+        robot.receive(OPERATOR_A, count)
+        applied += taken(robot)
+    assert applied == max(counts)

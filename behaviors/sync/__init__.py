@@ -1,0 +1,1 @@
+"""Replication of the behavior tree between the robot and operator apps."""

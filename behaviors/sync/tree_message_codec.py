@@ -1,0 +1,214 @@
+"""``behavior_tree_t`` bytes <-> TreeSnapshot, validating everything before anything is used."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from behaviors.fields.last_modified import LastModified
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
+from behaviors.sync.child_claims import ChildClaims
+from behaviors.sync.sync_message_error import SyncMessageError
+from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
+from behaviors.tree.execution_control import ExecutionControl
+from behaviors.values.record import lcm_class
+from behaviors.values.value_error import InvalidValueError
+
+MAX_NODES = 20_000
+MAX_CLAIMS = 200_000
+FULL_PAYLOAD = 1
+NEEDS_FULL_DATA = 2
+
+_TREE = lcm_class("behavior_tree_t")
+_CONTROL = lcm_class("execution_control_t")
+_LAST_MODIFIED = lcm_class("last_modified_t")
+
+
+def _record_message(record: LastModified) -> Any:
+    message = _LAST_MODIFIED()
+    message.number, message.timestamp_s, message.writer_id = (
+        record.number,
+        record.timestamp_s,
+        record.writer_id,
+    )
+    return message
+
+
+def _record(number: int, timestamp_s: float, writer_id: int, what: str) -> LastModified:
+    if number < 0 or not math.isfinite(timestamp_s):
+        raise SyncMessageError("bad-record", f"{what}: number {number}, timestamp {timestamp_s}")
+    return LastModified(number, timestamp_s, writer_id)
+
+
+def encode(snapshot: TreeSnapshot) -> bytes:
+    """The bytes of a snapshot."""
+    message = _TREE()
+    message.utime = snapshot.utime
+    message.sender_id = snapshot.sender_id
+    message.sender_role = int(snapshot.sender_role)
+    message.update_number = snapshot.update_number
+    message.root_id = snapshot.root_id
+    message.root_modified = _record_message(snapshot.root_modified)
+    control = _CONTROL()
+    records = []
+    for spec in ExecutionControl.specs:
+        value, record = snapshot.execution[spec.json_name]
+        spec.value_type.to_lcm(control, spec.lcm_name, value)
+        records.append(_record_message(record))
+    control.modified_length, control.modified = len(records), records
+    control.manual_step_requests = snapshot.manual_step_requests
+    control.failure_reset_requests = snapshot.failure_reset_requests
+    message.execution_control = control
+    headers = snapshot.headers
+    message.number_of_nodes = len(headers)
+    message.node_ids = [header.node_id for header in headers]
+    message.type_bytes = [header.type_byte for header in headers]
+    message.claim_counts = [len(header.claims.children) for header in headers]
+    message.claims_modified_numbers = [header.claims.modified.number for header in headers]
+    message.claims_modified_timestamps_s = [
+        header.claims.modified.timestamp_s for header in headers
+    ]
+    message.claims_modified_writers = [header.claims.modified.writer_id for header in headers]
+    message.content_hashes = [header.content_hash for header in headers]
+    message.status_versions = [header.status_version for header in headers]
+    message.flags = [
+        (FULL_PAYLOAD if header.node_id in snapshot.payloads else 0)
+        | (NEEDS_FULL_DATA if header.needs_full_data else 0)
+        for header in headers
+    ]
+    message.claimed_children = [child for header in headers for child in header.claims.children]
+    message.number_of_claims = len(message.claimed_children)
+    by_type: dict[int, list[Any]] = {row.type_byte: [] for row in NODE_TYPES}
+    for header in headers:
+        payload = snapshot.payloads.get(header.node_id)
+        if payload is not None:
+            state_class = by_type_byte(header.type_byte).state_class
+            by_type[header.type_byte].append(
+                state_class.payload_message(header.node_id, payload.definition, payload.status)
+            )
+    for row in NODE_TYPES:
+        setattr(message, f"{row.stem}_length", len(by_type[row.type_byte]))
+        setattr(message, row.stem, by_type[row.type_byte])
+    return bytes(message.encode())
+
+
+def decode(data: bytes) -> TreeSnapshot:
+    """A validated snapshot from bytes; raises SyncMessageError naming the problem."""
+    try:
+        message = _TREE.decode(data)
+    except Exception as error:  # the generated decoder raises ValueError, struct.error, ...
+        raise SyncMessageError(
+            "decode", f"not a behavior_tree_t ({type(error).__name__}: {error})"
+        ) from None
+    if message.sender_role not in (ReplicaRole.ROBOT, ReplicaRole.OPERATOR):
+        raise SyncMessageError("bad-role", f"sender role {message.sender_role}")
+    if message.sender_id <= 0:
+        raise SyncMessageError("bad-sender", f"sender id {message.sender_id}")
+    count = message.number_of_nodes
+    if not 0 <= count <= MAX_NODES or not 0 <= message.number_of_claims <= MAX_CLAIMS:
+        raise SyncMessageError(
+            "too-large", f"{count} nodes and {message.number_of_claims} child entries"
+        )
+    if any(claims < 0 for claims in message.claim_counts) or (
+        sum(message.claim_counts) != message.number_of_claims
+    ):
+        raise SyncMessageError(
+            "bad-claims",
+            f"child counts add up to {sum(message.claim_counts)}, not {message.number_of_claims}",
+        )
+    ids = list(message.node_ids)
+    if len(set(ids)) != len(ids) or any(node_id <= 0 for node_id in ids):
+        raise SyncMessageError("bad-ids", "node ids repeat or are not positive")
+    if message.root_id != 0 and message.root_id not in set(ids):
+        raise SyncMessageError("bad-root", f"root {message.root_id} is not among the nodes")
+    headers = []
+    offset = 0
+    for index, node_id in enumerate(ids):
+        type_byte = message.type_bytes[index]
+        try:
+            by_type_byte(type_byte)
+        except ValueError as error:
+            raise SyncMessageError("unknown-type", f"node {node_id}: {error}") from None
+        claims_count = message.claim_counts[index]
+        children = tuple(message.claimed_children[offset : offset + claims_count])
+        offset += claims_count
+        record = _record(
+            message.claims_modified_numbers[index],
+            message.claims_modified_timestamps_s[index],
+            message.claims_modified_writers[index],
+            f"child list of node {node_id}",
+        )
+        headers.append(
+            NodeHeader(
+                node_id,
+                type_byte,
+                ChildClaims(children, record),
+                message.content_hashes[index],
+                message.status_versions[index],
+                bool(message.flags[index] & NEEDS_FULL_DATA),
+            )
+        )
+    return TreeSnapshot(
+        sender_id=message.sender_id,
+        sender_role=ReplicaRole(message.sender_role),
+        update_number=message.update_number,
+        utime=message.utime,
+        root_id=message.root_id,
+        root_modified=_record(
+            message.root_modified.number,
+            message.root_modified.timestamp_s,
+            message.root_modified.writer_id,
+            "root reference",
+        ),
+        execution=_decode_control(message.execution_control),
+        manual_step_requests=message.execution_control.manual_step_requests,
+        failure_reset_requests=message.execution_control.failure_reset_requests,
+        headers=headers,
+        payloads=_decode_payloads(message, headers),
+    )
+
+
+def _decode_control(control: Any) -> dict[str, tuple[Any, LastModified]]:
+    specs = ExecutionControl.specs
+    if len(control.modified) != len(specs):
+        raise SyncMessageError("bad-control", f"{len(control.modified)} records for {len(specs)}")
+    values = {}
+    for spec, record in zip(specs, control.modified):
+        try:
+            value = spec.value_type.from_lcm(control, spec.lcm_name)
+        except InvalidValueError as error:
+            raise SyncMessageError("bad-value", f"{spec.json_name}: {error}") from None
+        values[spec.json_name] = (
+            value,
+            _record(record.number, record.timestamp_s, record.writer_id, spec.json_name),
+        )
+    return values
+
+
+def _decode_payloads(message: Any, headers: list[NodeHeader]) -> dict[int, NodePayload]:
+    flagged = {
+        header.node_id: header.type_byte
+        for header, flags in zip(headers, message.flags)
+        if flags & FULL_PAYLOAD
+    }
+    payloads: dict[int, NodePayload] = {}
+    for row in NODE_TYPES:
+        for payload in getattr(message, row.stem):
+            if flagged.get(payload.id) != row.type_byte or payload.id in payloads:
+                raise SyncMessageError(
+                    "bad-payload",
+                    f"{row.json_type} payload for node {payload.id}, which the headers do not "
+                    "announce as a full payload of that type",
+                )
+            try:
+                definition, status = row.state_class.read_payload(payload)
+            except InvalidValueError as error:
+                raise SyncMessageError(
+                    "bad-value", f"node {payload.id} ({row.json_type}): {error}"
+                ) from None
+            payloads[payload.id] = NodePayload(definition, status)
+    missing = set(flagged) - set(payloads)
+    if missing:
+        raise SyncMessageError("bad-payload", f"announced payloads missing for {sorted(missing)}")
+    return payloads

@@ -1,0 +1,431 @@
+"""One replica of the behavior tree: local edits, merging peers' snapshots, and publishing."""
+
+from __future__ import annotations
+
+import difflib
+from typing import Any
+
+from behaviors.errors import BehaviorTreeError
+from behaviors.fields.last_modified import LastModified
+from behaviors.fields.modification_stamper import ModificationStamper
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.nodes.base.node_state import NodeState
+from behaviors.registry.node_registry import by_json_type, by_type_byte
+from behaviors.sync.child_claims import ChildClaims
+from behaviors.sync.content_hash import content_hash
+from behaviors.sync.node_id_allocator import NodeIdAllocator, new_replica_id
+from behaviors.sync.sync_message_error import SyncMessageError
+from behaviors.sync.sync_statistics import SyncStatistics
+from behaviors.sync.topology_resolver import resolve_topology
+from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
+from behaviors.tree.behavior_tree import BehaviorTree
+from behaviors.tree.execution_control import ExecutionControl
+
+PEER_TIMEOUT_S = 1.0
+
+
+class TreeReplica:
+    """The robot's or an operator's copy of the tree, kept equal to the others by merging.
+
+    Use it through a per-tick wrapper: ``receive`` snapshots as they arrive, then each tick
+    ``apply_received`` (merge, then one topology update between ticks), local work (edits, or
+    the executor), ``publish``. Every edit is local and immediate; peers learn of it from the
+    next publication. Merge rules:
+
+    - Definition and execution fields: per field, the newer last-modified record wins.
+    - Child lists and the root reference: the same, then ``resolve_topology`` makes one tree.
+    - Robot-owned status: operators take the robot's values; the robot ignores anyone else's.
+    - Manual-step and failure-reset requests: counted per sender, applied once on the robot.
+
+    An operator follows one robot; when a different robot appears after its robot has been
+    silent for a second (a restart), the operator drops its copy and joins the new one.
+
+    Args:
+        role: robot or operator.
+        replica_id: this replica's id (random by default).
+        now_s: the current time in the agreed frame (robot time) [s].
+    """
+
+    def __init__(
+        self, role: ReplicaRole, replica_id: int | None = None, now_s: float = 0.0
+    ) -> None:
+        self.role = role
+        self.id = replica_id if replica_id is not None else new_replica_id()
+        self.stamper = ModificationStamper(self.id, now_s)
+        self.control = ExecutionControl(self.stamper, role)
+        self._new_id = NodeIdAllocator(self.id)
+        self.statistics = SyncStatistics()
+        self.update_number = 0
+        self.robot_id: int | None = self.id if role is ReplicaRole.ROBOT else None
+        self._received: list[TreeSnapshot] = []
+        self._reset_tree()
+
+    def _reset_tree(self) -> None:
+        self.tree: BehaviorTree | None = None
+        self.root_id = 0
+        self.root_modified = LastModified()
+        self._states: dict[int, NodeState] = {}
+        self._claims: dict[int, ChildClaims] = {}
+        self._peer_types: dict[int, int] = {}
+        self._needs_full: set[int] = set()
+        self._send_full: set[int] = set()
+        self._sent_hash: dict[int, int] = {}
+        self._hash_cache: dict[int, tuple[int, int]] = {}
+        self._status_version: dict[int, int] = {}
+        self._sent_status_version: dict[int, int] = {}
+
+    # ----------------------------------------------------------------------------- queries
+
+    @property
+    def now_s(self) -> float:
+        """The time that stamps local writes (agreed frame) [s]."""
+        return self.stamper.now_s
+
+    @now_s.setter
+    def now_s(self, value: float) -> None:
+        self.stamper.now_s = value
+
+    def node(self, node_id: int) -> NodeState:
+        """A node of the tree by id."""
+        state = self._states.get(node_id)
+        if state is None:
+            raise BehaviorTreeError(f"no node with id {node_id} in this replica")
+        return state
+
+    def status_version(self, node_id: int) -> int:
+        """How many times the robot has changed this node's status (as this replica knows)."""
+        return self._status_version.get(node_id, 0)
+
+    def hash_of(self, node_id: int) -> int:
+        """The content hash of a node's definition."""
+        definition = self._states[node_id].definition
+        cached = self._hash_cache.get(node_id)
+        if cached is None or cached[0] != definition.revision:
+            cached = (definition.revision, content_hash(definition))
+            self._hash_cache[node_id] = cached
+        return cached[1]
+
+    @property
+    def waiting_for_data(self) -> set[int]:
+        """Nodes this replica has asked its peers for, not yet received in full."""
+        return set(self._needs_full)
+
+    # ----------------------------------------------------------------------------- edits
+
+    def set_field(self, node_id: int, json_name: str, value: Any) -> None:
+        """Edit one definition field of a node (the root's execution fields: ``set_execution``)."""
+        definition = self.node(node_id).definition
+        spec = self._spec(type(definition), json_name)
+        setattr(definition, spec.lcm_name, value)
+
+    def set_execution(self, json_name: str, value: Any) -> None:
+        """Edit one of the root's execution fields (``automaticExecution``, ...)."""
+        spec = self._spec(ExecutionControl, json_name)
+        setattr(self.control, spec.lcm_name, value)
+
+    @staticmethod
+    def _spec(holder: Any, json_name: str) -> Any:
+        try:
+            return holder.spec(json_name)
+        except KeyError:
+            names = [spec.json_name for spec in holder.specs]
+            close = difflib.get_close_matches(json_name, names, n=1)
+            hint = f"did you mean '{close[0]}'?" if close else f"fields: {', '.join(names)}"
+            raise BehaviorTreeError(
+                f"{holder.__name__} has no field '{json_name}'; {hint}"
+            ) from None
+
+    def replace_root(self, definition: NodeDefinition) -> NodeState:
+        """Make a new tree of ``definition`` the whole tree (the old nodes go away everywhere)."""
+        self._adopt_definitions(definition)
+        tree = BehaviorTree(definition, self.role, self._new_id)
+        self.tree = tree
+        self._register_new(tree.root)
+        self.root_id = tree.root.id
+        self.root_modified = self.root_modified.next(self.id, self.now_s)
+        self._refresh_states()
+        return tree.root
+
+    def insert(self, definition: NodeDefinition, parent_id: int, index: int) -> NodeState:
+        """Add a subtree as child ``index`` of a node."""
+        tree = self._tree()
+        self._adopt_definitions(definition)
+        state = tree.insert(definition, self.node(parent_id), index)
+        self._register_new(state)
+        self._write_claims(parent_id)
+        return state
+
+    def remove(self, node_id: int) -> None:
+        """Delete a node and everything below it."""
+        state = self.node(node_id)
+        parent = state.parent
+        self._tree().remove(state)
+        if parent is not None:
+            self._write_claims(parent.id)
+        self._refresh_states()
+
+    def move(self, node_id: int, parent_id: int, index: int) -> None:
+        """Move a node under ``parent_id`` at ``index`` (counted before the move)."""
+        state = self.node(node_id)
+        old_parent = state.parent
+        self._tree().move(state, self.node(parent_id), index)
+        self._write_claims(parent_id)
+        if old_parent is not None and old_parent.id != parent_id:
+            self._write_claims(old_parent.id)
+
+    def request_manual_step(self) -> None:
+        """Ask the robot to start the next leaf."""
+        self.control.manual_step.request()
+
+    def request_failure_reset(self) -> None:
+        """Ask the robot to clear every failure flag."""
+        self.control.failure_reset.request()
+
+    def _tree(self) -> BehaviorTree:
+        if self.tree is None:
+            raise BehaviorTreeError("this replica has no tree yet; load one or wait for the robot")
+        return self.tree
+
+    def _adopt_definitions(self, definition: NodeDefinition) -> None:
+        for node in definition.walk():
+            node.stamper = self.stamper
+            node.stamp_all()
+
+    def _register_new(self, state: NodeState) -> None:
+        for node in state.walk():
+            self._states[node.id] = node
+            self._claims[node.id] = ChildClaims(
+                tuple(child.id for child in node.children),
+                LastModified().next(self.id, self.now_s),
+            )
+
+    def _write_claims(self, node_id: int) -> None:
+        state = self.node(node_id)
+        old = self._claims.get(node_id, ChildClaims())
+        self._claims[node_id] = ChildClaims(
+            tuple(child.id for child in state.children), old.modified.next(self.id, self.now_s)
+        )
+
+    def _refresh_states(self) -> None:
+        """Forget nodes that left the tree."""
+        in_tree = {state.id: state for state in self.tree} if self.tree else {}
+        for gone in set(self._states) - set(in_tree):
+            self._forget(gone)
+        self._states = in_tree
+
+    def _forget(self, node_id: int) -> None:
+        for table in (
+            self._claims,
+            self._peer_types,
+            self._sent_hash,
+            self._hash_cache,
+            self._status_version,
+            self._sent_status_version,
+        ):
+            table.pop(node_id, None)  # type: ignore[attr-defined]
+        self._needs_full.discard(node_id)
+        self._send_full.discard(node_id)
+        self._states.pop(node_id, None)
+
+    # ----------------------------------------------------------------------------- receiving
+
+    def receive(self, snapshot: TreeSnapshot) -> None:
+        """Queue a peer's snapshot; it is merged by the next ``apply_received``."""
+        self._received.append(snapshot)
+
+    def reject(self, error: SyncMessageError) -> None:
+        """Count a message the codec refused."""
+        self.statistics.received += 1
+        self.statistics.reject(error.reason, error.detail)
+
+    def apply_received(self, local_now_s: float) -> None:
+        """Merge every queued snapshot, then apply the resulting topology once.
+
+        Args:
+            local_now_s: this host's clock, for peer liveness [s].
+        """
+        received, self._received = self._received, []
+        merged = False
+        for snapshot in received:
+            self.statistics.received += 1
+            if snapshot.sender_id == self.id:
+                continue  # our own publication, looped back by multicast
+            try:
+                self._check_sender(snapshot, local_now_s)
+            except SyncMessageError as error:
+                self.statistics.reject(error.reason, error.detail)
+                continue
+            self.statistics.heard(
+                snapshot.sender_id, int(snapshot.sender_role), snapshot.update_number, local_now_s
+            )
+            self._merge(snapshot)
+            self.statistics.applied += 1
+            merged = True
+        if merged:
+            self._apply_topology()
+
+    def _check_sender(self, snapshot: TreeSnapshot, local_now_s: float) -> None:
+        if snapshot.sender_role is not ReplicaRole.ROBOT:
+            return
+        if self.role is ReplicaRole.ROBOT:
+            raise SyncMessageError(
+                "second-robot", f"replica {snapshot.sender_id} claims the robot role"
+            )
+        if snapshot.sender_id == self.robot_id:
+            return
+        robot = self.statistics.peers.get(self.robot_id or 0)
+        if robot is not None and local_now_s - robot.last_heard_s <= PEER_TIMEOUT_S:
+            raise SyncMessageError(
+                "second-robot",
+                f"replica {snapshot.sender_id} claims the robot role while robot "
+                f"{self.robot_id} is online",
+            )
+        # the first robot, or a new one after ours went silent (a restart): follow it
+        if self.robot_id is not None:
+            self._reset_tree()
+        self.robot_id = snapshot.sender_id
+
+    def _merge(self, snapshot: TreeSnapshot) -> None:
+        from_robot = snapshot.sender_role is ReplicaRole.ROBOT
+        for name, (value, record) in snapshot.execution.items():
+            self.control.merge_field(name, value, record)
+        if self.role is ReplicaRole.ROBOT:
+            self.control.manual_step.receive(snapshot.sender_id, snapshot.manual_step_requests)
+            self.control.failure_reset.receive(snapshot.sender_id, snapshot.failure_reset_requests)
+        if snapshot.root_modified > self.root_modified:
+            self.root_id, self.root_modified = snapshot.root_id, snapshot.root_modified
+        for header in snapshot.headers:
+            self._merge_header(header, snapshot.payloads.get(header.node_id), from_robot)
+
+    def _merge_header(
+        self, header: NodeHeader, payload: NodePayload | None, from_robot: bool
+    ) -> None:
+        node_id = header.node_id
+        self._claims[node_id] = self._claims.get(node_id, ChildClaims()).merge(header.claims)
+        if header.needs_full_data:
+            self._send_full.add(node_id)
+        state = self._states.get(node_id)
+        if state is not None and state.definition.type_byte() != header.type_byte:
+            return  # an id reused with another type cannot happen unless ids collide; keep ours
+        if payload is not None:
+            if state is None:
+                self._peer_types[node_id] = header.type_byte
+                self._states[node_id] = state = self._build(node_id, payload.definition.copy())
+            else:
+                received = payload.definition
+                for name, value in received.values().items():
+                    state.definition.merge_field(name, value, received.modified(name))
+            if from_robot and self.role is ReplicaRole.OPERATOR:
+                state.mirror(payload.status)
+                self._status_version[node_id] = header.status_version
+            self._needs_full.discard(node_id)
+            if self.hash_of(node_id) == header.content_hash:
+                self._sent_hash[node_id] = header.content_hash  # the peers have this already
+        elif state is None:
+            self._peer_types[node_id] = header.type_byte
+            self._needs_full.add(node_id)
+        else:
+            if header.content_hash != self.hash_of(node_id):
+                self._needs_full.add(node_id)
+            if (
+                from_robot
+                and self.role is ReplicaRole.OPERATOR
+                and header.status_version != self._status_version.get(node_id, -1)
+            ):
+                self._needs_full.add(node_id)
+
+    def _build(self, node_id: int, definition: NodeDefinition) -> NodeState:
+        definition.stamper = self.stamper
+        definition.children = []
+        state_class = by_json_type(definition.json_type).state_class
+        return state_class(definition, node_id, self.role)
+
+    def _apply_topology(self) -> None:
+        """Between ticks: place every node where the merged child lists say."""
+        known = set(self._states) | set(self._peer_types)
+        children_of = resolve_topology(self.root_id, self._claims, known)
+        for node_id in children_of:
+            if node_id not in self._states:
+                # named by the topology before its payload arrived: an empty node of its type,
+                # whose never-written fields lose to the payload when it comes
+                definition = by_type_byte(self._peer_types[node_id]).definition_class(self.stamper)
+                self._states[node_id] = self._build(node_id, definition)
+                self._needs_full.add(node_id)
+        for gone in set(self._states) - set(children_of):
+            self._forget(gone)
+        for gone in set(self._claims) - set(children_of):
+            self._claims.pop(gone)
+        self._peer_types = {
+            key: value for key, value in self._peer_types.items() if key in children_of
+        }
+        self._needs_full &= set(children_of)
+        if not children_of:
+            self.tree = None
+        elif self.tree is None:
+            self.tree = BehaviorTree.from_states(
+                self._states[self.root_id], children_of, self._states, self.role, self._new_id
+            )
+        else:
+            self.tree.relayout(self._states[self.root_id], children_of, self._states)
+
+    # ----------------------------------------------------------------------------- publishing
+
+    def publish(self, utime: int) -> TreeSnapshot:
+        """This replica's snapshot for this tick; then the update number advances.
+
+        A node goes in full when its definition changed since it was last sent in full, when a
+        peer asked for it, or (robot) when its status changed; otherwise only its header.
+        """
+        headers, payloads = [], {}
+        for state in self.tree or ():
+            node_id = state.id
+            status_changed = False
+            if self.role is ReplicaRole.ROBOT:
+                fresh = [field for field in state.fields.values() if getattr(field, "fresh", False)]
+                if fresh:
+                    self._status_version[node_id] = self._status_version.get(node_id, 0) + 1
+                    for field in fresh:
+                        field.fresh = False  # type: ignore[union-attr]
+                status_changed = self._status_version.get(
+                    node_id, 0
+                ) != self._sent_status_version.get(node_id)
+            digest = self.hash_of(node_id)
+            if (
+                node_id in self._send_full
+                or status_changed
+                or self._sent_hash.get(node_id) != digest
+            ):
+                payloads[node_id] = NodePayload(state.definition, state.values())
+                self._sent_hash[node_id] = digest
+                self._sent_status_version[node_id] = self._status_version.get(node_id, 0)
+            headers.append(
+                NodeHeader(
+                    node_id,
+                    state.definition.type_byte(),
+                    self._claims.get(node_id, ChildClaims()),
+                    digest,
+                    self._status_version.get(node_id, 0),
+                    node_id in self._needs_full,
+                )
+            )
+        self._send_full.clear()
+        snapshot = TreeSnapshot(
+            sender_id=self.id,
+            sender_role=self.role,
+            update_number=self.update_number,
+            utime=utime,
+            # without the root node we cannot vouch for the reference: send the empty one
+            root_id=self.root_id if self.tree is not None else 0,
+            root_modified=self.root_modified if self.tree is not None else LastModified(),
+            execution={
+                name: (value, self.control.modified(name))
+                for name, value in self.control.values().items()
+            },
+            manual_step_requests=self.control.manual_step.requested,
+            failure_reset_requests=self.control.failure_reset.requested,
+            headers=headers,
+            payloads=payloads,
+        )
+        self.update_number += 1
+        return snapshot

@@ -1,0 +1,76 @@
+"""One replica's published tree as plain, validated objects: what the codec reads and writes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from behaviors.fields.last_modified import LastModified
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.sync.child_claims import ChildClaims
+
+
+@dataclass(frozen=True)
+class NodeHeader:
+    """What every publication says about every node of the sender.
+
+    Attributes:
+        node_id: the node.
+        type_byte: its registry type byte.
+        claims: its child list register.
+        content_hash: hash of its definition's field records (see ``content_hash``).
+        status_version: the robot's count of status changes of this node.
+        needs_full_data: the sender asks its peers for this node's full payload.
+    """
+
+    node_id: int
+    type_byte: int
+    claims: ChildClaims
+    content_hash: int
+    status_version: int
+    needs_full_data: bool = False
+
+
+@dataclass(frozen=True)
+class NodePayload:
+    """The full typed payload of one node.
+
+    Attributes:
+        definition: the definition with its field records, detached from any tree.
+        status: JSON name -> value of each robot-owned status field.
+    """
+
+    definition: NodeDefinition
+    status: dict[str, Any]
+
+
+@dataclass
+class TreeSnapshot:
+    """One publication on ``BEHAVIOR_TREE``.
+
+    Attributes:
+        sender_id: the publishing replica.
+        sender_role: robot or operator.
+        update_number: the sender's publication count; gaps are drops.
+        utime: the sender's clock at publication [us].
+        root_id: the root reference (0: no tree).
+        root_modified: the root reference's record.
+        execution: JSON name -> (value, record) of each execution control field.
+        manual_step_requests: how many manual steps the sender has requested.
+        failure_reset_requests: how many failure resets the sender has requested.
+        headers: every node of the sender, depth first.
+        payloads: node id -> full payload, for the nodes sent in full.
+    """
+
+    sender_id: int
+    sender_role: ReplicaRole
+    update_number: int
+    utime: int
+    root_id: int
+    root_modified: LastModified
+    execution: dict[str, tuple[Any, LastModified]]
+    manual_step_requests: int = 0
+    failure_reset_requests: int = 0
+    headers: list[NodeHeader] = field(default_factory=list)
+    payloads: dict[int, NodePayload] = field(default_factory=dict)

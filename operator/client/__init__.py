@@ -1,0 +1,1 @@
+"""Headless operator tools built on the same replica code as the operator app."""

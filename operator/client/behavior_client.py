@@ -1,0 +1,123 @@
+"""A headless operator replica: connect to the robot, look, edit, and confirm edits landed."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any
+
+from behaviors.fields.last_modified import LastModified
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.nodes.base.node_state import NodeState
+from behaviors.sync.replica_link import ReplicaLink
+from behaviors.sync.replica_loop import ReplicaLoop
+from behaviors.sync.tree_replica import TreeReplica
+from behaviors.sync.tree_snapshot import NodePayload, TreeSnapshot
+
+
+class BehaviorClient:
+    """An operator replica over LCM, with the waits a command-line tool needs.
+
+    Args:
+        lc: the LCM handle.
+        monotonic: the local clock [s].
+    """
+
+    def __init__(self, lc: Any, monotonic: Callable[[], float] = time.monotonic) -> None:
+        self.replica = TreeReplica(ReplicaRole.OPERATOR)
+        self.link = ReplicaLink(lc, self.replica, monotonic)
+        self.loop = ReplicaLoop(self.link, monotonic=monotonic)
+        self.robot_snapshot: TreeSnapshot | None = None
+        self.robot_payloads: dict[int, NodePayload] = {}
+        self.link.snapshot_listeners.append(self._on_snapshot)
+
+    def _on_snapshot(self, snapshot: TreeSnapshot) -> None:
+        if snapshot.sender_role is ReplicaRole.ROBOT and snapshot.sender_id == (
+            self.replica.robot_id or snapshot.sender_id
+        ):
+            self.robot_snapshot = snapshot
+            self.robot_payloads.update(snapshot.payloads)
+
+    def synced(self) -> bool:
+        """Whether the robot's tree and status are here in full."""
+        return (
+            self.robot_snapshot is not None
+            and self.replica.tree is not None
+            and self.replica.robot_id == self.robot_snapshot.sender_id
+            and not self.replica.waiting_for_data
+        )
+
+    def wait_for_robot(self, timeout_s: float) -> bool:
+        """Tick until the robot's tree is mirrored here; False on timeout."""
+        return self.loop.run_until(self.synced, timeout_s)
+
+    def find(self, path: str) -> NodeState:
+        """A node by path (``/`` then names below the root joined by ``/``)."""
+        assert self.replica.tree is not None
+        return self.replica.tree.find(path)
+
+    def set_field(self, path: str, json_name: str, value: Any) -> Callable[[], bool]:
+        """Edit a definition field (or, at ``/``, an execution field when the root has none).
+
+        Returns:
+            A check that is true once the robot's replica shows the edit.
+        """
+        node = self.find(path)
+        if path.strip("/") == "" and json_name in _names(self.replica.control):
+            self.replica.set_execution(json_name, value)
+            record = self.replica.control.modified(json_name)
+            return lambda: self._robot_execution_record(json_name) >= record
+        self.replica.set_field(node.id, json_name, value)
+        record = node.definition.modified(json_name)
+        return lambda: self._robot_field_record(node.id, json_name) >= record
+
+    def insert(
+        self, definition: NodeDefinition, parent_path: str, index: int
+    ) -> Callable[[], bool]:
+        """Add a subtree; returns a check that the robot has it."""
+        state = self.replica.insert(definition, self.find(parent_path).id, index)
+        return lambda: state.id in self._robot_node_ids()
+
+    def delete(self, path: str) -> Callable[[], bool]:
+        """Delete a node and its subtree; returns a check that the robot no longer has it."""
+        node_id = self.find(path).id
+        self.replica.remove(node_id)
+        return lambda: self.robot_snapshot is not None and node_id not in self._robot_node_ids()
+
+    def move(self, path: str, parent_path: str, index: int) -> Callable[[], bool]:
+        """Move a node; returns a check that the robot's child list of the new parent has it."""
+        node_id, parent_id = self.find(path).id, self.find(parent_path).id
+        self.replica.move(node_id, parent_id, index)
+        return lambda: node_id in self._robot_children(parent_id)
+
+    def replace_root(self, definition: NodeDefinition) -> Callable[[], bool]:
+        """Make a loaded tree the whole tree; returns a check that the robot runs it."""
+        root_id = self.replica.replace_root(definition).id
+        return lambda: self.robot_snapshot is not None and self.robot_snapshot.root_id == root_id
+
+    def _robot_field_record(self, node_id: int, json_name: str) -> LastModified:
+        payload = self.robot_payloads.get(node_id)
+        if payload is None:
+            return LastModified()
+        return payload.definition.modified(json_name)
+
+    def _robot_execution_record(self, json_name: str) -> LastModified:
+        if self.robot_snapshot is None:
+            return LastModified()
+        return self.robot_snapshot.execution[json_name][1]
+
+    def _robot_node_ids(self) -> set[int]:
+        snapshot = self.robot_snapshot
+        return {header.node_id for header in snapshot.headers} if snapshot else set()
+
+    def _robot_children(self, node_id: int) -> tuple[int, ...]:
+        snapshot = self.robot_snapshot
+        for header in snapshot.headers if snapshot else ():
+            if header.node_id == node_id:
+                return header.claims.children
+        return ()
+
+
+def _names(holder: Any) -> set[str]:
+    return {spec.json_name for spec in holder.specs}

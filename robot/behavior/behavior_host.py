@@ -1,0 +1,60 @@
+"""The robot's behavior process: hosts the robot replica of a tree and keeps it in sync."""
+
+from __future__ import annotations
+
+import logging
+import time
+from typing import Any
+
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.sync.replica_link import ReplicaLink
+from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
+from behaviors.sync.tree_replica import TreeReplica
+from robot.process.heartbeat_publisher import HeartbeatPublisher
+from robot.process.robot_clock import RobotClock
+
+LOG = logging.getLogger(__name__)
+
+
+class BehaviorHost:
+    """The robot replica: it owns execution, so it runs with or without any operator.
+
+    Each tick merges what operators sent, runs local work, and publishes the tree. Execution of
+    the tree (executors per node type) is not part of this process yet: until it is, the robot
+    publishes its status fields as they are.
+
+    Args:
+        lc: the LCM handle.
+        root: the tree to host.
+        rate_hz: sync rate.
+    """
+
+    def __init__(self, lc: Any, root: NodeDefinition, rate_hz: float = SYNC_RATE_HZ) -> None:
+        self.clock = RobotClock(lc)
+        self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
+        self.replica.replace_root(root)
+        self.link = ReplicaLink(lc, self.replica, self.clock.now_s)
+        self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s)
+        self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
+        self.stopped = False
+
+    def stop(self) -> None:
+        """Make ``run`` return after the current tick."""
+        self.stopped = True
+
+    def run(self, duration_s: float | None = None) -> None:
+        """Tick until stopped (or for ``duration_s`` of host time)."""
+        end_s = None if duration_s is None else time.monotonic() + duration_s
+        LOG.info(
+            "hosting '%s' (%d nodes) as replica %d",
+            self.replica.tree.root.name if self.replica.tree else "",
+            len(self.replica.tree or ()),
+            self.replica.id,
+        )
+        while not self.stopped and (end_s is None or time.monotonic() < end_s):
+            snapshot = self.loop.step()
+            self.heartbeat.iteration(time.monotonic(), snapshot.utime)
+            rejection = self.replica.statistics.last_rejection
+            if rejection and rejection != self.heartbeat.last_error:
+                self.heartbeat.error(rejection)

@@ -1,0 +1,1 @@
+"""Pieces every robot-host process shares: clock and heartbeat."""

@@ -1,0 +1,54 @@
+"""Robot time for robot-host processes: the utime of the newest robot state."""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+from typing import Any
+
+from lcmtypes import channels, robot_state_estimate_t
+
+LOG = logging.getLogger(__name__)
+
+
+class RobotClock:
+    """Robot time [s]: the ``utime`` of the newest ``ROBOT_STATE`` (simulation time in sim).
+
+    Until a state arrives (no estimator running, e.g. behavior work without a robot) it counts
+    the host's monotonic time from start, and says so once in the log.
+
+    Args:
+        lc: the LCM handle to subscribe on.
+        monotonic: the fallback clock [s].
+    """
+
+    def __init__(self, lc: Any, monotonic: Callable[[], float] = time.monotonic) -> None:
+        self._monotonic = monotonic
+        self._start_s = monotonic()
+        self._latest_us: int | None = None
+        self.fallback_reported = False
+        lc.subscribe(channels.ROBOT_STATE, self._on_state)
+
+    def _on_state(self, channel: str, data: bytes) -> None:
+        try:
+            utime = robot_state_estimate_t.decode(data).utime
+        except ValueError as error:
+            LOG.warning("dropped a %s message: %s", channel, error)
+            return
+        if self._latest_us is None or utime > self._latest_us:
+            self._latest_us = utime
+
+    @property
+    def from_robot_state(self) -> bool:
+        """Whether the time comes from robot states (rather than the fallback)."""
+        return self._latest_us is not None
+
+    def now_s(self) -> float:
+        """Robot time now [s]."""
+        if self._latest_us is not None:
+            return self._latest_us / 1e6
+        if not self.fallback_reported:
+            self.fallback_reported = True
+            LOG.info("no %s yet: robot time counts host time from start", channels.ROBOT_STATE)
+        return self._monotonic() - self._start_s
