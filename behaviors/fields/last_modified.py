@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 
-@dataclass(frozen=True, order=True)
-class LastModified:
+class LastModified(NamedTuple):
     """Who last wrote a field, with which modification number, when.
 
     Ordering is the merge order: a higher modification number wins; equal numbers are a race
     settled by timestamp, then writer id. Every replica compares the same key, so all of them pick
     the same winner. The timestamp is in the agreed frame (robot time, via the clock-offset
-    estimator), not the writer's local clock.
+    estimator), not the writer's local clock. A tuple, so comparing two is tuple order: cheap,
+    since a replica compares thousands per tick.
 
     Attributes:
         number: monotonic modification number; 0 means never written.

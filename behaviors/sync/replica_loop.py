@@ -46,7 +46,10 @@ class ReplicaLoop:
             remaining_s = self._next_tick_s - self.monotonic()
             if remaining_s <= 0:
                 break
-            self.link.lc.handle_timeout(max(1, int(remaining_s * 1000)))
+            try:
+                self.link.lc.handle_timeout(max(1, int(remaining_s * 1000)))
+            except OSError:
+                break  # a signal interrupted the wait; tick now, the caller may be stopping
         self._next_tick_s = max(self._next_tick_s + self.period_s, self.monotonic())
         self.link.ping_if_due()
         snapshot = self.sync.tick(self.agreed_clock(), self.monotonic(), self.local_work)

@@ -8,7 +8,7 @@ from typing import Any
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
-from behaviors.sync.child_claims import ChildClaims
+from behaviors.sync.node_location import NodeLocation
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
 from behaviors.tree.execution_control import ExecutionControl
@@ -16,13 +16,14 @@ from behaviors.values.record import lcm_class
 from behaviors.values.value_error import InvalidValueError
 
 MAX_NODES = 20_000
-MAX_CLAIMS = 200_000
+MAX_TOMBSTONES = 100_000
 FULL_PAYLOAD = 1
 NEEDS_FULL_DATA = 2
 
 _TREE = lcm_class("behavior_tree_t")
 _CONTROL = lcm_class("execution_control_t")
 _LAST_MODIFIED = lcm_class("last_modified_t")
+TYPE_BYTES = frozenset(row.type_byte for row in NODE_TYPES)
 
 
 def _record_message(record: LastModified) -> Any:
@@ -61,15 +62,20 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     control.failure_reset_requests = snapshot.failure_reset_requests
     message.execution_control = control
     headers = snapshot.headers
+    message.all_headers = snapshot.all_headers
     message.number_of_nodes = len(headers)
     message.node_ids = [header.node_id for header in headers]
     message.type_bytes = [header.type_byte for header in headers]
-    message.claim_counts = [len(header.claims.children) for header in headers]
-    message.claims_modified_numbers = [header.claims.modified.number for header in headers]
-    message.claims_modified_timestamps_s = [
-        header.claims.modified.timestamp_s for header in headers
+    locations = [header.location for header in headers]
+    message.parent_ids = [location.parent_id for location in locations]
+    message.positions = [location.position for location in locations]
+    message.location_modified_numbers = [location.modified.number for location in locations]
+    message.location_modified_timestamps_s = [
+        location.modified.timestamp_s for location in locations
     ]
-    message.claims_modified_writers = [header.claims.modified.writer_id for header in headers]
+    message.location_modified_writers = [location.modified.writer_id for location in locations]
+    message.previous_parent_ids = [location.previous_parent_id for location in locations]
+    message.previous_positions = [location.previous_position for location in locations]
     message.content_hashes = [header.content_hash for header in headers]
     message.status_versions = [header.status_version for header in headers]
     message.flags = [
@@ -77,8 +83,12 @@ def encode(snapshot: TreeSnapshot) -> bytes:
         | (NEEDS_FULL_DATA if header.needs_full_data else 0)
         for header in headers
     ]
-    message.claimed_children = [child for header in headers for child in header.claims.children]
-    message.number_of_claims = len(message.claimed_children)
+    tombstones = sorted(snapshot.tombstones.items())
+    message.number_of_tombstones = len(tombstones)
+    message.tombstone_ids = [node_id for node_id, _ in tombstones]
+    message.tombstone_modified_numbers = [record.number for _, record in tombstones]
+    message.tombstone_modified_timestamps_s = [record.timestamp_s for _, record in tombstones]
+    message.tombstone_modified_writers = [record.writer_id for _, record in tombstones]
     by_type: dict[int, list[Any]] = {row.type_byte: [] for row in NODE_TYPES}
     for header in headers:
         payload = snapshot.payloads.get(header.node_id)
@@ -106,49 +116,80 @@ def decode(data: bytes) -> TreeSnapshot:
     if message.sender_id <= 0:
         raise SyncMessageError("bad-sender", f"sender id {message.sender_id}")
     count = message.number_of_nodes
-    if not 0 <= count <= MAX_NODES or not 0 <= message.number_of_claims <= MAX_CLAIMS:
+    if not 0 <= count <= MAX_NODES or not 0 <= message.number_of_tombstones <= MAX_TOMBSTONES:
         raise SyncMessageError(
-            "too-large", f"{count} nodes and {message.number_of_claims} child entries"
-        )
-    if any(claims < 0 for claims in message.claim_counts) or (
-        sum(message.claim_counts) != message.number_of_claims
-    ):
-        raise SyncMessageError(
-            "bad-claims",
-            f"child counts add up to {sum(message.claim_counts)}, not {message.number_of_claims}",
+            "too-large", f"{count} nodes and {message.number_of_tombstones} tombstones"
         )
     ids = list(message.node_ids)
     if len(set(ids)) != len(ids) or any(node_id <= 0 for node_id in ids):
         raise SyncMessageError("bad-ids", "node ids repeat or are not positive")
-    if message.root_id != 0 and message.root_id not in set(ids):
+    if message.all_headers and message.root_id != 0 and message.root_id not in set(ids):
         raise SyncMessageError("bad-root", f"root {message.root_id} is not among the nodes")
-    headers = []
-    offset = 0
-    for index, node_id in enumerate(ids):
-        type_byte = message.type_bytes[index]
-        try:
-            by_type_byte(type_byte)
-        except ValueError as error:
-            raise SyncMessageError("unknown-type", f"node {node_id}: {error}") from None
-        claims_count = message.claim_counts[index]
-        children = tuple(message.claimed_children[offset : offset + claims_count])
-        offset += claims_count
-        record = _record(
-            message.claims_modified_numbers[index],
-            message.claims_modified_timestamps_s[index],
-            message.claims_modified_writers[index],
-            f"child list of node {node_id}",
+    unknown = set(message.type_bytes) - TYPE_BYTES
+    if unknown:
+        raise SyncMessageError("unknown-type", f"node type bytes {sorted(unknown)} (a newer peer?)")
+    _check_records(
+        message.location_modified_numbers, message.location_modified_timestamps_s, "node location"
+    )
+    _check_records(
+        message.tombstone_modified_numbers, message.tombstone_modified_timestamps_s, "tombstone"
+    )
+    if not all(map(math.isfinite, message.positions)) or not all(
+        map(math.isfinite, message.previous_positions)
+    ):
+        raise SyncMessageError("bad-position", "a node position is not finite")
+    headers = [
+        NodeHeader(
+            node_id,
+            type_byte,
+            NodeLocation(
+                parent,
+                position,
+                LastModified(number, timestamp_s, writer),
+                previous_parent,
+                previous_position,
+            ),
+            content,
+            status,
+            bool(flags & NEEDS_FULL_DATA),
         )
-        headers.append(
-            NodeHeader(
-                node_id,
-                type_byte,
-                ChildClaims(children, record),
-                message.content_hashes[index],
-                message.status_versions[index],
-                bool(message.flags[index] & NEEDS_FULL_DATA),
-            )
+        for (
+            node_id,
+            type_byte,
+            parent,
+            position,
+            number,
+            timestamp_s,
+            writer,
+            previous_parent,
+            previous_position,
+            content,
+            status,
+            flags,
+        ) in zip(
+            ids,
+            message.type_bytes,
+            message.parent_ids,
+            message.positions,
+            message.location_modified_numbers,
+            message.location_modified_timestamps_s,
+            message.location_modified_writers,
+            message.previous_parent_ids,
+            message.previous_positions,
+            message.content_hashes,
+            message.status_versions,
+            message.flags,
         )
+    ]
+    tombstones = {
+        node_id: LastModified(number, timestamp_s, writer)
+        for node_id, number, timestamp_s, writer in zip(
+            message.tombstone_ids,
+            message.tombstone_modified_numbers,
+            message.tombstone_modified_timestamps_s,
+            message.tombstone_modified_writers,
+        )
+    }
     return TreeSnapshot(
         sender_id=message.sender_id,
         sender_role=ReplicaRole(message.sender_role),
@@ -164,9 +205,18 @@ def decode(data: bytes) -> TreeSnapshot:
         execution=_decode_control(message.execution_control),
         manual_step_requests=message.execution_control.manual_step_requests,
         failure_reset_requests=message.execution_control.failure_reset_requests,
+        all_headers=message.all_headers,
         headers=headers,
         payloads=_decode_payloads(message, headers),
+        tombstones=tombstones,
     )
+
+
+def _check_records(numbers: list[int], timestamps_s: list[float], what: str) -> None:
+    if any(number < 0 for number in numbers) or not all(map(math.isfinite, timestamps_s)):
+        raise SyncMessageError(
+            "bad-record", f"a {what} record has a negative number or a non-finite timestamp"
+        )
 
 
 def _decode_control(control: Any) -> dict[str, tuple[Any, LastModified]]:

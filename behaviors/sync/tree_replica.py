@@ -12,9 +12,9 @@ from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.registry.node_registry import by_json_type, by_type_byte
-from behaviors.sync.child_claims import ChildClaims
 from behaviors.sync.content_hash import content_hash
 from behaviors.sync.node_id_allocator import NodeIdAllocator, new_replica_id
+from behaviors.sync.node_location import NO_PARENT, NodeLocation
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.sync_statistics import SyncStatistics
 from behaviors.sync.topology_resolver import resolve_topology
@@ -23,6 +23,10 @@ from behaviors.tree.behavior_tree import BehaviorTree
 from behaviors.tree.execution_control import ExecutionControl
 
 PEER_TIMEOUT_S = 1.0
+ALL_HEADERS_EVERY = 30
+"""Publications between two that carry every node's header (1 s at 30 Hz)."""
+TOMBSTONE_BROADCAST_S = 3.0
+"""How long a deletion goes out with every publication (later: when a peer shows the node)."""
 
 
 class TreeReplica:
@@ -34,7 +38,9 @@ class TreeReplica:
     next publication. Merge rules:
 
     - Definition and execution fields: per field, the newer last-modified record wins.
-    - Child lists and the root reference: the same, then ``resolve_topology`` makes one tree.
+    - Node locations (parent and position) and the root reference: the same, then
+      ``resolve_topology`` makes one tree; deletions leave tombstones so stale copies stay
+      deleted.
     - Robot-owned status: operators take the robot's values; the robot ignores anyone else's.
     - Manual-step and failure-reset requests: counted per sender, applied once on the robot.
 
@@ -66,7 +72,10 @@ class TreeReplica:
         self.root_id = 0
         self.root_modified = LastModified()
         self._states: dict[int, NodeState] = {}
-        self._claims: dict[int, ChildClaims] = {}
+        self._locations: dict[int, NodeLocation] = {}
+        self._tombstones: dict[int, LastModified] = {}
+        self._tombstone_since: dict[int, float] = {}
+        self._tombstones_to_send: set[int] = set()
         self._peer_types: dict[int, int] = {}
         self._needs_full: set[int] = set()
         self._send_full: set[int] = set()
@@ -74,6 +83,9 @@ class TreeReplica:
         self._hash_cache: dict[int, tuple[int, int]] = {}
         self._status_version: dict[int, int] = {}
         self._sent_status_version: dict[int, int] = {}
+        self._last_header: dict[int, NodeHeader] = {}
+        self._peer_joined = True
+        self._topology_dirty = False
 
     # ----------------------------------------------------------------------------- queries
 
@@ -96,6 +108,10 @@ class TreeReplica:
     def status_version(self, node_id: int) -> int:
         """How many times the robot has changed this node's status (as this replica knows)."""
         return self._status_version.get(node_id, 0)
+
+    def location_of(self, node_id: int) -> NodeLocation:
+        """A node's location register."""
+        return self._locations.get(node_id, NodeLocation())
 
     def hash_of(self, node_id: int) -> int:
         """The content hash of a node's definition."""
@@ -141,7 +157,7 @@ class TreeReplica:
         self._adopt_definitions(definition)
         tree = BehaviorTree(definition, self.role, self._new_id)
         self.tree = tree
-        self._register_new(tree.root)
+        self._locate_new(tree.root, NO_PARENT, 0.0)
         self.root_id = tree.root.id
         self.root_modified = self.root_modified.next(self.id, self.now_s)
         self._refresh_states()
@@ -151,28 +167,28 @@ class TreeReplica:
         """Add a subtree as child ``index`` of a node."""
         tree = self._tree()
         self._adopt_definitions(definition)
-        state = tree.insert(definition, self.node(parent_id), index)
-        self._register_new(state)
-        self._write_claims(parent_id)
+        parent = self.node(parent_id)
+        state = tree.insert(definition, parent, index)
+        self._locate_new(state, parent_id, self._position_for(parent, state))
         return state
 
     def remove(self, node_id: int) -> None:
-        """Delete a node and everything below it."""
+        """Delete a node and everything below it (a tombstone keeps stale copies deleted)."""
         state = self.node(node_id)
-        parent = state.parent
         self._tree().remove(state)
-        if parent is not None:
-            self._write_claims(parent.id)
+        record = self._locations.get(node_id, NodeLocation()).modified.next(self.id, self.now_s)
+        self._bury(node_id, record)
         self._refresh_states()
 
     def move(self, node_id: int, parent_id: int, index: int) -> None:
         """Move a node under ``parent_id`` at ``index`` (counted before the move)."""
         state = self.node(node_id)
-        old_parent = state.parent
-        self._tree().move(state, self.node(parent_id), index)
-        self._write_claims(parent_id)
-        if old_parent is not None and old_parent.id != parent_id:
-            self._write_claims(old_parent.id)
+        parent = self.node(parent_id)
+        self._tree().move(state, parent, index)
+        location = self._locations.get(node_id, NodeLocation())
+        self._locations[node_id] = location.moved(
+            parent_id, self._position_for(parent, state), self.id, self.now_s
+        )
 
     def request_manual_step(self) -> None:
         """Ask the robot to start the next leaf."""
@@ -192,20 +208,47 @@ class TreeReplica:
             node.stamper = self.stamper
             node.stamp_all()
 
-    def _register_new(self, state: NodeState) -> None:
+    def _locate_new(self, state: NodeState, parent_id: int, position: float) -> None:
+        """Locate a new subtree: its root at ``position``, the rest in their order."""
+        record = LastModified().next(self.id, self.now_s)
+        self._states[state.id] = state
+        self._locations[state.id] = NodeLocation(parent_id, position, record)
         for node in state.walk():
             self._states[node.id] = node
-            self._claims[node.id] = ChildClaims(
-                tuple(child.id for child in node.children),
-                LastModified().next(self.id, self.now_s),
-            )
+            for index, child in enumerate(node.children):
+                self._locations[child.id] = NodeLocation(node.id, float(index), record)
 
-    def _write_claims(self, node_id: int) -> None:
-        state = self.node(node_id)
-        old = self._claims.get(node_id, ChildClaims())
-        self._claims[node_id] = ChildClaims(
-            tuple(child.id for child in state.children), old.modified.next(self.id, self.now_s)
-        )
+    def _position_for(self, parent: NodeState, state: NodeState) -> float:
+        """A position that sorts ``state`` where it now is among ``parent``'s children.
+
+        Between its neighbours' positions; when floating point runs out of room there, every
+        sibling is renumbered (a local write of each of their locations).
+        """
+        siblings = parent.children
+        index = siblings.index(state)
+        before = self._sibling_position(siblings[index - 1]) if index > 0 else None
+        after = self._sibling_position(siblings[index + 1]) if index + 1 < len(siblings) else None
+        if before is None:
+            return after - 1.0 if after is not None else 0.0
+        if after is None:
+            return before + 1.0
+        middle = (before + after) / 2
+        if before < middle < after:
+            return middle
+        for number, sibling in enumerate(siblings):
+            if sibling is not state:
+                self._locations[sibling.id] = self._locations[sibling.id].moved(
+                    parent.id, float(number), self.id, self.now_s
+                )
+        return float(index)
+
+    def _sibling_position(self, state: NodeState) -> float:
+        return self._locations[state.id].position
+
+    def _bury(self, node_id: int, record: LastModified) -> None:
+        self._tombstones[node_id] = record
+        self._tombstone_since[node_id] = self.now_s
+        self._locations.pop(node_id, None)
 
     def _refresh_states(self) -> None:
         """Forget nodes that left the tree."""
@@ -216,12 +259,13 @@ class TreeReplica:
 
     def _forget(self, node_id: int) -> None:
         for table in (
-            self._claims,
+            self._locations,
             self._peer_types,
             self._sent_hash,
             self._hash_cache,
             self._status_version,
             self._sent_status_version,
+            self._last_header,
         ):
             table.pop(node_id, None)  # type: ignore[attr-defined]
         self._needs_full.discard(node_id)
@@ -256,13 +300,15 @@ class TreeReplica:
             except SyncMessageError as error:
                 self.statistics.reject(error.reason, error.detail)
                 continue
+            if snapshot.sender_id not in self.statistics.peers:
+                self._peer_joined = True  # it needs every header to catch up
             self.statistics.heard(
                 snapshot.sender_id, int(snapshot.sender_role), snapshot.update_number, local_now_s
             )
             self._merge(snapshot)
             self.statistics.applied += 1
             merged = True
-        if merged:
+        if merged and self._topology_dirty:
             self._apply_topology()
 
     def _check_sender(self, snapshot: TreeSnapshot, local_now_s: float) -> None:
@@ -295,14 +341,37 @@ class TreeReplica:
             self.control.failure_reset.receive(snapshot.sender_id, snapshot.failure_reset_requests)
         if snapshot.root_modified > self.root_modified:
             self.root_id, self.root_modified = snapshot.root_id, snapshot.root_modified
+            self._topology_dirty = True
+        for node_id, record in snapshot.tombstones.items():
+            self._merge_tombstone(node_id, record)
         for header in snapshot.headers:
             self._merge_header(header, snapshot.payloads.get(header.node_id), from_robot)
+
+    def _merge_tombstone(self, node_id: int, record: LastModified) -> None:
+        buried = self._tombstones.get(node_id)
+        if buried is not None and buried >= record:
+            return
+        location = self._locations.get(node_id)
+        if location is not None and location.modified > record:
+            return  # moved after it was deleted: the move wins
+        self._bury(node_id, record)
+        self._topology_dirty = True
 
     def _merge_header(
         self, header: NodeHeader, payload: NodePayload | None, from_robot: bool
     ) -> None:
         node_id = header.node_id
-        self._claims[node_id] = self._claims.get(node_id, ChildClaims()).merge(header.claims)
+        buried = self._tombstones.get(node_id)
+        if buried is not None:
+            if buried >= header.location.modified:
+                self._tombstones_to_send.add(node_id)  # the sender missed the deletion
+                return
+            del self._tombstones[node_id]  # moved after the deletion: alive again
+            self._tombstone_since.pop(node_id, None)
+        location = self._locations.get(node_id)
+        if location is None or header.location.modified > location.modified:
+            self._locations[node_id] = header.location
+            self._topology_dirty = True
         if header.needs_full_data:
             self._send_full.add(node_id)
         state = self._states.get(node_id)
@@ -312,6 +381,7 @@ class TreeReplica:
             if state is None:
                 self._peer_types[node_id] = header.type_byte
                 self._states[node_id] = state = self._build(node_id, payload.definition.copy())
+                self._topology_dirty = True
             else:
                 received = payload.definition
                 for name, value in received.values().items():
@@ -323,7 +393,9 @@ class TreeReplica:
             if self.hash_of(node_id) == header.content_hash:
                 self._sent_hash[node_id] = header.content_hash  # the peers have this already
         elif state is None:
-            self._peer_types[node_id] = header.type_byte
+            if node_id not in self._peer_types:
+                self._peer_types[node_id] = header.type_byte
+                self._topology_dirty = True
             self._needs_full.add(node_id)
         else:
             if header.content_hash != self.hash_of(node_id):
@@ -342,9 +414,10 @@ class TreeReplica:
         return state_class(definition, node_id, self.role)
 
     def _apply_topology(self) -> None:
-        """Between ticks: place every node where the merged child lists say."""
+        """Between ticks: place every node where the merged locations say."""
+        self._topology_dirty = False
         known = set(self._states) | set(self._peer_types)
-        children_of = resolve_topology(self.root_id, self._claims, known)
+        children_of = resolve_topology(self.root_id, self._locations, known)
         for node_id in children_of:
             if node_id not in self._states:
                 # named by the topology before its payload arrived: an empty node of its type,
@@ -354,8 +427,8 @@ class TreeReplica:
                 self._needs_full.add(node_id)
         for gone in set(self._states) - set(children_of):
             self._forget(gone)
-        for gone in set(self._claims) - set(children_of):
-            self._claims.pop(gone)
+        for gone in set(self._locations) - set(children_of):
+            self._locations.pop(gone)
         self._peer_types = {
             key: value for key, value in self._peer_types.items() if key in children_of
         }
@@ -371,13 +444,20 @@ class TreeReplica:
 
     # ----------------------------------------------------------------------------- publishing
 
-    def publish(self, utime: int) -> TreeSnapshot:
+    def publish(self, utime: int, everything: bool = False) -> TreeSnapshot:
         """This replica's snapshot for this tick; then the update number advances.
 
         A node goes in full when its definition changed since it was last sent in full, when a
-        peer asked for it, or (robot) when its status changed; otherwise only its header.
+        peer asked for it, or (robot) when its status changed. Every node's header goes out once
+        a second and when a peer joins; in between only the headers that changed (a lost one is
+        made good by the next complete set, whose hashes show what a peer is missing).
+
+        Args:
+            utime: the sender's clock [us].
+            everything: send every node in full (the baseline that benchmarks compare against).
         """
         headers, payloads = [], {}
+        all_headers = everything or self._peer_joined or self.update_number % ALL_HEADERS_EVERY == 0
         for state in self.tree or ():
             node_id = state.id
             status_changed = False
@@ -392,24 +472,38 @@ class TreeReplica:
                 ) != self._sent_status_version.get(node_id)
             digest = self.hash_of(node_id)
             if (
-                node_id in self._send_full
+                everything
+                or node_id in self._send_full
                 or status_changed
                 or self._sent_hash.get(node_id) != digest
             ):
                 payloads[node_id] = NodePayload(state.definition, state.values())
                 self._sent_hash[node_id] = digest
                 self._sent_status_version[node_id] = self._status_version.get(node_id, 0)
-            headers.append(
-                NodeHeader(
-                    node_id,
-                    state.definition.type_byte(),
-                    self._claims.get(node_id, ChildClaims()),
-                    digest,
-                    self._status_version.get(node_id, 0),
-                    node_id in self._needs_full,
-                )
+            header = NodeHeader(
+                node_id,
+                state.definition.type_byte(),
+                self._locations.get(node_id, NodeLocation()),
+                digest,
+                self._status_version.get(node_id, 0),
+                node_id in self._needs_full,
             )
+            if all_headers or node_id in payloads or self._last_header.get(node_id) != header:
+                headers.append(header)
+            self._last_header[node_id] = header
         self._send_full.clear()
+        self._peer_joined = False
+        recent = {
+            node_id
+            for node_id, since in self._tombstone_since.items()
+            if self.now_s - since <= TOMBSTONE_BROADCAST_S
+        }
+        tombstones = {
+            node_id: self._tombstones[node_id]
+            for node_id in recent | self._tombstones_to_send
+            if node_id in self._tombstones
+        }
+        self._tombstones_to_send.clear()
         snapshot = TreeSnapshot(
             sender_id=self.id,
             sender_role=self.role,
@@ -424,8 +518,10 @@ class TreeReplica:
             },
             manual_step_requests=self.control.manual_step.requested,
             failure_reset_requests=self.control.failure_reset.requested,
+            all_headers=all_headers,
             headers=headers,
             payloads=payloads,
+            tombstones=tombstones,
         )
         self.update_number += 1
         return snapshot

@@ -3,22 +3,21 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
-from behaviors.sync.child_claims import ChildClaims
+from behaviors.sync.node_location import NodeLocation
 
 
-@dataclass(frozen=True)
-class NodeHeader:
+class NodeHeader(NamedTuple):
     """What every publication says about every node of the sender.
 
     Attributes:
         node_id: the node.
         type_byte: its registry type byte.
-        claims: its child list register.
+        location: its location register (parent, position, record).
         content_hash: hash of its definition's field records (see ``content_hash``).
         status_version: the robot's count of status changes of this node.
         needs_full_data: the sender asks its peers for this node's full payload.
@@ -26,7 +25,7 @@ class NodeHeader:
 
     node_id: int
     type_byte: int
-    claims: ChildClaims
+    location: NodeLocation
     content_hash: int
     status_version: int
     needs_full_data: bool = False
@@ -59,8 +58,12 @@ class TreeSnapshot:
         execution: JSON name -> (value, record) of each execution control field.
         manual_step_requests: how many manual steps the sender has requested.
         failure_reset_requests: how many failure resets the sender has requested.
-        headers: every node of the sender, depth first.
+        all_headers: whether ``headers`` has every node of the sender (sent every second and
+            when a peer joins) or only the nodes whose header changed since the last tick.
+        headers: the sender's nodes (all of them or the changed ones), depth first.
         payloads: node id -> full payload, for the nodes sent in full.
+        tombstones: node id -> record of its deletion, for recently deleted nodes and for
+            deleted nodes a peer still announced.
     """
 
     sender_id: int
@@ -72,5 +75,7 @@ class TreeSnapshot:
     execution: dict[str, tuple[Any, LastModified]]
     manual_step_requests: int = 0
     failure_reset_requests: int = 0
+    all_headers: bool = True
     headers: list[NodeHeader] = field(default_factory=list)
     payloads: dict[int, NodePayload] = field(default_factory=dict)
+    tombstones: dict[int, LastModified] = field(default_factory=dict)

@@ -13,7 +13,7 @@ from behaviors.nodes.base.node_state import NodeState
 from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
 from behaviors.sync.tree_replica import TreeReplica
-from behaviors.sync.tree_snapshot import NodePayload, TreeSnapshot
+from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
 
 
 class BehaviorClient:
@@ -29,7 +29,9 @@ class BehaviorClient:
         self.link = ReplicaLink(lc, self.replica, monotonic)
         self.loop = ReplicaLoop(self.link, monotonic=monotonic)
         self.robot_snapshot: TreeSnapshot | None = None
+        self.robot_headers: dict[int, NodeHeader] = {}
         self.robot_payloads: dict[int, NodePayload] = {}
+        self.robot_tombstones: set[int] = set()
         self.link.snapshot_listeners.append(self._on_snapshot)
 
     def _on_snapshot(self, snapshot: TreeSnapshot) -> None:
@@ -37,7 +39,11 @@ class BehaviorClient:
             self.replica.robot_id or snapshot.sender_id
         ):
             self.robot_snapshot = snapshot
+            if snapshot.all_headers:
+                self.robot_headers = {}
+            self.robot_headers.update((header.node_id, header) for header in snapshot.headers)
             self.robot_payloads.update(snapshot.payloads)
+            self.robot_tombstones.update(snapshot.tombstones)
 
     def synced(self) -> bool:
         """Whether the robot's tree and status are here in full."""
@@ -70,26 +76,32 @@ class BehaviorClient:
             return lambda: self._robot_execution_record(json_name) >= record
         self.replica.set_field(node.id, json_name, value)
         record = node.definition.modified(json_name)
-        return lambda: self._robot_field_record(node.id, json_name) >= record
+        return lambda: (
+            self._robot_field_record(node.id, json_name) >= record
+            or self._robot_hash(node.id) == self.replica.hash_of(node.id)
+        )
 
     def insert(
         self, definition: NodeDefinition, parent_path: str, index: int
     ) -> Callable[[], bool]:
         """Add a subtree; returns a check that the robot has it."""
         state = self.replica.insert(definition, self.find(parent_path).id, index)
-        return lambda: state.id in self._robot_node_ids()
+        return lambda: state.id in self.robot_headers
 
     def delete(self, path: str) -> Callable[[], bool]:
         """Delete a node and its subtree; returns a check that the robot no longer has it."""
         node_id = self.find(path).id
         self.replica.remove(node_id)
-        return lambda: self.robot_snapshot is not None and node_id not in self._robot_node_ids()
+        return lambda: node_id in self.robot_tombstones
 
     def move(self, path: str, parent_path: str, index: int) -> Callable[[], bool]:
         """Move a node; returns a check that the robot's child list of the new parent has it."""
         node_id, parent_id = self.find(path).id, self.find(parent_path).id
         self.replica.move(node_id, parent_id, index)
-        return lambda: node_id in self._robot_children(parent_id)
+        location = self.replica.location_of(node_id)
+        return lambda: node_id in self.robot_headers and (
+            self.robot_headers[node_id].location.modified >= location.modified
+        )
 
     def replace_root(self, definition: NodeDefinition) -> Callable[[], bool]:
         """Make a loaded tree the whole tree; returns a check that the robot runs it."""
@@ -107,17 +119,9 @@ class BehaviorClient:
             return LastModified()
         return self.robot_snapshot.execution[json_name][1]
 
-    def _robot_node_ids(self) -> set[int]:
-        snapshot = self.robot_snapshot
-        return {header.node_id for header in snapshot.headers} if snapshot else set()
-
-    def _robot_children(self, node_id: int) -> tuple[int, ...]:
-        snapshot = self.robot_snapshot
-        for header in snapshot.headers if snapshot else ():
-            if header.node_id == node_id:
-                return header.claims.children
-        return ()
-
+    def _robot_hash(self, node_id: int) -> int | None:
+        header = self.robot_headers.get(node_id)
+        return header.content_hash if header is not None else None
 
 def _names(holder: Any) -> set[str]:
     return {spec.json_name for spec in holder.specs}

@@ -152,6 +152,7 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run bin/behavior-client."""
     args = parser().parse_args(argv)
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     logging.basicConfig(level=logging.WARNING, format="behavior-client: %(message)s")
     url = os.environ.get("LCM_DEFAULT_URL", DEFAULT_LCM_URL)
     try:

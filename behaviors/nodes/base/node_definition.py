@@ -31,6 +31,7 @@ class NodeDefinition(FieldHolder):
 
     json_type: ClassVar[str] = ""
     stem: ClassVar[str] = ""
+    _type_byte: ClassVar[int | None] = None
     is_leaf: ClassVar[bool] = False
 
     name = FieldSpec("name", Text(), "", "the node's name; a file's root is named by its path")
@@ -49,9 +50,13 @@ class NodeDefinition(FieldHolder):
     @classmethod
     def type_byte(cls) -> int:
         """The node type's byte in the registry, carried in every payload."""
-        from behaviors.registry.node_registry import by_json_type  # the registry imports us
+        cached = cls.__dict__.get("_type_byte")
+        if cached is None:
+            from behaviors.registry.node_registry import by_json_type  # the registry imports us
 
-        return by_json_type(cls.json_type).type_byte
+            cached = by_json_type(cls.json_type).type_byte
+            cls._type_byte = cached
+        return int(cached)
 
     @classmethod
     def check_type_byte(cls, message: Any) -> None:
@@ -78,9 +83,11 @@ class NodeDefinition(FieldHolder):
 
     def walk(self) -> Iterator[NodeDefinition]:
         """This node and every node below it, depth first."""
-        yield self
-        for child in self.children:
-            yield from child.walk()
+        stack = [self]
+        while stack:
+            node = stack.pop()
+            yield node
+            stack.extend(reversed(node.children))
 
     def leaves(self) -> Iterator[NodeDefinition]:
         """The leaves below this node (or this node if it is one), depth first."""

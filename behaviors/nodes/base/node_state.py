@@ -67,9 +67,11 @@ class NodeState(FieldHolder):
 
     def walk(self) -> Iterator[NodeState]:
         """This state and every state below it, depth first."""
-        yield self
-        for child in self.children:
-            yield from child.walk()
+        stack = [self]
+        while stack:
+            state = stack.pop()
+            yield state
+            stack.extend(reversed(state.children))
 
     def to_lcm(self) -> Any:
         """The full typed payload: id, status, and definition."""

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 
 import pytest
 from hypothesis import given
@@ -36,7 +35,7 @@ def test_next_numbers_one_higher_with_the_new_writer_and_time() -> None:
 
 
 def test_records_are_immutable() -> None:
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    with pytest.raises(AttributeError):
         LastModified().number = 3  # type: ignore[misc]
 
 
