@@ -386,7 +386,11 @@ class TreeReplica:
                 received = payload.definition
                 for name, value in received.values().items():
                     state.definition.merge_field(name, value, received.modified(name))
-            if from_robot and self.role is ReplicaRole.OPERATOR:
+            if (
+                from_robot
+                and self.role is ReplicaRole.OPERATOR
+                and header.status_version >= self._status_version.get(node_id, -1)
+            ):  # an older payload arriving late must not roll the status back
                 state.mirror(payload.status)
                 self._status_version[node_id] = header.status_version
             self._needs_full.discard(node_id)

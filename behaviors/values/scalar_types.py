@@ -122,6 +122,14 @@ class Text(ValueType):
     def from_json(self, raw: Any) -> str:
         if not isinstance(raw, str):
             raise InvalidValueError(f"expected {self.description}, got {_describe(raw)}")
+        try:
+            raw.encode("utf-8")
+        except UnicodeEncodeError as error:
+            # json.loads turns "\ud800" into a lone surrogate, which LCM cannot carry
+            raise InvalidValueError(
+                f"the text has a lone surrogate at character {error.start}; use real Unicode "
+                "characters"
+            ) from None
         return raw
 
     def to_json(self, value: str) -> str:
