@@ -34,6 +34,7 @@ TASK_STATUS = "TASK_STATUS"  # task_status_t: all motion tasks, every tick
 
 # Behavior replication between the robot and the operators (types of the behavior layer).
 BEHAVIOR_TREE = "BEHAVIOR_TREE"  # behavior_tree_t: one per replica per tick, 30 Hz
+BEHAVIOR_SCENE = "BEHAVIOR_SCENE"  # behavior_scene_t: one per replica per tick, 30 Hz
 CLOCK_PING = "CLOCK_PING"  # clock_ping_t: 5 Hz per peer
 CLOCK_PONG = "CLOCK_PONG"  # clock_pong_t: one per ping heard
 
@@ -69,6 +70,7 @@ CHANNEL_TYPES: dict[str, str] = {
     FOOTSTEP_STATUS: "footstep_status_t",
     TASK_STATUS: "task_status_t",
     BEHAVIOR_TREE: "behavior_tree_t",
+    BEHAVIOR_SCENE: "behavior_scene_t",
     CLOCK_PING: "clock_ping_t",
     CLOCK_PONG: "clock_pong_t",
     HEARTBEAT: "heartbeat_t",

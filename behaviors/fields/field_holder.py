@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any, ClassVar
 
 from behaviors.errors import BehaviorDefinitionError
@@ -11,7 +12,24 @@ from behaviors.fields.last_modified import LastModified
 from behaviors.fields.modification_stamper import UNREPLICATED, ModificationStamper
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.fields.robot_owned_field import RobotOwnedField
+from behaviors.values.record import lcm_class
 from behaviors.values.value_error import InvalidValueError
+
+
+def record_to_lcm(record: LastModified) -> Any:
+    """The ``last_modified_t`` of a record."""
+    message = lcm_class("last_modified_t")()
+    message.number, message.timestamp_s, message.writer_id = record
+    return message
+
+
+def record_from_lcm(message: Any) -> LastModified:
+    """A record from its ``last_modified_t``; refuses negative numbers and bad timestamps."""
+    if message.number < 0 or not math.isfinite(message.timestamp_s):
+        raise InvalidValueError(
+            f"bad last-modified record: number {message.number}, timestamp {message.timestamp_s}"
+        )
+    return LastModified(message.number, message.timestamp_s, message.writer_id)
 
 
 class FieldHolder:
@@ -97,6 +115,39 @@ class FieldHolder:
             self.revision += 1
             return True
         return False
+
+    def write_lcm(self, message: Any) -> None:
+        """Store every field into an LCM message, with one record per bidirectional field."""
+        records = []
+        for spec in self.specs:
+            field = self.fields[spec.json_name]
+            spec.value_type.to_lcm(message, spec.lcm_name, field.value)
+            if isinstance(field, BidirectionalField):
+                records.append(record_to_lcm(field.modified))
+        if any(not spec.owned_by_robot for spec in self.specs):
+            message.modified_length = len(records)
+            message.modified = records
+
+    @classmethod
+    def read_lcm(cls, message: Any) -> tuple[dict[str, Any], dict[str, LastModified]]:
+        """Field values and the bidirectional fields' records of a message; all checked."""
+        bidirectional = [spec for spec in cls.specs if not spec.owned_by_robot]
+        if bidirectional and len(message.modified) != len(bidirectional):
+            raise InvalidValueError(
+                f"{cls.__name__}: {len(message.modified)} modification records for "
+                f"{len(bidirectional)} fields"
+            )
+        values = {}
+        for spec in cls.specs:
+            try:
+                values[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
+            except InvalidValueError as error:
+                raise error.under(spec.json_name) from None
+        records = {
+            spec.json_name: record_from_lcm(record)
+            for spec, record in zip(bidirectional, message.modified if bidirectional else ())
+        }
+        return values, records
 
     def values(self) -> dict[str, Any]:
         """JSON name -> current value of every field."""

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from behaviors.fields.field_holder import FieldHolder
 from behaviors.registry.node_registry import NODE_TYPES
+from behaviors.scene.scene_object import SceneObject
 from behaviors.tree.execution_control import ExecutionControl
 
 LCM_FOLDER = Path(__file__).resolve().parents[2] / "lcmtypes"
@@ -78,6 +79,28 @@ def lcm_sources() -> dict[str, str]:
             "int64_t failure_reset_requests;  // how many failure resets this sender has requested",
         ],
         "The root's execution fields.",
+    )
+    sources["scene_object_t.lcm"] = _struct(
+        "scene_object_t",
+        [
+            "string name;  // the object's name, its frame name in the scene",
+            *_field_lines(SceneObject, nested),
+            "int16_t modified_length;",
+            "last_modified_t modified[modified_length];  // one per bidirectional field",
+        ],
+        "One object of the behavior scene.",
+    )
+    sources["behavior_scene_t.lcm"] = _struct(
+        "behavior_scene_t",
+        [
+            "int64_t utime;              // sender's clock at publication [us]",
+            "int64_t sender_id;          // replica id",
+            "int8_t sender_role;         // 0 robot, 1 operator",
+            "int64_t update_number;      // per sender, +1 every publication",
+            "int32_t number_of_objects;",
+            "scene_object_t objects[number_of_objects];",
+        ],
+        "One replica's behavior scene, published at 30 Hz on BEHAVIOR_SCENE.",
     )
     for name, lines in nested.items():
         sources[name + ".lcm"] = _struct(name, lines, "A nested value of behavior definitions.")

@@ -7,8 +7,10 @@ from collections.abc import Callable
 from typing import Any
 
 from behaviors.fields.replica_role import ReplicaRole
-from behaviors.sync import tree_message_codec
+from behaviors.sync import scene_message_codec, tree_message_codec
 from behaviors.sync.clock_exchange import ClockPinger, ClockPonger, PingRequest, PongReply
+from behaviors.sync.scene_replica import SceneReplica
+from behaviors.sync.scene_snapshot import SceneSnapshot
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.tree_replica import TreeReplica
 from behaviors.sync.tree_snapshot import TreeSnapshot
@@ -33,13 +35,22 @@ class ReplicaLink:
             clock on an operator [s].
     """
 
-    def __init__(self, lc: Any, replica: TreeReplica, clock: Callable[[], float]) -> None:
+    def __init__(
+        self,
+        lc: Any,
+        replica: TreeReplica,
+        clock: Callable[[], float],
+        scene: SceneReplica | None = None,
+    ) -> None:
         self.lc = lc
         self.replica = replica
+        self.scene = scene
         self.clock = clock
         self.snapshot_listeners: list[Callable[[TreeSnapshot], None]] = []
         self._last_logged: dict[str, float] = {}
         self._subscriptions = [lc.subscribe(channels.BEHAVIOR_TREE, self._on_tree)]
+        if scene is not None:
+            self._subscriptions.append(lc.subscribe(channels.BEHAVIOR_SCENE, self._on_scene))
         self.pinger: ClockPinger | None = None
         self.ponger: ClockPonger | None = None
         if replica.role is ReplicaRole.ROBOT:
@@ -65,6 +76,10 @@ class ReplicaLink:
         """Send a snapshot on BEHAVIOR_TREE."""
         self.lc.publish(channels.BEHAVIOR_TREE, tree_message_codec.encode(snapshot))
 
+    def publish_scene(self, snapshot: SceneSnapshot) -> None:
+        """Send a scene snapshot on BEHAVIOR_SCENE."""
+        self.lc.publish(channels.BEHAVIOR_SCENE, scene_message_codec.encode(snapshot))
+
     def ping_if_due(self) -> None:
         """Operator: send a clock ping when its period has passed."""
         now_s = self.clock()
@@ -86,11 +101,24 @@ class ReplicaLink:
         for listener in self.snapshot_listeners:
             listener(snapshot)
 
-    def _log_rejection(self, error: SyncMessageError) -> None:
+    def _on_scene(self, channel: str, data: bytes) -> None:
+        assert self.scene is not None
+        try:
+            snapshot = scene_message_codec.decode(data)
+        except SyncMessageError as error:
+            self.scene.reject(error)
+            self._log_rejection(error, channel)
+            return
+        self.scene.receive(snapshot)
+
+    def _log_rejection(
+        self, error: SyncMessageError, channel: str = channels.BEHAVIOR_TREE
+    ) -> None:
         now_s = self.clock()
-        if now_s - self._last_logged.get(error.reason, -1e9) >= 1.0:
-            self._last_logged[error.reason] = now_s
-            LOG.warning("dropped a %s message: %s", channels.BEHAVIOR_TREE, error)
+        key = f"{channel} {error.reason}"
+        if now_s - self._last_logged.get(key, -1e9) >= 1.0:
+            self._last_logged[key] = now_s
+            LOG.warning("dropped a %s message: %s", channel, error)
 
     def _on_ping(self, channel: str, data: bytes) -> None:
         t2 = self.clock()

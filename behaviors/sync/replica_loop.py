@@ -32,7 +32,7 @@ class ReplicaLoop:
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
         self.link = link
-        self.sync = SyncTick(link.replica, link.publish)
+        self.sync = SyncTick(link.replica, link.publish, link.scene, link.publish_scene)
         self.local_work = local_work
         self.period_s = 1.0 / rate_hz
         self.monotonic = monotonic

@@ -12,6 +12,7 @@ from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
+from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
 
@@ -26,7 +27,8 @@ class BehaviorClient:
 
     def __init__(self, lc: Any, monotonic: Callable[[], float] = time.monotonic) -> None:
         self.replica = TreeReplica(ReplicaRole.OPERATOR)
-        self.link = ReplicaLink(lc, self.replica, monotonic)
+        self.scene = SceneReplica(self.replica)
+        self.link = ReplicaLink(lc, self.replica, monotonic, self.scene)
         self.loop = ReplicaLoop(self.link, monotonic=monotonic)
         self.robot_snapshot: TreeSnapshot | None = None
         self.robot_headers: dict[int, NodeHeader] = {}
@@ -99,8 +101,9 @@ class BehaviorClient:
         node_id, parent_id = self.find(path).id, self.find(parent_path).id
         self.replica.move(node_id, parent_id, index)
         location = self.replica.location_of(node_id)
-        return lambda: node_id in self.robot_headers and (
-            self.robot_headers[node_id].location.modified >= location.modified
+        return lambda: (
+            node_id in self.robot_headers
+            and (self.robot_headers[node_id].location.modified >= location.modified)
         )
 
     def replace_root(self, definition: NodeDefinition) -> Callable[[], bool]:
@@ -122,6 +125,7 @@ class BehaviorClient:
     def _robot_hash(self, node_id: int) -> int | None:
         header = self.robot_headers.get(node_id)
         return header.content_hash if header is not None else None
+
 
 def _names(holder: Any) -> set[str]:
     return {spec.json_name for spec in holder.specs}

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import lcm
 from operator_ui.client.behavior_client import BehaviorClient
-from operator_ui.client.tree_printer import changes, tree_lines, view
+from operator_ui.client.tree_printer import changes, scene_lines, tree_lines, view
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
@@ -58,7 +58,7 @@ def run(args: argparse.Namespace, client: BehaviorClient) -> int:
     """Carry out one subcommand on a connected client."""
     timeout_s = args.timeout
     if args.command == "show":
-        print("\n".join(tree_lines(client.replica)))
+        print("\n".join(tree_lines(client.replica) + scene_lines(client.scene)))
         return 0
     if args.command == "watch":
         end_s = None if args.duration is None else time.monotonic() + args.duration

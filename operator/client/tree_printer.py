@@ -9,6 +9,7 @@ from behaviors.cli.outline import short_type
 from behaviors.fields.field_holder import FieldHolder
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
+from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 
 NodeView = tuple[str, dict[str, Any], dict[str, Any]]
@@ -53,6 +54,23 @@ def tree_lines(replica: TreeReplica) -> list[str]:
         f"{name} {json.dumps(value)}" for name, value in replica.control.values().items()
     )
     lines.append(f"execution: {control}")
+    return lines
+
+
+def scene_lines(scene: SceneReplica) -> list[str]:
+    """One line per scene object: type, pose, acceptance, and whether the operator froze it."""
+    if not scene.objects:
+        return ["scene: (empty)"]
+    lines = ["scene:"]
+    for name, item in sorted(scene.objects.items()):
+        pose = item.pose
+        lines.append(
+            f"  {name}  [{item.object_type}] in {item.parent_frame_name} at "
+            f"({pose['x']:.3f}, {pose['y']:.3f}, {pose['z']:.3f}) "
+            f"yaw {pose['yawInDegrees']:.1f} deg"
+            f"{'  established' if item.is_established else ''}"
+            f"{'  frozen by operator' if item.operator_frozen else ''}"
+        )
     return lines
 
 

@@ -10,6 +10,7 @@ from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
+from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.process.robot_clock import RobotClock
@@ -20,9 +21,10 @@ LOG = logging.getLogger(__name__)
 class BehaviorHost:
     """The robot replica: it owns execution, so it runs with or without any operator.
 
-    Each tick merges what operators sent, runs local work, and publishes the tree. Execution of
-    the tree (executors per node type) is not part of this process yet: until it is, the robot
-    publishes its status fields as they are.
+    Each tick merges what operators sent, runs local work, and publishes the tree and the
+    behavior scene. Execution of the tree (executors per node type) and the scene's perception
+    are not part of this process yet: until they are, the robot publishes its status fields as
+    they are and an empty scene.
 
     Args:
         lc: the LCM handle.
@@ -34,7 +36,8 @@ class BehaviorHost:
         self.clock = RobotClock(lc)
         self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
         self.replica.replace_root(root)
-        self.link = ReplicaLink(lc, self.replica, self.clock.now_s)
+        self.scene = SceneReplica(self.replica)
+        self.link = ReplicaLink(lc, self.replica, self.clock.now_s, self.scene)
         self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s)
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
         self.stopped = False

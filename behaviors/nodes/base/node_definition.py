@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator
 from typing import Any, ClassVar
 
 from behaviors.fields.bidirectional_field import BidirectionalField
 from behaviors.fields.field_holder import FieldHolder
 from behaviors.fields.field_spec import FieldSpec
-from behaviors.fields.last_modified import LastModified
 from behaviors.fields.modification_stamper import UNREPLICATED, ModificationStamper
 from behaviors.values.record import lcm_class
 from behaviors.values.scalar_types import Text
@@ -97,48 +95,18 @@ class NodeDefinition(FieldHolder):
         """The LCM message of this definition (children travel as topology, not here)."""
         message = lcm_class(self.lcm_type_name())()
         message.type_byte = self.type_byte()
-        records = []
-        for spec in self.specs:
-            field = self.fields[spec.json_name]
-            spec.value_type.to_lcm(message, spec.lcm_name, field.value)
-            records.append(_record_to_lcm(self.modified(spec.json_name)))
-        message.modified_length = len(records)
-        message.modified = records
+        self.write_lcm(message)
         return message
 
     @classmethod
     def from_lcm(cls, message: Any, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
         """A definition from its LCM message; raises InvalidValueError naming the field."""
         cls.check_type_byte(message)
-        if len(message.modified) != len(cls.specs):
-            raise InvalidValueError(
-                f"{cls.lcm_type_name()} carries {len(message.modified)} "
-                f"modification records for {len(cls.specs)} fields"
-            )
+        values, records = cls.read_lcm(message)
         definition = cls(stamper)
-        for spec, record in zip(cls.specs, message.modified):
-            try:
-                value = spec.value_type.from_lcm(message, spec.lcm_name)
-            except InvalidValueError as error:
-                raise error.under(spec.json_name) from None
-            definition.fields[spec.json_name] = BidirectionalField(value, _record_from_lcm(record))
+        for name, value in values.items():
+            definition.fields[name] = BidirectionalField(value, records[name])
         return definition
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(name={self.name!r}, children={len(self.children)})"
-
-
-def _record_to_lcm(record: LastModified) -> Any:
-    message = lcm_class("last_modified_t")()
-    message.number = record.number
-    message.timestamp_s = record.timestamp_s
-    message.writer_id = record.writer_id
-    return message
-
-
-def _record_from_lcm(message: Any) -> LastModified:
-    if message.number < 0 or not math.isfinite(message.timestamp_s):
-        raise InvalidValueError(
-            f"bad last-modified record: number {message.number}, timestamp {message.timestamp_s}"
-        )
-    return LastModified(message.number, message.timestamp_s, message.writer_id)

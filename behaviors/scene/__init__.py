@@ -1,0 +1,1 @@
+"""The behavior scene: objects the behaviors perceive and derive, shared with operators."""

@@ -1,0 +1,39 @@
+"""One object of the behavior scene, as the robot keeps it and operators see it."""
+
+from __future__ import annotations
+
+from behaviors.fields.field_holder import FieldHolder
+from behaviors.fields.field_spec import FieldSpec, StatusSpec
+from behaviors.nodes.base.common_values import POSE, RATIO
+from behaviors.nodes.scene.scene_object_definition import SCENE_OBJECT_TYPES
+from behaviors.values.scalar_types import Boolean, Choice, Integer, Number, Text
+
+
+class SceneObject(FieldHolder):
+    """A scene object: what the robot knows of it, and the one thing an operator may change.
+
+    Written by the robot: everything but ``operatorFrozen`` (type, frame, pose, acceptance,
+    detection history). Written by either side: ``operatorFrozen``.
+    """
+
+    object_type = StatusSpec(
+        "objectType", Choice(*SCENE_OBJECT_TYPES), "YOLO_ONLY", "detected only, or a derived object"
+    )
+    parent_frame_name = StatusSpec("parentFrameName", Text(), "World", "the frame the pose is in")
+    pose = StatusSpec("pose", POSE, POSE.default(), "the object's frame in its parent frame")
+    is_established = StatusSpec(
+        "isEstablished", Boolean(), False, "whether the object passed its acceptance checks"
+    )
+    history_size = StatusSpec(
+        "historySize", Integer(minimum=0), 0, "detections that support the object"
+    )
+    confidence = StatusSpec("confidence", RATIO, 0.0, "detection confidence, 0 to 1")
+    last_seen_time = StatusSpec(
+        "lastSeenTime", Number("s"), 0.0, "robot time of the latest supporting detection [s]"
+    )
+    operator_frozen = FieldSpec(
+        "operatorFrozen",
+        Boolean(),
+        False,
+        "the operator froze the object: detections stop moving it",
+    )

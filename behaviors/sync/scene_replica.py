@@ -1,0 +1,136 @@
+"""One replica of the behavior scene, riding on the tree replica's identity and robot."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from behaviors.errors import BehaviorTreeError
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.scene.scene_object import SceneObject
+from behaviors.sync.scene_snapshot import SceneSnapshot
+from behaviors.sync.sync_message_error import SyncMessageError
+from behaviors.sync.sync_statistics import SyncStatistics
+from behaviors.sync.tree_replica import TreeReplica
+
+
+class SceneReplica:
+    """The behavior scene on the robot or an operator, merged with the same field rules.
+
+    The robot owns the scene: it creates, updates and removes objects and writes their status;
+    operators mirror its object set and status. Bidirectional fields (``operatorFrozen``) are
+    merged by their last-modified records both ways. A scene holds tens of objects, so every
+    publication carries all of them.
+
+    Args:
+        tree: the tree replica of the same process (its id, role, clock and robot).
+    """
+
+    def __init__(self, tree: TreeReplica) -> None:
+        self.tree = tree
+        self.objects: dict[str, SceneObject] = {}
+        self.statistics = SyncStatistics()
+        self.update_number = 0
+        self._received: list[SceneSnapshot] = []
+
+    @property
+    def role(self) -> ReplicaRole:
+        """The replica's role."""
+        return self.tree.role
+
+    def put(self, name: str, **status: Any) -> SceneObject:
+        """Robot: create an object or update its status (keyword names as in Python)."""
+        if self.role is not ReplicaRole.ROBOT:
+            raise BehaviorTreeError("only the robot adds scene objects; operators mirror them")
+        scene_object = self.objects.get(name)
+        if scene_object is None:
+            scene_object = self.objects[name] = SceneObject(self.tree.stamper, self.role)
+        for attribute, value in status.items():
+            setattr(scene_object, attribute, value)
+        return scene_object
+
+    def remove(self, name: str) -> None:
+        """Robot: remove an object."""
+        if self.role is not ReplicaRole.ROBOT:
+            raise BehaviorTreeError("only the robot removes scene objects")
+        self.objects.pop(name, None)
+
+    def set_field(self, name: str, json_name: str, value: Any) -> None:
+        """Edit a bidirectional field of an object (``operatorFrozen``)."""
+        scene_object = self.objects.get(name)
+        if scene_object is None:
+            raise BehaviorTreeError(
+                f"no scene object '{name}'; objects: {', '.join(sorted(self.objects)) or 'none'}"
+            )
+        spec = scene_object.spec(json_name)
+        if spec.owned_by_robot:
+            raise BehaviorTreeError(f"{json_name} is written by the robot's scene, not by hand")
+        setattr(scene_object, spec.lcm_name, value)
+
+    def receive(self, snapshot: SceneSnapshot) -> None:
+        """Queue a peer's scene; it is merged by the next ``apply_received``."""
+        self._received.append(snapshot)
+
+    def reject(self, error: SyncMessageError) -> None:
+        """Count a message the codec refused."""
+        self.statistics.received += 1
+        self.statistics.reject(error.reason, error.detail)
+
+    def apply_received(self, local_now_s: float) -> None:
+        """Merge the queued scenes."""
+        received, self._received = self._received, []
+        for snapshot in received:
+            self.statistics.received += 1
+            if snapshot.sender_id == self.tree.id:
+                continue
+            if snapshot.sender_role is ReplicaRole.ROBOT and (
+                self.role is ReplicaRole.ROBOT or snapshot.sender_id != self.tree.robot_id
+            ):
+                self.statistics.reject(
+                    "second-robot", f"replica {snapshot.sender_id} is not the robot followed"
+                )
+                continue
+            self.statistics.heard(
+                snapshot.sender_id, int(snapshot.sender_role), snapshot.update_number, local_now_s
+            )
+            self._merge(snapshot)
+            self.statistics.applied += 1
+
+    def _merge(self, snapshot: SceneSnapshot) -> None:
+        from_robot = snapshot.sender_role is ReplicaRole.ROBOT
+        if from_robot:
+            for gone in set(self.objects) - set(snapshot.objects):
+                del self.objects[gone]
+        for name, (values, records) in snapshot.objects.items():
+            scene_object = self.objects.get(name)
+            if scene_object is None:
+                if not from_robot:
+                    continue  # only the robot makes objects
+                scene_object = self.objects[name] = SceneObject(self.tree.stamper, self.role)
+            for json_name, record in records.items():
+                scene_object.merge_field(json_name, values[json_name], record)
+            if from_robot:
+                for spec in scene_object.specs:
+                    if spec.owned_by_robot:
+                        scene_object.fields[spec.json_name].value = values[spec.json_name]
+
+    def publish(self, utime: int) -> SceneSnapshot:
+        """This replica's scene for this tick; then the update number advances."""
+        snapshot = SceneSnapshot(
+            self.tree.id,
+            self.role,
+            self.update_number,
+            utime,
+            {
+                name: (
+                    scene_object.values(),
+                    {
+                        spec.json_name: scene_object.modified(spec.json_name)
+                        for spec in scene_object.specs
+                        if not spec.owned_by_robot
+                    },
+                )
+                for name, scene_object in self.objects.items()
+            },
+        )
+        self.update_number += 1
+        return snapshot
