@@ -12,6 +12,8 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.root_executor import RootExecutor
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.process.robot_clock import RobotClock
 
@@ -21,10 +23,9 @@ LOG = logging.getLogger(__name__)
 class BehaviorHost:
     """The robot replica: it owns execution, so it runs with or without any operator.
 
-    Each tick merges what operators sent, runs local work, and publishes the tree and the
-    behavior scene. Execution of the tree (executors per node type) and the scene's perception
-    are not part of this process yet: until they are, the robot publishes its status fields as
-    they are and an empty scene.
+    Each tick merges what operators sent, runs the tree (``RootExecutor``), and publishes the
+    tree and the behavior scene. Leaf types whose executor is not built yet fail when started,
+    saying so; the scene stays empty until perception fills it.
 
     Args:
         lc: the LCM handle.
@@ -38,9 +39,25 @@ class BehaviorHost:
         self.replica.replace_root(root)
         self.scene = SceneReplica(self.replica)
         self.link = ReplicaLink(lc, self.replica, self.clock.now_s, self.scene)
-        self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s)
+        self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
+        self.executor: RootExecutor | None = None
+        self.context = ExecutionContext()
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
         self.stopped = False
+
+    def execute(self, replica: TreeReplica) -> None:
+        """The local work of a tick: run the tree (a new executor when the tree is replaced)."""
+        tree = replica.tree
+        if tree is None:
+            return
+        if self.executor is None or self.executor.tree is not tree:
+            self.executor = RootExecutor(tree, replica.control)
+        self.context.now_s = replica.now_s
+        self.context.preview = bool(replica.control.preview_mode)
+        self.executor.tick(self.context)
+        for event, leaf in self.executor.events:
+            LOG.info("%s %s", event, tree.path_of(leaf) if leaf.id in tree else leaf.name)
+        self.executor.events.clear()
 
     def stop(self) -> None:
         """Make ``run`` return after the current tick."""

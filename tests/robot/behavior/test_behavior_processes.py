@@ -103,7 +103,7 @@ def test_a_restarted_client_sees_earlier_edits_and_the_robot_stays_up(
     assert shown.returncode == 0
     lines = shown.stdout.splitlines()
     assert lines[2].endswith("Look at door  [NeckAction]"), shown.stdout
-    assert "automaticExecution true" in lines[-1]
+    assert any(line.startswith("execution: automaticExecution true") for line in lines)
     assert robot.poll() is None
 
 

@@ -1,0 +1,53 @@
+"""The robot side's table of executors, keyed by JSON type like the node registry."""
+
+from __future__ import annotations
+
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.base.node_state import NodeState
+from robot.behavior.action_executor import ActionExecutor
+from robot.behavior.control.action_sequence_executor import ActionSequenceExecutor
+from robot.behavior.control.checkpoint_node_executor import CheckpointNodeExecutor
+from robot.behavior.control.condition_node_executor import ConditionNodeExecutor
+from robot.behavior.control.fallback_node_executor import FallbackNodeExecutor
+from robot.behavior.control.goto_node_executor import GotoNodeExecutor
+from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.wait_action_executor import WaitActionExecutor
+from robot.behavior.node_executor import NodeExecutor
+from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
+
+EXECUTORS: dict[str, type[NodeExecutor]] = {
+    "ActionSequenceDefinition": ActionSequenceExecutor,
+    "FallbackNodeDefinition": FallbackNodeExecutor,
+    "ConditionNodeDefinition": ConditionNodeExecutor,
+    "GotoNodeDefinition": GotoNodeExecutor,
+    "CheckpointNodeDefinition": CheckpointNodeExecutor,
+    "BuildingExplorationDefinition": BuildingExplorationExecutor,
+    "WaitActionDefinition": WaitActionExecutor,
+}
+"""Node types whose executor exists; the others are listed by ``missing_executors``."""
+
+
+class UnbuiltActionExecutor(ActionExecutor):
+    """Stands in for a leaf type whose executor is not built: starting it fails, saying so."""
+
+    def trigger(self, context: ExecutionContext) -> None:
+        raise NotImplementedError(
+            f"no executor for {self.state.definition.json_type} yet; this robot cannot run it"
+        )
+
+
+def executor_for(state: NodeState) -> NodeExecutor:
+    """A new executor for a node."""
+    executor_class = EXECUTORS.get(state.definition.json_type)
+    if executor_class is not None:
+        return executor_class(state)  # type: ignore[arg-type]
+    if isinstance(state, ActionNodeState):
+        return UnbuiltActionExecutor(state)
+    return NodeExecutor(state)
+
+
+def missing_executors() -> list[str]:
+    """JSON types of the registered node types that have no executor yet."""
+    from behaviors.registry.node_registry import NODE_TYPES
+
+    return [row.json_type for row in NODE_TYPES if row.json_type not in EXECUTORS]

@@ -1,0 +1,24 @@
+"""The base of every executor: the robot-side behaviour of one node."""
+
+from __future__ import annotations
+
+from behaviors.nodes.base.node_state import NodeState
+from robot.behavior.execution_context import ExecutionContext
+
+
+class NodeExecutor:
+    """Runs one node on the robot. Control nodes (sequences, fallbacks) use it as it is.
+
+    Lifecycle: ``__init__`` does no I/O; ``update`` runs every tick for every node, executing or
+    not, and never blocks. The root executor calls it and turns an exception into the failure of
+    this node, with the message in the node's log.
+
+    Args:
+        state: the node's runtime state (its definition is ``state.definition``).
+    """
+
+    def __init__(self, state: NodeState) -> None:
+        self.state = state
+
+    def update(self, context: ExecutionContext) -> None:
+        """Every tick: keep status current (nothing for a plain grouping node)."""

@@ -1,0 +1,318 @@
+"""The execution model: the tree as one sequence of leaves with a next execution index."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from behaviors.fields.last_modified import LastModified
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.base.node_state import NodeState
+from behaviors.nodes.control.fallback_node_state import FallbackNodeState
+from behaviors.nodes.control.goto_node_state import GotoNodeState
+from behaviors.tree.behavior_tree import BehaviorTree
+from behaviors.tree.execution_control import ExecutionControl
+from behaviors.tree.node_references import NEXT, resolve_goto, waited_leaf
+from robot.behavior.action_executor import ActionExecutor
+from robot.behavior.action_outcome import ActionOutcome
+from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.executor_table import executor_for
+from robot.behavior.node_executor import NodeExecutor
+
+LOG = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class _FallbackSpan:
+    """Where a fallback's leaves are: [first, last], its try group [first, try_end]."""
+
+    state: FallbackNodeState
+    first: int
+    last: int
+    try_end: int
+
+
+class RootExecutor:
+    """Runs a tree: every node updated every tick, leaves started in depth-first order.
+
+    - The next execution index points at the next leaf to start; the operator, the sequence, a
+      goto or a fallback moves it. Edits to the tree keep the same leaf next.
+    - A leaf waits for the leaf its ``executeAfterAction`` names (``waited_leaf``). With
+      concurrency enabled, the leaves from the next index whose dependency lies before them
+      start together as one group; with it disabled, one leaf at a time.
+    - Automatic execution starts groups until the end or a failure; without it, each manual
+      step request starts one leaf.
+    - A failed leaf stops automatic execution and leaves the index on it, unless it is in a
+      fallback's try: then execution jumps to the fallback's first catch leaf. The try is the
+      first concurrent group of the fallback's leaves, or all leaves of its first child when
+      that is a subtree. A try that succeeds skips the catch leaves. Fallbacks nest: the
+      innermost fallback still trying catches.
+    - A goto continues at the first leaf at or under its target and completes at once; a
+      missing target fails it. Checkpoints complete at once.
+    - In preview mode, leaves compute what they would do, command nothing, and complete.
+    - An exception inside an executor fails that node with its message in the node's log.
+
+    Attributes:
+        events: ("started" | "succeeded" | "failed", leaf) in the order they happened, for
+            progress reports; the caller empties it.
+
+    Args:
+        tree: the robot replica's tree (its topology may change between ticks).
+        control: the root's execution fields.
+    """
+
+    def __init__(self, tree: BehaviorTree, control: ExecutionControl) -> None:
+        self.tree = tree
+        self.control = control
+        self.executors: dict[int, NodeExecutor] = {}
+        self.leaves: list[ActionNodeState] = []
+        self.executing: set[int] = set()
+        self._signature: tuple[object, ...] = ()
+        self._index_of: dict[int, int] = {}
+        self._waited: list[int | None] = []
+        self._spans: list[_FallbackSpan] = []
+        self._next_leaf_id: int | None = None
+        self._index_record: LastModified | None = None
+        self._try_failed: set[int] = set()
+        self._now_s = 0.0
+        self.events: list[tuple[str, ActionNodeState]] = []
+        self._refresh_structure()
+
+    # ----------------------------------------------------------------------------- structure
+
+    def _refresh_structure(self) -> None:
+        signature = tuple(
+            (
+                state.id,
+                state.parent.id if state.parent else 0,
+                state.name,
+                getattr(state.definition, "execute_after_action", None),
+            )
+            for state in self.tree
+        )
+        if signature == self._signature:
+            return
+        self._signature = signature
+        states = list(self.tree)
+        alive = {state.id for state in states}
+        for gone in set(self.executors) - alive:
+            del self.executors[gone]
+        self.executing &= alive
+        for state in states:
+            if state.id not in self.executors:
+                self.executors[state.id] = executor_for(state)
+        self.leaves = [state for state in states if isinstance(state, ActionNodeState)]
+        self._index_of = {leaf.id: index for index, leaf in enumerate(self.leaves)}
+        root = self.tree.root.definition
+        by_definition = {id(leaf.definition): index for index, leaf in enumerate(self.leaves)}
+        self._waited = []
+        for leaf in self.leaves:
+            waited = waited_leaf(root, leaf.definition)
+            self._waited.append(by_definition.get(id(waited)) if waited is not None else None)
+        self._spans = []
+        for state in states:
+            if isinstance(state, FallbackNodeState):
+                indices = [
+                    self._index_of[node.id] for node in state.walk() if node.id in self._index_of
+                ]
+                if indices:
+                    first, last = indices[0], indices[-1]
+                    attempt = state.children[0]
+                    if isinstance(attempt, ActionNodeState):
+                        try_end = self._group(first, limit=last)[-1]
+                    else:  # a subtree to try: all of its leaves (a nested fallback included)
+                        try_end = max(
+                            self._index_of[node.id] for node in attempt.walk()
+                            if node.id in self._index_of
+                        )
+                    self._spans.append(_FallbackSpan(state, first, last, try_end))
+
+    def _first_leaf_at_or_after(self, node: NodeState) -> int:
+        """Index of the first leaf at or under ``node``, else of the first leaf after it."""
+        order = list(self.tree)
+        position = next(i for i, state in enumerate(order) if state is node)
+        for state in order[position:]:
+            if state.id in self._index_of:
+                return self._index_of[state.id]
+        return len(self.leaves)
+
+    # ----------------------------------------------------------------------------- the index
+
+    @property
+    def next_index(self) -> int:
+        """The next execution index."""
+        return int(self.control.next_execution_index)
+
+    def _set_next_index(self, index: int) -> None:
+        index = max(0, min(index, len(self.leaves)))
+        if index != self.next_index:
+            self.control.next_execution_index = index
+        self._index_record = self.control.modified("nextExecutionIndex")
+        self._next_leaf_id = self.leaves[index].id if index < len(self.leaves) else None
+
+    def _follow_index(self) -> None:
+        """Keep the same leaf next through edits; take the index when a peer set it."""
+        if self._index_record != self.control.modified("nextExecutionIndex"):
+            self._set_next_index(self.next_index)  # set by an operator: that leaf is next
+        elif self._next_leaf_id in self._index_of:
+            self._set_next_index(self._index_of[self._next_leaf_id])  # type: ignore[index]
+        else:
+            self._set_next_index(self.next_index)  # the next leaf was deleted: its successor
+
+    # ----------------------------------------------------------------------------- ticking
+
+    @property
+    def finished(self) -> bool:
+        """Whether every leaf has run: the index is past the end and nothing executes."""
+        return self.next_index >= len(self.leaves) and not self.executing
+
+    def tick(self, context: ExecutionContext) -> None:
+        """One tick: update every node, advance running leaves, start what may start."""
+        self._now_s = context.now_s
+        self._refresh_structure()
+        self._follow_index()
+        while self.control.failure_reset.take():
+            for leaf in self.leaves:
+                leaf.has_failed = False
+            self._try_failed.clear()
+        for executor in self.executors.values():
+            self._guarded(executor, lambda executor=executor: executor.update(context))
+        for leaf_id in sorted(self.executing, key=self._index_of.__getitem__):
+            self._step(self.executors[leaf_id], context)  # type: ignore[arg-type]
+        for _ in range(len(self.leaves) + 1):
+            if not self._start_next(context):
+                break
+        upcoming = set(self._group(self.next_index)) if self.next_index < len(self.leaves) else ()
+        for index, leaf in enumerate(self.leaves):
+            leaf.is_next_for_execution = index in upcoming
+            executor = self.executors[leaf.id]
+            assert isinstance(executor, ActionExecutor)
+            leaf.can_execute = bool(
+                self._guarded(executor, lambda executor=executor: executor.can_execute(context))
+            )
+
+    def _group(self, start: int, limit: int | None = None) -> list[int]:
+        """The leaves that start together from ``start`` (one leaf without concurrency)."""
+        end = len(self.leaves) - 1 if limit is None else limit
+        group = [start]
+        if not self.control.concurrency_enabled or isinstance(self.leaves[start], GotoNodeState):
+            return group
+        for index in range(start + 1, end + 1):
+            waited = self._waited[index]
+            if waited is not None and waited >= start:
+                break
+            group.append(index)
+            if isinstance(self.leaves[index], GotoNodeState):
+                break
+        return group
+
+    def _start_next(self, context: ExecutionContext) -> bool:
+        """Start the next group if it may start now; return whether something started."""
+        index = self.next_index
+        if index >= len(self.leaves):
+            return False
+        manual = not self.control.automatic_execution
+        if manual and not self.control.manual_step.pending:
+            return False
+        group = self._group(index)[:1] if manual else self._group(index)
+        if not self.control.concurrency_enabled and self.executing:
+            return False
+        if any(self.leaves[member].id in self.executing for member in group) or any(
+            self._waited[member] is not None
+            and self.leaves[self._waited[member]].id in self.executing  # type: ignore[index]
+            for member in group
+        ):
+            return False
+        if manual:
+            self.control.manual_step.take()
+        self._set_next_index(group[-1] + 1)
+        for span in self._spans:
+            if span.first in group:
+                span.state.phase = "TRYING"
+                self._try_failed.discard(span.state.id)
+        for member in group:
+            leaf = self.leaves[member]
+            executor = self.executors[leaf.id]
+            assert isinstance(executor, ActionExecutor)
+            leaf.has_failed = False
+            leaf.is_executing = True
+            self.executing.add(leaf.id)
+            self.events.append(("started", leaf))
+            context.jump_to = None
+            if context.preview:
+                started = self._guarded(executor, lambda: _preview(executor, context))
+            else:
+                started = self._guarded(executor, lambda: executor.start(context))
+            if started is None:
+                self._complete(leaf, ActionOutcome.FAILED)
+                continue
+            if context.jump_to is not None and context.jump_to != NEXT:
+                if not self._jump(leaf, context.jump_to):
+                    self._complete(leaf, ActionOutcome.FAILED)
+                    continue
+            if context.preview:
+                self._complete(leaf, ActionOutcome.SUCCEEDED)
+            else:
+                self._step(executor, context)
+        return True
+
+    def _jump(self, goto: ActionNodeState, target_name: str) -> bool:
+        target = resolve_goto(self.tree.root.definition, target_name)
+        state = next((node for node in self.tree if node.definition is target), None)
+        if state is None:
+            goto.log("ERROR", f"no node named '{target_name}' to go to", self._now_s)
+            return False
+        self._set_next_index(self._first_leaf_at_or_after(state))
+        return True
+
+    def _step(self, executor: ActionExecutor, context: ExecutionContext) -> None:
+        outcome = self._guarded(executor, lambda: executor.step(context))
+        if not isinstance(outcome, ActionOutcome):
+            outcome = ActionOutcome.FAILED
+        if outcome is not ActionOutcome.RUNNING:
+            self._complete(executor.state, outcome)
+
+    def _complete(self, leaf: ActionNodeState, outcome: ActionOutcome) -> None:
+        self.events.append((outcome.value, leaf))
+        self.executing.discard(leaf.id)
+        leaf.is_executing = False
+        index = self._index_of[leaf.id]
+        spans = [span for span in self._spans if span.first <= index <= span.try_end]
+        if outcome is ActionOutcome.FAILED:
+            leaf.has_failed = True
+            for span in reversed(spans):  # the innermost fallback catches
+                if span.state.phase == "TRYING":
+                    self._try_failed.add(span.state.id)
+                    span.state.phase = "CATCHING"
+                    self._set_next_index(span.try_end + 1)
+                    return
+            self.control.automatic_execution = False
+            self._set_next_index(index)
+            return
+        for span in spans:
+            tried = range(span.first, span.try_end + 1)
+            if (
+                span.state.phase == "TRYING"
+                and span.state.id not in self._try_failed
+                and not any(self.leaves[i].id in self.executing for i in tried)
+            ):
+                span.state.phase = "SUCCEEDED"
+                if span.try_end < self.next_index <= span.last + 1:
+                    self._set_next_index(span.last + 1)  # skip the catch
+
+    def _guarded(self, executor: NodeExecutor, call: object) -> object:
+        """Run an executor method; an exception fails the node, logged, and returns None."""
+        try:
+            result = call()  # type: ignore[operator]
+            return True if result is None else result
+        except Exception as error:  # an executor's bug or bad input fails its node, not us
+            LOG.warning("'%s' failed: %s: %s", executor.state.name, type(error).__name__, error)
+            executor.state.log("ERROR", f"{type(error).__name__}: {error}", self._now_s)
+            if isinstance(executor.state, ActionNodeState):
+                executor.state.has_failed = True
+            return None
+
+
+def _preview(executor: ActionExecutor, context: ExecutionContext) -> None:
+    executor.start_s = context.now_s
+    executor.trigger(context)

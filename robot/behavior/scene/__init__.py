@@ -1,0 +1,1 @@
+"""Executors of the scene and reasoning node types."""
