@@ -1,9 +1,12 @@
 <mujoco model="humanoid">
-  <!-- The project's humanoid, about 1.71 m and 73 kg. Frame convention: x forward, y left, z up.
+  <!-- The project's humanoid, about 1.72 m and 76.3 kg. Frames: x forward, y left, z up.
        Every body has an explicit inertial so MuJoCo and pinocchio see the same dynamics.
        Collision classes: robot geoms contype 2 / conaffinity 1 (no self-collision, they touch the
        world), world geoms contype 1 / conaffinity 3. Feet touch the ground only through four
-       sole-corner spheres, the contact points of the whole-body controller. -->
+       sole-corner spheres, the contact points of the whole-body controller. Head cameras: fovy 75
+       deg, about 91 deg across at 4:3. Right gripper: the right jaw follows the driven left jaw
+       through a joint equality, which pinocchio does not load (the jaws are independent there).
+       Motor limits are repeated as joint actuatorfrcrange, where pinocchio reads effortLimit. -->
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicitfast"/>
   <default>
@@ -47,27 +50,27 @@
       <site name="imu" pos="0 0 0.03" size="0.01"/>
       <body name="left_hip_yaw_link" pos="0 0.09 -0.06">
         <inertial pos="0 0 -0.02" mass="1" diaginertia="0.001 0.001 0.001"/>
-        <joint name="left_hip_yaw" class="leg" axis="0 0 1" range="-0.5 0.8"/>
+        <joint name="left_hip_yaw" actuatorfrcrange="-150 150" class="leg" axis="0 0 1" range="-0.5 0.8"/>
         <geom name="left_hip_yaw_geom" type="sphere" size="0.045" pos="0 0 -0.02"/>
         <body name="left_hip_roll_link" pos="0 0 -0.02">
           <inertial pos="0 0 0" mass="1.2" diaginertia="0.0012 0.0012 0.0012"/>
-          <joint name="left_hip_roll" class="leg" axis="1 0 0" range="-0.4 0.8"/>
+          <joint name="left_hip_roll" actuatorfrcrange="-250 250" class="leg" axis="1 0 0" range="-0.4 0.8"/>
           <geom name="left_hip_roll_geom" type="cylinder" size="0.05 0.05" euler="0 1.5708 0"/>
           <body name="left_thigh" pos="0 0 0">
             <inertial pos="0 0 -0.17" mass="7" diaginertia="0.101908 0.101908 0.01715"/>
-            <joint name="left_hip_pitch" class="leg" axis="0 1 0" range="-2.2 0.6"/>
+            <joint name="left_hip_pitch" actuatorfrcrange="-250 250" class="leg" axis="0 1 0" range="-2.2 0.6"/>
             <geom name="left_thigh_geom" type="capsule" fromto="0 0 0 0 0 -0.36" size="0.065"/>
             <body name="left_shank" pos="0 0 -0.40">
               <inertial pos="0 0 -0.16" mass="3.5" diaginertia="0.0488542 0.0488542 0.004375"/>
-              <joint name="left_knee" class="leg" axis="0 1 0" range="0 2.4"/>
+              <joint name="left_knee" actuatorfrcrange="-300 300" class="leg" axis="0 1 0" range="0 2.4"/>
               <geom name="left_shank_geom" type="capsule" fromto="0 0 0 0 0 -0.36" size="0.05"/>
               <body name="left_ankle_pitch_link" pos="0 0 -0.40">
                 <inertial pos="0 0 0" mass="0.3" diaginertia="0.000108 0.000108 0.000108"/>
-                <joint name="left_ankle_pitch" class="leg" axis="0 1 0" range="-0.8 0.6"/>
+                <joint name="left_ankle_pitch" actuatorfrcrange="-200 200" class="leg" axis="0 1 0" range="-0.8 0.6"/>
                 <geom name="left_ankle_geom" type="cylinder" size="0.03 0.035" euler="1.5708 0 0"/>
                 <body name="left_foot" pos="0 0 0">
                   <inertial pos="0.03 0 -0.055" mass="1.2" diaginertia="0.00146 0.00601 0.00697"/>
-                  <joint name="left_ankle_roll" class="leg" axis="1 0 0" range="-0.4 0.4"/>
+                  <joint name="left_ankle_roll" actuatorfrcrange="-150 150" class="leg" axis="1 0 0" range="-0.4 0.4"/>
                   <geom name="left_foot_geom" class="visual" type="box" size="0.12 0.055 0.025" pos="0.03 0 -0.055"/>
                   <geom name="left_sole_front_left" class="sole_contact" pos="0.15 0.05 -0.07"/>
                   <geom name="left_sole_front_right" class="sole_contact" pos="0.15 -0.05 -0.07"/>
@@ -87,27 +90,27 @@
       </body>
       <body name="right_hip_yaw_link" pos="0 -0.09 -0.06">
         <inertial pos="0 0 -0.02" mass="1" diaginertia="0.001 0.001 0.001"/>
-        <joint name="right_hip_yaw" class="leg" axis="0 0 1" range="-0.8 0.5"/>
+        <joint name="right_hip_yaw" actuatorfrcrange="-150 150" class="leg" axis="0 0 1" range="-0.8 0.5"/>
         <geom name="right_hip_yaw_geom" type="sphere" size="0.045" pos="0 0 -0.02"/>
         <body name="right_hip_roll_link" pos="0 0 -0.02">
           <inertial pos="0 0 0" mass="1.2" diaginertia="0.0012 0.0012 0.0012"/>
-          <joint name="right_hip_roll" class="leg" axis="1 0 0" range="-0.8 0.4"/>
+          <joint name="right_hip_roll" actuatorfrcrange="-250 250" class="leg" axis="1 0 0" range="-0.8 0.4"/>
           <geom name="right_hip_roll_geom" type="cylinder" size="0.05 0.05" euler="0 1.5708 0"/>
           <body name="right_thigh" pos="0 0 0">
             <inertial pos="0 0 -0.17" mass="7" diaginertia="0.101908 0.101908 0.01715"/>
-            <joint name="right_hip_pitch" class="leg" axis="0 1 0" range="-2.2 0.6"/>
+            <joint name="right_hip_pitch" actuatorfrcrange="-250 250" class="leg" axis="0 1 0" range="-2.2 0.6"/>
             <geom name="right_thigh_geom" type="capsule" fromto="0 0 0 0 0 -0.36" size="0.065"/>
             <body name="right_shank" pos="0 0 -0.40">
               <inertial pos="0 0 -0.16" mass="3.5" diaginertia="0.0488542 0.0488542 0.004375"/>
-              <joint name="right_knee" class="leg" axis="0 1 0" range="0 2.4"/>
+              <joint name="right_knee" actuatorfrcrange="-300 300" class="leg" axis="0 1 0" range="0 2.4"/>
               <geom name="right_shank_geom" type="capsule" fromto="0 0 0 0 0 -0.36" size="0.05"/>
               <body name="right_ankle_pitch_link" pos="0 0 -0.40">
                 <inertial pos="0 0 0" mass="0.3" diaginertia="0.000108 0.000108 0.000108"/>
-                <joint name="right_ankle_pitch" class="leg" axis="0 1 0" range="-0.8 0.6"/>
+                <joint name="right_ankle_pitch" actuatorfrcrange="-200 200" class="leg" axis="0 1 0" range="-0.8 0.6"/>
                 <geom name="right_ankle_geom" type="cylinder" size="0.03 0.035" euler="1.5708 0 0"/>
                 <body name="right_foot" pos="0 0 0">
                   <inertial pos="0.03 0 -0.055" mass="1.2" diaginertia="0.00146 0.00601 0.00697"/>
-                  <joint name="right_ankle_roll" class="leg" axis="1 0 0" range="-0.4 0.4"/>
+                  <joint name="right_ankle_roll" actuatorfrcrange="-150 150" class="leg" axis="1 0 0" range="-0.4 0.4"/>
                   <geom name="right_foot_geom" class="visual" type="box" size="0.12 0.055 0.025" pos="0.03 0 -0.055"/>
                   <geom name="right_sole_front_left" class="sole_contact" pos="0.15 0.05 -0.07"/>
                   <geom name="right_sole_front_right" class="sole_contact" pos="0.15 -0.05 -0.07"/>
@@ -127,22 +130,22 @@
       </body>
       <body name="spine_yaw_link" pos="0 0 0.10">
         <inertial pos="0 0 0.02" mass="1.5" diaginertia="0.0018 0.0018 0.0027"/>
-        <joint name="spine_yaw" class="spine" axis="0 0 1" range="-0.8 0.8"/>
+        <joint name="spine_yaw" actuatorfrcrange="-150 150" class="spine" axis="0 0 1" range="-0.8 0.8"/>
         <geom name="spine_yaw_geom" type="cylinder" size="0.06 0.03" pos="0 0 0.02"/>
         <body name="spine_pitch_link" pos="0 0 0.05">
           <inertial pos="0 0 0" mass="1" diaginertia="0.00115833 0.00125 0.00115833"/>
-          <joint name="spine_pitch" class="spine" axis="0 1 0" range="-0.4 1.0"/>
+          <joint name="spine_pitch" actuatorfrcrange="-200 200" class="spine" axis="0 1 0" range="-0.4 1.0"/>
           <body name="chest" pos="0 0 0">
             <inertial pos="0 0 0.15" mass="18" diaginertia="0.2886 0.2076 0.2262"/>
-            <joint name="spine_roll" class="spine" axis="1 0 0" range="-0.4 0.4"/>
+            <joint name="spine_roll" actuatorfrcrange="-200 200" class="spine" axis="1 0 0" range="-0.4 0.4"/>
             <geom name="chest_geom" type="box" size="0.11 0.16 0.15" pos="0 0 0.15"/>
             <body name="neck_yaw_link" pos="0 0 0.33">
               <inertial pos="0 0 0.03" mass="0.5" diaginertia="0.00035 0.00035 0.0004"/>
-              <joint name="neck_yaw" class="neck" axis="0 0 1" range="-1.4 1.4"/>
+              <joint name="neck_yaw" actuatorfrcrange="-10 10" class="neck" axis="0 0 1" range="-1.4 1.4"/>
               <geom name="neck_geom" type="capsule" fromto="0 0 0 0 0 0.06" size="0.035"/>
               <body name="head" pos="0 0 0.07">
                 <inertial pos="0.01 0 0.1" mass="4" diaginertia="0.01936 0.01936 0.01936"/>
-                <joint name="neck_pitch" class="neck" axis="0 1 0" range="-0.6 1.0"/>
+                <joint name="neck_pitch" actuatorfrcrange="-10 10" class="neck" axis="0 1 0" range="-0.6 1.0"/>
                 <geom name="head_geom" type="sphere" size="0.11" pos="0.01 0 0.10"/>
                 <site name="head_camera" pos="0.11 0 0.10" size="0.01"/>
                 <camera name="head_left_color" pos="0.11 0.025 0.10" xyaxes="0 -1 0 0 0 1" fovy="75"/>
@@ -152,58 +155,58 @@
             </body>
             <body name="left_shoulder_pitch_link" pos="0 0.2 0.20">
               <inertial pos="0 0 0" mass="1" diaginertia="0.001 0.001 0.001"/>
-              <joint name="left_shoulder_pitch" class="arm" axis="0 1 0" range="-3.1 1.2"/>
+              <joint name="left_shoulder_pitch" actuatorfrcrange="-80 80" class="arm" axis="0 1 0" range="-3.1 1.2"/>
               <geom name="left_shoulder_geom" type="sphere" size="0.05"/>
               <body name="left_shoulder_roll_link" pos="0 0 0">
                 <inertial pos="0 0.01 0" mass="0.8" diaginertia="0.000648 0.000648 0.000648"/>
-                <joint name="left_shoulder_roll" class="arm" axis="1 0 0" range="-0.3 3"/>
+                <joint name="left_shoulder_roll" actuatorfrcrange="-80 80" class="arm" axis="1 0 0" range="-0.3 3"/>
                 <body name="left_upper_arm" pos="0 0 0">
                   <inertial pos="0 0 -0.13" mass="2.2" diaginertia="0.0154871 0.0154871 0.0022275"/>
-                  <joint name="left_shoulder_yaw" class="arm" axis="0 0 1" range="-1.6 1.6"/>
+                  <joint name="left_shoulder_yaw" actuatorfrcrange="-60 60" class="arm" axis="0 0 1" range="-1.6 1.6"/>
                   <geom name="left_upper_arm_geom" type="capsule" fromto="0 0 0 0 0 -0.26" size="0.045"/>
                   <body name="left_forearm" pos="0 0 -0.28">
                     <inertial pos="0 0 -0.1" mass="1.3" diaginertia="0.00571263 0.00571263 0.0009386"/>
-                    <joint name="left_elbow" class="arm" axis="0 -1 0" range="0 2.5"/>
+                    <joint name="left_elbow" actuatorfrcrange="-60 60" class="arm" axis="0 -1 0" range="0 2.5"/>
                     <geom name="left_forearm_geom" type="capsule" fromto="0 0 0 0 0 -0.2" size="0.038"/>
                     <body name="left_wrist_yaw_link" pos="0 0 -0.22">
                       <inertial pos="0 0 0" mass="0.3" diaginertia="0.000108 0.000108 0.000108"/>
-                      <joint name="left_wrist_yaw" class="wrist" axis="0 0 1" range="-1.6 1.6"/>
+                      <joint name="left_wrist_yaw" actuatorfrcrange="-40 40" class="wrist" axis="0 0 1" range="-1.6 1.6"/>
                       <body name="left_wrist_pitch_link" pos="0 0 -0.03">
                         <inertial pos="0 0 0" mass="0.2" diaginertia="7.2e-05 7.2e-05 7.2e-05"/>
-                        <joint name="left_wrist_pitch" class="wrist" axis="0 1 0" range="-1.0 1.0"/>
+                        <joint name="left_wrist_pitch" actuatorfrcrange="-40 40" class="wrist" axis="0 1 0" range="-1.0 1.0"/>
                         <geom name="left_wrist_geom" type="sphere" size="0.03"/>
                         <body name="left_palm" pos="0 0 -0.02">
                           <inertial pos="0 0 -0.05" mass="0.45" diaginertia="0.00040875 0.000615 0.00027375"/>
-                          <joint name="left_wrist_roll" class="wrist" axis="1 0 0" range="-1 1"/>
+                          <joint name="left_wrist_roll" actuatorfrcrange="-40 40" class="wrist" axis="1 0 0" range="-1 1"/>
                           <geom name="left_palm_geom" type="box" size="0.04 0.015 0.05" pos="0 0 -0.05"/>
                           <site name="left_wrist_ft" pos="0 0 0" size="0.01"/>
                           <site name="left_palm_center" pos="0 -0.015 -0.06" size="0.01"/>
                           <body name="left_index_link" pos="0.03 0 -0.1">
                             <inertial pos="0 0 -0.04" mass="0.04" diaginertia="2.21433e-05 2.21433e-05 1.62e-06"/>
-                            <joint name="left_index" class="finger" axis="-1 0 0" range="0 1.6"/>
+                            <joint name="left_index" actuatorfrcrange="-2 2" class="finger" axis="-1 0 0" range="0 1.6"/>
                             <geom name="left_index_geom" type="capsule" fromto="0 0 0 0 0 -0.08" size="0.009"/>
                           </body>
                           <body name="left_middle_link" pos="0.01 0 -0.1">
                             <inertial pos="0 0 -0.0425" mass="0.04" diaginertia="2.48933e-05 2.48933e-05 1.62e-06"/>
-                            <joint name="left_middle" class="finger" axis="-1 0 0" range="0 1.6"/>
+                            <joint name="left_middle" actuatorfrcrange="-2 2" class="finger" axis="-1 0 0" range="0 1.6"/>
                             <geom name="left_middle_geom" type="capsule" fromto="0 0 0 0 0 -0.085" size="0.009"/>
                           </body>
                           <body name="left_ring_link" pos="-0.01 0 -0.1">
                             <inertial pos="0 0 -0.04" mass="0.04" diaginertia="2.21433e-05 2.21433e-05 1.62e-06"/>
-                            <joint name="left_ring" class="finger" axis="-1 0 0" range="0 1.6"/>
+                            <joint name="left_ring" actuatorfrcrange="-2 2" class="finger" axis="-1 0 0" range="0 1.6"/>
                             <geom name="left_ring_geom" type="capsule" fromto="0 0 0 0 0 -0.08" size="0.009"/>
                           </body>
                           <body name="left_pinky_link" pos="-0.03 0 -0.1">
                             <inertial pos="0 0 -0.0325" mass="0.04" diaginertia="1.48933e-05 1.48933e-05 1.62e-06"/>
-                            <joint name="left_pinky" class="finger" axis="-1 0 0" range="0 1.6"/>
+                            <joint name="left_pinky" actuatorfrcrange="-2 2" class="finger" axis="-1 0 0" range="0 1.6"/>
                             <geom name="left_pinky_geom" type="capsule" fromto="0 0 0 0 0 -0.065" size="0.009"/>
                           </body>
                           <body name="left_thumb_rotator_link" pos="0.04 -0.01 -0.03">
                             <inertial pos="0.01 0 0" mass="0.03" diaginertia="1.728e-06 1.728e-06 1.728e-06"/>
-                            <joint name="left_thumb_rotator" class="finger" axis="0 0 1" range="-1.6 0"/>
+                            <joint name="left_thumb_rotator" actuatorfrcrange="-2 2" class="finger" axis="0 0 1" range="-1.6 0"/>
                             <body name="left_thumb_link" pos="0.015 0 0">
                               <inertial pos="0 0 -0.03" mass="0.04" diaginertia="1.3e-05 1.3e-05 2e-06"/>
-                              <joint name="left_thumb_flexor" class="finger" axis="-1 0 0" range="0 1.3"/>
+                              <joint name="left_thumb_flexor" actuatorfrcrange="-2 2" class="finger" axis="-1 0 0" range="0 1.3"/>
                               <geom name="left_thumb_geom" type="capsule" fromto="0 0 0 0.02 0 -0.06" size="0.01"/>
                             </body>
                           </body>
@@ -216,40 +219,40 @@
             </body>
             <body name="right_shoulder_pitch_link" pos="0 -0.2 0.20">
               <inertial pos="0 0 0" mass="1" diaginertia="0.001 0.001 0.001"/>
-              <joint name="right_shoulder_pitch" class="arm" axis="0 1 0" range="-3.1 1.2"/>
+              <joint name="right_shoulder_pitch" actuatorfrcrange="-80 80" class="arm" axis="0 1 0" range="-3.1 1.2"/>
               <geom name="right_shoulder_geom" type="sphere" size="0.05"/>
               <body name="right_shoulder_roll_link" pos="0 0 0">
                 <inertial pos="0 -0.01 0" mass="0.8" diaginertia="0.000648 0.000648 0.000648"/>
-                <joint name="right_shoulder_roll" class="arm" axis="1 0 0" range="-3 0.3"/>
+                <joint name="right_shoulder_roll" actuatorfrcrange="-80 80" class="arm" axis="1 0 0" range="-3 0.3"/>
                 <body name="right_upper_arm" pos="0 0 0">
                   <inertial pos="0 0 -0.13" mass="2.2" diaginertia="0.0154871 0.0154871 0.0022275"/>
-                  <joint name="right_shoulder_yaw" class="arm" axis="0 0 1" range="-1.6 1.6"/>
+                  <joint name="right_shoulder_yaw" actuatorfrcrange="-60 60" class="arm" axis="0 0 1" range="-1.6 1.6"/>
                   <geom name="right_upper_arm_geom" type="capsule" fromto="0 0 0 0 0 -0.26" size="0.045"/>
                   <body name="right_forearm" pos="0 0 -0.28">
                     <inertial pos="0 0 -0.1" mass="1.3" diaginertia="0.00571263 0.00571263 0.0009386"/>
-                    <joint name="right_elbow" class="arm" axis="0 -1 0" range="0 2.5"/>
+                    <joint name="right_elbow" actuatorfrcrange="-60 60" class="arm" axis="0 -1 0" range="0 2.5"/>
                     <geom name="right_forearm_geom" type="capsule" fromto="0 0 0 0 0 -0.2" size="0.038"/>
                     <body name="right_wrist_yaw_link" pos="0 0 -0.22">
                       <inertial pos="0 0 0" mass="0.3" diaginertia="0.000108 0.000108 0.000108"/>
-                      <joint name="right_wrist_yaw" class="wrist" axis="0 0 1" range="-1.6 1.6"/>
+                      <joint name="right_wrist_yaw" actuatorfrcrange="-40 40" class="wrist" axis="0 0 1" range="-1.6 1.6"/>
                       <body name="right_wrist_pitch_link" pos="0 0 -0.03">
                         <inertial pos="0 0 0" mass="0.2" diaginertia="7.2e-05 7.2e-05 7.2e-05"/>
-                        <joint name="right_wrist_pitch" class="wrist" axis="0 1 0" range="-1.0 1.0"/>
+                        <joint name="right_wrist_pitch" actuatorfrcrange="-40 40" class="wrist" axis="0 1 0" range="-1.0 1.0"/>
                         <geom name="right_wrist_geom" type="sphere" size="0.03"/>
                         <body name="right_palm" pos="0 0 -0.02">
                           <inertial pos="0 0 -0.05" mass="0.45" diaginertia="0.00040875 0.000615 0.00027375"/>
-                          <joint name="right_wrist_roll" class="wrist" axis="1 0 0" range="-1 1"/>
+                          <joint name="right_wrist_roll" actuatorfrcrange="-40 40" class="wrist" axis="1 0 0" range="-1 1"/>
                           <geom name="right_palm_geom" type="box" size="0.04 0.015 0.05" pos="0 0 -0.05"/>
                           <site name="right_wrist_ft" pos="0 0 0" size="0.01"/>
                           <site name="right_palm_center" pos="0 0.015 -0.06" size="0.01"/>
                           <body name="right_gripper_left_finger" pos="0 0.01 -0.1">
                             <inertial pos="0 0.005 -0.035" mass="0.08" diaginertia="3.33333e-05 3.86667e-05 6.66667e-06"/>
-                            <joint name="right_gripper_left_finger" class="gripper" type="slide" axis="0 1 0" range="0 0.045"/>
+                            <joint name="right_gripper_left_finger" actuatorfrcrange="-100 100" class="gripper" type="slide" axis="0 1 0" range="0 0.045"/>
                             <geom name="right_gripper_left_finger_geom" type="box" size="0.015 0.005 0.035" pos="0 0.005 -0.035"/>
                           </body>
                           <body name="right_gripper_right_finger" pos="0 -0.01 -0.1">
                             <inertial pos="0 -0.005 -0.035" mass="0.08" diaginertia="3.33333e-05 3.86667e-05 6.66667e-06"/>
-                            <joint name="right_gripper_right_finger" class="gripper" type="slide" axis="0 -1 0" range="0 0.045"/>
+                            <joint name="right_gripper_right_finger" actuatorfrcrange="-100 100" class="gripper" type="slide" axis="0 -1 0" range="0 0.045"/>
                             <geom name="right_gripper_right_finger_geom" type="box" size="0.015 0.005 0.035" pos="0 -0.005 -0.035"/>
                           </body>
                         </body>

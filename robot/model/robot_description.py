@@ -227,7 +227,9 @@ def _read_only(values: list[float]) -> FloatArray:
     return array
 
 
-def _check_names(model: mujoco.MjModel, obj: mujoco.mjtObj, names: tuple[str, ...], what: str) -> None:
+def _check_names(
+    model: mujoco.MjModel, obj: mujoco.mjtObj, names: tuple[str, ...], what: str
+) -> None:
     for name in names:
         if mujoco.mj_name2id(model, obj, name) < 0:
             raise RobotModelError(f"{what} {name!r} is not in the MJCF")
@@ -268,7 +270,8 @@ def load_robot_description(path: str | Path = HUMANOID_MJCF_PATH) -> RobotDescri
     _check_names(model, mujoco.mjtObj.mjOBJ_SENSOR, SENSORS, "sensor")
     _check_names(model, mujoco.mjtObj.mjOBJ_CAMERA, tuple(CAMERAS.values()), "camera")
     sole_sites = {
-        side: tuple(f"{side.lower()}_sole_{corner}_site" for corner in SOLE_CORNERS) for side in SIDES
+        side: tuple(f"{side.lower()}_sole_{corner}_site" for corner in SOLE_CORNERS)
+        for side in SIDES
     }
     for sites in sole_sites.values():
         _check_names(model, mujoco.mjtObj.mjOBJ_SITE, sites, "sole contact site")
