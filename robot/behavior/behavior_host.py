@@ -12,6 +12,7 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.root_executor import RootExecutor
 from robot.process.heartbeat_publisher import HeartbeatPublisher
@@ -42,6 +43,8 @@ class BehaviorHost:
         self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
         self.executor: RootExecutor | None = None
         self.context = ExecutionContext()
+        self.feedback = ControllerFeedback(lc)
+        self.lc = lc
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
         self.stopped = False
 
@@ -54,7 +57,11 @@ class BehaviorHost:
             self.executor = RootExecutor(tree, replica.control)
         self.context.now_s = replica.now_s
         self.context.preview = bool(replica.control.preview_mode)
+        self.feedback.fill(self.context)
         self.executor.tick(self.context)
+        for channel, message in self.context.outbox:
+            self.lc.publish(channel, message.encode())
+        self.context.outbox.clear()
         for event, leaf in self.executor.events:
             LOG.info("%s %s", event, tree.path_of(leaf) if leaf.id in tree else leaf.name)
         self.executor.events.clear()
