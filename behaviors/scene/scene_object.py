@@ -10,10 +10,10 @@ from behaviors.values.scalar_types import Boolean, Choice, Integer, Number, Text
 
 
 class SceneObject(FieldHolder):
-    """A scene object: what the robot knows of it, and the one thing an operator may change.
+    """A scene object: what the robot knows of it, and whether it is frozen.
 
-    Written by the robot: everything but ``operatorFrozen`` (type, frame, pose, acceptance,
-    detection history). Written by either side: ``operatorFrozen``.
+    Written by the robot: everything but ``frozen`` (type, frame, pose, acceptance,
+    detection history). Written by either side: ``frozen`` (a scene action or an operator).
     """
 
     object_type = StatusSpec(
@@ -31,9 +31,9 @@ class SceneObject(FieldHolder):
     last_seen_time = StatusSpec(
         "lastSeenTime", Number("s"), 0.0, "robot time of the latest supporting detection [s]"
     )
-    operator_frozen = FieldSpec(
-        "operatorFrozen",
+    frozen = FieldSpec(
+        "frozen",
         Boolean(),
         False,
-        "the operator froze the object: detections stop moving it",
+        "frozen by a scene action or an operator: detections stop moving it",
     )

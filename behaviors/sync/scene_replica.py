@@ -17,7 +17,7 @@ class SceneReplica:
     """The behavior scene on the robot or an operator, merged with the same field rules.
 
     The robot owns the scene: it creates, updates and removes objects and writes their status;
-    operators mirror its object set and status. Bidirectional fields (``operatorFrozen``) are
+    operators mirror its object set and status. Bidirectional fields (``frozen``) are
     merged by their last-modified records both ways. A scene holds tens of objects, so every
     publication carries all of them.
 
@@ -55,7 +55,7 @@ class SceneReplica:
         self.objects.pop(name, None)
 
     def set_field(self, name: str, json_name: str, value: Any) -> None:
-        """Edit a bidirectional field of an object (``operatorFrozen``)."""
+        """Edit a bidirectional field of an object (``frozen``)."""
         scene_object = self.objects.get(name)
         if scene_object is None:
             raise BehaviorTreeError(

@@ -69,7 +69,7 @@ def scene_lines(scene: SceneReplica) -> list[str]:
             f"({pose['x']:.3f}, {pose['y']:.3f}, {pose['z']:.3f}) "
             f"yaw {pose['yawInDegrees']:.1f} deg"
             f"{'  established' if item.is_established else ''}"
-            f"{'  frozen by operator' if item.operator_frozen else ''}"
+            f"{'  frozen' if item.frozen else ''}"
         )
     return lines
 

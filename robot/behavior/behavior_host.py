@@ -42,7 +42,7 @@ class BehaviorHost:
         self.link = ReplicaLink(lc, self.replica, self.clock.now_s, self.scene)
         self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
         self.executor: RootExecutor | None = None
-        self.context = ExecutionContext()
+        self.context = ExecutionContext(scene=self.scene)
         self.feedback = ControllerFeedback(lc)
         self.lc = lc
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)

@@ -24,6 +24,7 @@ class ExecutionContext:
         task_status: task name -> newest ``task_tracking_t`` from the controller.
         controller_status: the newest ``controller_status_t``, or None.
         footstep_events: ``footstep_status_t`` messages received since the last tick.
+        scene: the robot's behavior scene (a ``SceneReplica``), or None where there is none.
         preview: actions show what they would do and command nothing.
         outbox: (channel, LCM message) pairs to publish after the tick.
         jump_to: set by a goto: the name of the node execution continues at ("Next" for none).
@@ -36,6 +37,7 @@ class ExecutionContext:
     task_status: dict[str, Any] = field(default_factory=dict)
     controller_status: Any = None
     footstep_events: list[Any] = field(default_factory=list)
+    scene: Any = None
     preview: bool = False
     outbox: list[tuple[str, Any]] = field(default_factory=list)
     jump_to: str | None = None

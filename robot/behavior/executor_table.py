@@ -14,6 +14,7 @@ from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.wait_action_executor import WaitActionExecutor
 from robot.behavior.node_executor import NodeExecutor
 from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
+from robot.behavior.scene.scene_action_executor import SceneActionExecutor
 
 EXECUTORS: dict[str, type[NodeExecutor]] = {
     "ActionSequenceDefinition": ActionSequenceExecutor,
@@ -23,6 +24,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "CheckpointNodeDefinition": CheckpointNodeExecutor,
     "BuildingExplorationDefinition": BuildingExplorationExecutor,
     "WaitActionDefinition": WaitActionExecutor,
+    "SceneActionDefinition": SceneActionExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

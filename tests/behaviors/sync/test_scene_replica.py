@@ -51,10 +51,10 @@ def test_operators_mirror_the_robots_objects_and_status(trio) -> None:
 def test_an_operator_freeze_reaches_the_robot_and_the_other_operator(trio) -> None:
     robot, a, b = trio
     exchange(robot, a, b)
-    a.set_field("door_panel", "operatorFrozen", True)
+    a.set_field("door_panel", "frozen", True)
     exchange(robot, a, b)
-    assert robot.objects["door_panel"].operator_frozen
-    assert b.objects["door_panel"].operator_frozen
+    assert robot.objects["door_panel"].frozen
+    assert b.objects["door_panel"].frozen
 
 
 def test_an_object_the_robot_removes_goes_away_everywhere(trio) -> None:
@@ -99,10 +99,10 @@ def test_concurrent_freezes_settle_on_the_same_value_everywhere(trio) -> None:
     robot, a, b = trio
     exchange(robot, a, b)
     a.tree.now_s, b.tree.now_s = 5.0, 6.0
-    a.set_field("door_panel", "operatorFrozen", True)
-    b.set_field("door_panel", "operatorFrozen", False)
+    a.set_field("door_panel", "frozen", True)
+    b.set_field("door_panel", "frozen", False)
     exchange(robot, a, b, rounds=3)
-    values = {each.objects["door_panel"].operator_frozen for each in (robot, a, b)}
+    values = {each.objects["door_panel"].frozen for each in (robot, a, b)}
     assert values == {False}  # equal numbers: the later timestamp (b) wins everywhere
 
 
