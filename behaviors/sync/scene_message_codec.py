@@ -5,6 +5,7 @@ from __future__ import annotations
 from behaviors.fields.bidirectional_field import BidirectionalField
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.scene.scene_object import SceneObject
+from behaviors.sync.replica_message import decode_replica_message
 from behaviors.sync.scene_snapshot import SceneSnapshot
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.values.record import lcm_class
@@ -42,16 +43,7 @@ def encode(snapshot: SceneSnapshot) -> bytes:
 
 def decode(data: bytes) -> SceneSnapshot:
     """A validated scene snapshot from bytes; raises SyncMessageError naming the problem."""
-    try:
-        message = _SCENE.decode(data)
-    except Exception as error:  # the generated decoder raises ValueError, struct.error, ...
-        raise SyncMessageError(
-            "decode", f"not a behavior_scene_t ({type(error).__name__}: {error})"
-        ) from None
-    if message.sender_role not in (ReplicaRole.ROBOT, ReplicaRole.OPERATOR):
-        raise SyncMessageError("bad-role", f"sender role {message.sender_role}")
-    if message.sender_id <= 0:
-        raise SyncMessageError("bad-sender", f"sender id {message.sender_id}")
+    message = decode_replica_message(_SCENE, data)
     if not 0 <= message.number_of_objects <= MAX_OBJECTS:
         raise SyncMessageError("too-large", f"{message.number_of_objects} scene objects")
     objects = {}

@@ -9,6 +9,7 @@ from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
 from behaviors.sync.node_location import NodeLocation
+from behaviors.sync.replica_message import decode_replica_message
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
 from behaviors.tree.execution_control import ExecutionControl
@@ -105,16 +106,7 @@ def encode(snapshot: TreeSnapshot) -> bytes:
 
 def decode(data: bytes) -> TreeSnapshot:
     """A validated snapshot from bytes; raises SyncMessageError naming the problem."""
-    try:
-        message = _TREE.decode(data)
-    except Exception as error:  # the generated decoder raises ValueError, struct.error, ...
-        raise SyncMessageError(
-            "decode", f"not a behavior_tree_t ({type(error).__name__}: {error})"
-        ) from None
-    if message.sender_role not in (ReplicaRole.ROBOT, ReplicaRole.OPERATOR):
-        raise SyncMessageError("bad-role", f"sender role {message.sender_role}")
-    if message.sender_id <= 0:
-        raise SyncMessageError("bad-sender", f"sender id {message.sender_id}")
+    message = decode_replica_message(_TREE, data)
     count = message.number_of_nodes
     if not 0 <= count <= MAX_NODES or not 0 <= message.number_of_tombstones <= MAX_TOMBSTONES:
         raise SyncMessageError(

@@ -5,14 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import os
 import signal
 import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
 
-import lcm
 from operator_ui.client.behavior_client import BehaviorClient
 from operator_ui.client.tree_printer import changes, scene_lines, tree_lines, view
 
@@ -20,7 +18,8 @@ from behaviors.errors import StackError
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.registry.node_registry import by_json_type
-from lcmtypes.channels import BEHAVIOR_TREE, DEFAULT_LCM_URL
+from lcmtypes.channels import BEHAVIOR_TREE
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 
 NO_ROBOT = 3
 
@@ -154,21 +153,16 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     logging.basicConfig(level=logging.WARNING, format="behavior-client: %(message)s")
-    url = os.environ.get("LCM_DEFAULT_URL", DEFAULT_LCM_URL)
     try:
-        lc = lcm.LCM(url)
-    except RuntimeError as error:
-        print(
-            f"behavior-client: cannot open LCM at {url}: {error} (multicast needs a route: "
-            "ip route add 239.0.0.0/8 dev lo)",
-            file=sys.stderr,
-        )
+        lc = open_lcm()
+    except LcmUnavailableError as error:
+        print(f"behavior-client: {error}", file=sys.stderr)
         return 1
     client = BehaviorClient(lc)
     if not client.wait_for_robot(args.timeout):
         print(
             f"behavior-client: no robot answered on {BEHAVIOR_TREE} within {args.timeout:g} s "
-            f"(LCM {url}); is bin/behavior running with the same LCM_DEFAULT_URL?",
+            f"(LCM {lcm_url()}); is bin/behavior running with the same LCM_DEFAULT_URL?",
             file=sys.stderr,
         )
         return NO_ROBOT

@@ -4,18 +4,15 @@ from __future__ import annotations
 
 import argparse
 import logging
-import os
 import signal
 import sys
 from pathlib import Path
-
-import lcm
 
 from behaviors.cli.outline import outline
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
-from lcmtypes.channels import DEFAULT_LCM_URL
+from lcmtypes.connection import LcmUnavailableError, open_lcm
 from robot.behavior.behavior_host import BehaviorHost
 
 
@@ -45,15 +42,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.dry_run:
         print("\n".join(outline(loaded.root, details=False)))
         return 0
-    url = os.environ.get("LCM_DEFAULT_URL", DEFAULT_LCM_URL)
     try:
-        lc = lcm.LCM(url)
-    except RuntimeError as error:
-        print(
-            f"behavior: cannot open LCM at {url}: {error} (multicast needs a route: "
-            "ip route add 239.0.0.0/8 dev lo)",
-            file=sys.stderr,
-        )
+        lc = open_lcm()
+    except LcmUnavailableError as error:
+        print(f"behavior: {error}", file=sys.stderr)
         return 1
     host = BehaviorHost(lc, loaded.root, rate_hz=args.rate)
     signal.signal(signal.SIGTERM, lambda *_: host.stop())
