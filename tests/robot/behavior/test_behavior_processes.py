@@ -95,7 +95,7 @@ def test_an_edit_through_one_client_is_shown_by_the_other(
 def test_a_restarted_client_sees_earlier_edits_and_the_robot_stays_up(
     url: str, robot: subprocess.Popen[str]
 ) -> None:
-    assert client(url, "--timeout", "20", "set", "/", "automaticExecution", "true").returncode == 0
+    assert client(url, "--timeout", "20", "set", "/", "concurrencyEnabled", "false").returncode == 0
     moved = client(url, "--timeout", "20", "move", "/Identify door/Look at door",
                    "/Approach door", "0")
     assert moved.returncode == 0, moved.stdout + moved.stderr
@@ -103,7 +103,8 @@ def test_a_restarted_client_sees_earlier_edits_and_the_robot_stays_up(
     assert shown.returncode == 0
     lines = shown.stdout.splitlines()
     assert lines[2].endswith("Look at door  [NeckAction]"), shown.stdout
-    assert any(line.startswith("execution: automaticExecution true") for line in lines)
+    assert any(line.startswith("execution:") and "concurrencyEnabled false" in line
+               for line in lines)
     assert robot.poll() is None
 
 
