@@ -35,11 +35,13 @@ class ControllerFeedback:
         self.footstep_events: list[Any] = []
         self.rejected: Counter[str] = Counter()
         lc.subscribe(channels.ROBOT_STATE, self._decoded(robot_state_estimate_t, self._state))
-        lc.subscribe(channels.CONTROLLER_STATUS,
-                     self._decoded(controller_status_t, self._controller))
+        lc.subscribe(
+            channels.CONTROLLER_STATUS, self._decoded(controller_status_t, self._controller)
+        )
         lc.subscribe(channels.TASK_STATUS, self._decoded(task_status_t, self._tasks))
-        lc.subscribe(channels.FOOTSTEP_STATUS,
-                     self._decoded(footstep_status_t, self.footstep_events.append))
+        lc.subscribe(
+            channels.FOOTSTEP_STATUS, self._decoded(footstep_status_t, self.footstep_events.append)
+        )
 
     def _decoded(self, message_type: Any, handler: Callable[[Any], None]) -> Callable[..., None]:
         def receive(channel: str, data: bytes) -> None:

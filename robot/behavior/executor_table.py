@@ -11,6 +11,13 @@ from robot.behavior.control.condition_node_executor import ConditionNodeExecutor
 from robot.behavior.control.fallback_node_executor import FallbackNodeExecutor
 from robot.behavior.control.goto_node_executor import GotoNodeExecutor
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.ability_hand_action_executor import AbilityHandActionExecutor
+from robot.behavior.motion.arm_action_executor import ArmActionExecutor
+from robot.behavior.motion.ez_gripper_action_executor import EZGripperActionExecutor
+from robot.behavior.motion.leg_action_executor import LegActionExecutor
+from robot.behavior.motion.neck_action_executor import NeckActionExecutor
+from robot.behavior.motion.pelvis_action_executor import PelvisActionExecutor
+from robot.behavior.motion.spine_action_executor import SpineActionExecutor
 from robot.behavior.motion.wait_action_executor import WaitActionExecutor
 from robot.behavior.node_executor import NodeExecutor
 from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
@@ -25,6 +32,13 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "BuildingExplorationDefinition": BuildingExplorationExecutor,
     "WaitActionDefinition": WaitActionExecutor,
     "SceneActionDefinition": SceneActionExecutor,
+    "NeckActionDefinition": NeckActionExecutor,
+    "SpineActionDefinition": SpineActionExecutor,
+    "PelvisActionDefinition": PelvisActionExecutor,
+    "LegActionDefinition": LegActionExecutor,
+    "ArmActionDefinition": ArmActionExecutor,
+    "AbilityHandActionDefinition": AbilityHandActionExecutor,
+    "EZGripperActionDefinition": EZGripperActionExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -122,7 +122,8 @@ class RootExecutor:
                         try_end = self._group(first, limit=last)[-1]
                     else:  # a subtree to try: all of its leaves (a nested fallback included)
                         try_end = max(
-                            self._index_of[node.id] for node in attempt.walk()
+                            self._index_of[node.id]
+                            for node in attempt.walk()
                             if node.id in self._index_of
                         )
                     self._spans.append(_FallbackSpan(state, first, last, try_end))
