@@ -19,6 +19,7 @@ from robot.behavior.motion.neck_action_executor import NeckActionExecutor
 from robot.behavior.motion.pelvis_action_executor import PelvisActionExecutor
 from robot.behavior.motion.spine_action_executor import SpineActionExecutor
 from robot.behavior.motion.wait_action_executor import WaitActionExecutor
+from robot.behavior.motion.walk_action_executor import WalkActionExecutor
 from robot.behavior.node_executor import NodeExecutor
 from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
 from robot.behavior.scene.scene_action_executor import SceneActionExecutor
@@ -39,6 +40,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "ArmActionDefinition": ArmActionExecutor,
     "AbilityHandActionDefinition": AbilityHandActionExecutor,
     "EZGripperActionDefinition": EZGripperActionExecutor,
+    "WalkActionDefinition": WalkActionExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -245,11 +245,11 @@ def test_deleting_the_next_leaf_makes_its_successor_next() -> None:
 
 
 def test_a_leaf_type_without_an_executor_fails_that_node_only() -> None:
-    runner = Runner(node("ActionSequence", "root", node("WalkAction", "walk"), wait("b")))
+    runner = Runner(node("ActionSequence", "root", node("MimicAction", "mimic"), wait("b")))
     runner.tick()
-    walk = runner.leaf("walk")
-    assert walk.has_failed and runner.control.automatic_execution is False
-    assert "no executor for WalkActionDefinition" in walk.recent_log_messages[-1]["message"]
+    mimic = runner.leaf("mimic")
+    assert mimic.has_failed and runner.control.automatic_execution is False
+    assert "no executor for MimicActionDefinition" in mimic.recent_log_messages[-1]["message"]
 
 
 def test_an_unknown_frame_fails_the_condition_with_the_name_in_its_log() -> None:

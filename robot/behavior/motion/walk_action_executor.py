@@ -1,0 +1,124 @@
+"""Executor of the WalkAction node type."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+
+from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
+from behaviors.nodes.motion.walk_action_state import WalkActionState
+from lcmtypes import channels, footstep_list_t, footstep_status_t, footstep_t
+from robot.behavior.action_executor import ActionExecutor
+from robot.behavior.action_outcome import ActionOutcome
+from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.footstep_planner import PlannedStep, plan_footsteps
+from robot.behavior.motion.trajectory_tracking import pose_message, resolve_in_world
+
+POSITION_TOLERANCE_M = 0.05
+YAW_TOLERANCE_DEG = 5.0
+FINAL_TRANSFER_S = 0.5
+
+
+class WalkActionExecutor(ActionExecutor):
+    """Walks to a goal (through waypoints) with planned steps, or takes authored footsteps.
+
+    Goals, waypoints and footsteps are authored in ``parentFrameName`` and resolved in World
+    when the walk starts. The steps go to the controller as one footstep list; the walk
+    succeeds when every step has completed and the mid-feet frame is within 5 cm and 5 degrees
+    of the goal (for authored footsteps: of the last step pair). Preview plans and commands
+    nothing.
+    """
+
+    state: WalkActionState
+
+    def __init__(self, state: WalkActionState) -> None:
+        super().__init__(state)
+        self.plan: list[PlannedStep] = []
+        self.command_id = 0
+        self.completed: set[int] = set()
+        self.goal_in_world = pin.SE3.Identity()
+
+    def trigger(self, context: ExecutionContext) -> None:
+        definition = self.state.definition
+        assert isinstance(definition, WalkActionDefinition)
+        frame = str(definition.parent_frame_name)
+        if definition.mode == "MANUAL_FOOTSTEPS":
+            self.plan = [
+                PlannedStep(
+                    str(step["side"]),
+                    resolve_in_world(
+                        context, {**step, "pitchInDegrees": 0.0, "rollInDegrees": 0.0}, frame
+                    ),
+                )
+                for step in definition.footsteps
+            ]
+            if not self.plan:
+                raise ValueError("MANUAL_FOOTSTEPS with no footsteps; author some or use PLANNER")
+            ends = {step.side: step.sole_in_world for step in self.plan}
+            self.goal_in_world = context.frames.pose_in_world("MidFeetZUp")
+            if len(ends) == 2:
+                middle = (ends["LEFT"].translation + ends["RIGHT"].translation) / 2
+                self.goal_in_world = pin.SE3(ends["LEFT"].rotation, middle)
+        else:
+            goals = [resolve_in_world(context, point, frame) for point in definition.waypoints]
+            goals.append(resolve_in_world(context, definition.goal_pose, frame))
+            self.goal_in_world = goals[-1]
+            self.plan = plan_footsteps(
+                context.frames.pose_in_world("LeftSole"),
+                context.frames.pose_in_world("RightSole"),
+                goals,
+                float(definition.max_step_length),
+                math.radians(float(definition.max_step_yaw_in_degrees)),
+            )
+        step_s = float(definition.swing_duration) + float(definition.transfer_duration)
+        self.state.total_footsteps = len(self.plan)
+        self.state.completed_footsteps = 0
+        self.state.nominal_execution_duration = len(self.plan) * step_s + FINAL_TRANSFER_S
+        self.completed = set()
+        message = footstep_list_t()
+        message.execution_mode = footstep_list_t.OVERRIDE
+        message.swing_duration_s = float(definition.swing_duration)
+        message.swing_height_m = float(definition.swing_height)
+        message.transfer_duration_s = float(definition.transfer_duration)
+        message.final_transfer_duration_s = FINAL_TRANSFER_S
+        # queued now for its id, filled below: the outbox is published after the tick
+        self.command_id = context.command(channels.CONTROLLER_FOOTSTEPS, message)
+        message.footsteps = []
+        for index, step in enumerate(self.plan):
+            footstep = footstep_t()
+            footstep.footstep_id = self.command_id * 1000 + index
+            footstep.side = footstep_t.LEFT if step.side == "LEFT" else footstep_t.RIGHT
+            footstep.sole_pose = pose_message(step.sole_in_world)
+            footstep.swing_duration_s = footstep.swing_height_m = 0.0  # the list's defaults
+            message.footsteps.append(footstep)
+        message.num_footsteps = len(message.footsteps)
+
+    def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
+        for event in context.footstep_events:
+            if event.command_id == self.command_id and event.status == footstep_status_t.COMPLETED:
+                self.completed.add(event.footstep_index)
+        self.state.completed_footsteps = len(self.completed)
+        mid_feet = context.frames.pose_in_world("MidFeetZUp")
+        error = self.goal_in_world.actInv(mid_feet)
+        self.state.position_error = float(np.linalg.norm(error.translation[:2]))
+        self.state.orientation_error = abs(
+            math.degrees(float(pin.rpy.matrixToRpy(error.rotation)[2]))
+        )
+        if len(self.completed) < len(self.plan):
+            return ActionOutcome.RUNNING
+        if (
+            self.state.position_error <= POSITION_TOLERANCE_M
+            and self.state.orientation_error <= YAW_TOLERANCE_DEG
+        ):
+            return ActionOutcome.SUCCEEDED
+        if context.now_s - self.start_s > self.state.nominal_execution_duration:
+            self.state.log(
+                "ERROR",
+                f"all steps done but {self.state.position_error:.3f} m and "
+                f"{self.state.orientation_error:.1f} deg from the goal",
+                context.now_s,
+            )
+            return ActionOutcome.FAILED
+        return ActionOutcome.RUNNING
