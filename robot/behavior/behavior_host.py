@@ -15,8 +15,10 @@ from behaviors.sync.tree_replica import TreeReplica
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.root_executor import RootExecutor
+from robot.model.robot_description import load_robot_description
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.process.robot_clock import RobotClock
+from robot.state.robot_frames import RobotFrames, from_state_message
 
 LOG = logging.getLogger(__name__)
 
@@ -43,10 +45,16 @@ class BehaviorHost:
         self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
         self.executor: RootExecutor | None = None
         self.context = ExecutionContext(scene=self.scene)
-        self.feedback = ControllerFeedback(lc)
+        self.robot_frames = RobotFrames(load_robot_description())
+        self.feedback = ControllerFeedback(lc, on_state=self._update_frames)
         self.lc = lc
+        self.progress: list[tuple[float, str, str]] = []
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
         self.stopped = False
+
+    def _update_frames(self, state: Any) -> None:
+        pelvis_in_world, joints = from_state_message(state)
+        self.robot_frames.update(self.context.frames, pelvis_in_world, joints)
 
     def execute(self, replica: TreeReplica) -> None:
         """The local work of a tick: run the tree (a new executor when the tree is replaced)."""
@@ -63,7 +71,11 @@ class BehaviorHost:
             self.lc.publish(channel, message.encode())
         self.context.outbox.clear()
         for event, leaf in self.executor.events:
-            LOG.info("%s %s", event, tree.path_of(leaf) if leaf.id in tree else leaf.name)
+            path = tree.path_of(leaf) if leaf.id in tree else leaf.name
+            self.progress.append((replica.now_s, event, path))
+            LOG.info("%s %s", event, path)
+            if event == "failed" and leaf.recent_log_messages:
+                LOG.info("  %s", leaf.recent_log_messages[-1]["message"])
         self.executor.events.clear()
 
     def stop(self) -> None:

@@ -21,8 +21,16 @@ def run(*command: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
 
 
 @pytest.mark.slow
+def test_demo_runs_a_behavior_on_the_kinematic_robot_and_exits_zero() -> None:
+    result = run("bin/demo", "--quiet", "--tree", "gestures/Wave.json")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "== gestures/Wave.json on the KINEMATIC robot" in result.stdout
+    assert "1 of 1 behaviors succeeded on the kinematic robot" in result.stdout
+
+
+@pytest.mark.slow
 def test_demo_explains_the_whole_library_and_exits_zero() -> None:
-    result = run("bin/demo", "--plans")
+    result = run("bin/demo", "--explain", "--plans")
     assert result.returncode == 0, result.stdout + result.stderr
     assert "== explore/ExploreBuilding.json" in result.stdout
     assert "library files valid; 20 of 20 node types used" in result.stdout

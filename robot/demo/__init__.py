@@ -1,0 +1,1 @@
+"""The demo: the behavior stack running behaviors on a robot, start to finish."""

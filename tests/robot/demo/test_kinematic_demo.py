@@ -1,0 +1,22 @@
+"""Behaviors from the library run end to end on the kinematic robot."""
+
+from __future__ import annotations
+
+from behaviors.io.behavior_file_loader import BehaviorFileLoader
+from robot.demo.kinematic_demo import run_behavior
+
+
+def test_look_around_runs_every_leaf_on_the_kinematic_robot() -> None:
+    run = run_behavior(BehaviorFileLoader().load("look/LookAround.json").root, echo=False)
+    assert run.succeeded, run.failures
+    assert run.started == run.leaves == 9
+    assert 10.0 < run.robot_time_s < 20.0  # the authored durations, not host speed
+
+
+def test_a_behavior_with_a_leaf_that_cannot_run_fails_and_says_why() -> None:
+    run = run_behavior(BehaviorFileLoader().load("gestures/Stretch.json").root, echo=False)
+    assert not run.succeeded
+    assert run.failures == [
+        "Leave any replay: NotImplementedError: no executor for MimicActionDefinition yet; "
+        "this robot cannot run it"
+    ]
