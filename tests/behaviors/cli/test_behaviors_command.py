@@ -81,7 +81,8 @@ def test_show_prints_an_outline(capsys: Capture) -> None:
     assert main(["show", "gestures/Wave.json"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0] == "gestures/Wave.json  [ActionSequence]"
-    assert lines[1].startswith("├── Raise right arm  [ArmAction]")
+    assert lines[1].startswith("├── Open gripper  [EZGripperAction]")
+    assert lines[2].startswith("├── Raise right arm  [ArmAction]  after: Beginning")
     assert any(line.startswith("│   ├── More waves  [ConditionNode]") for line in lines)
     assert lines[-1].startswith("└── Lower right arm  [ArmAction]")
 
