@@ -17,6 +17,7 @@ from robot.behavior.motion.ez_gripper_action_executor import EZGripperActionExec
 from robot.behavior.motion.leg_action_executor import LegActionExecutor
 from robot.behavior.motion.neck_action_executor import NeckActionExecutor
 from robot.behavior.motion.pelvis_action_executor import PelvisActionExecutor
+from robot.behavior.motion.screw_primitive_action_executor import ScrewPrimitiveActionExecutor
 from robot.behavior.motion.spine_action_executor import SpineActionExecutor
 from robot.behavior.motion.wait_action_executor import WaitActionExecutor
 from robot.behavior.motion.walk_action_executor import WalkActionExecutor
@@ -41,6 +42,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "AbilityHandActionDefinition": AbilityHandActionExecutor,
     "EZGripperActionDefinition": EZGripperActionExecutor,
     "WalkActionDefinition": WalkActionExecutor,
+    "ScrewPrimitiveActionDefinition": ScrewPrimitiveActionExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -10,21 +10,19 @@ import numpy as np
 from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 from behaviors.nodes.motion.arm_action_state import ArmActionState
-from lcmtypes import arm_trajectory_t, channels, hand_pose_trajectory_t, pose3d_t
+from lcmtypes import arm_trajectory_t, channels
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.trajectory_tracking import (
     TaskTracker,
     check_joint_targets,
+    hand_pose_message,
     joint_targets_rad,
     pose_waypoint,
     resolve_in_world,
     robot_description,
 )
-
-CONTROLLER_DEFAULT_WEIGHT = -1.0
-"""A negative task weight asks the controller for its default."""
 
 
 class ArmActionExecutor(ActionExecutor):
@@ -97,18 +95,7 @@ class ArmActionExecutor(ActionExecutor):
         palm_in_world = resolve_in_world(
             context, definition.palm_pose, definition.palm_parent_frame_name
         )
-        message = hand_pose_trajectory_t()
-        message.side = (
-            hand_pose_trajectory_t.LEFT if side == "LEFT" else hand_pose_trajectory_t.RIGHT
-        )
-        message.execution_mode = hand_pose_trajectory_t.OVERRIDE
-        message.frame_name = WORLD_FRAME_NAME
-        message.control_frame = pose3d_t()
-        message.control_frame.orientation.w = 1.0  # the palm itself
-        for weights in (message.position_weights, message.orientation_weights):
-            weights.x = weights.y = weights.z = CONTROLLER_DEFAULT_WEIGHT
-        message.num_waypoints = 1
-        message.waypoints = [pose_waypoint(duration_s, palm_in_world)]
+        message = hand_pose_message(side, [pose_waypoint(duration_s, palm_in_world)])
         position_m = np.round(palm_in_world.translation, 3).tolist()
         self.state.log(
             "INFO",

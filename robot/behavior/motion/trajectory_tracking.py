@@ -13,9 +13,10 @@ import pinocchio as pin
 
 from behaviors.errors import StackError
 from behaviors.frames.pose3d import Pose3D
+from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
-from lcmtypes import pose3d_t, se3_waypoint_t
+from lcmtypes import hand_pose_trajectory_t, pose3d_t, se3_waypoint_t
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.model.robot_description import RobotDescription, load_robot_description
@@ -134,6 +135,25 @@ def pose_waypoint(time_s: float, pose: pin.SE3) -> Any:
     waypoint.time_s = float(time_s)
     waypoint.pose = pose_message(pose)
     return waypoint
+
+
+CONTROLLER_DEFAULT_WEIGHT = -1.0
+"""A negative task weight asks the controller for its default."""
+
+
+def hand_pose_message(side: str, waypoints: list[Any]) -> Any:
+    """A ``hand_pose_trajectory_t`` moving one palm through world waypoints (OVERRIDE)."""
+    message = hand_pose_trajectory_t()
+    message.side = hand_pose_trajectory_t.LEFT if side == "LEFT" else hand_pose_trajectory_t.RIGHT
+    message.execution_mode = hand_pose_trajectory_t.OVERRIDE
+    message.frame_name = WORLD_FRAME_NAME
+    message.control_frame = pose3d_t()
+    message.control_frame.orientation.w = 1.0  # the palm itself
+    for weights in (message.position_weights, message.orientation_weights):
+        weights.x = weights.y = weights.z = CONTROLLER_DEFAULT_WEIGHT
+    message.num_waypoints = len(waypoints)
+    message.waypoints = waypoints
+    return message
 
 
 class TaskTracker:
