@@ -133,7 +133,7 @@ def lcm_sources() -> dict[str, str]:
             f"int64_t previous_parent_ids{per_node};  // where the last move took it from",
             f"double previous_positions{per_node};",
             f"int32_t content_hashes{per_node};  // hash of the definition's field records",
-            f"int32_t status_versions{per_node};  // robot: +1 whenever the node's status changes",
+            f"int64_t status_versions{per_node};  // robot: +1 whenever the node's status changes",
             f"int8_t flags{per_node};  // 1: full payload below; 2: sender needs full data",
             "int32_t number_of_tombstones;  // deleted nodes, so stale copies stay deleted",
             "int64_t tombstone_ids[number_of_tombstones];",

@@ -82,6 +82,7 @@ class TreeReplica:
         self._sent_hash: dict[int, int] = {}
         self._hash_cache: dict[int, tuple[int, int]] = {}
         self._status_version: dict[int, int] = {}
+        self._status_count = 0
         self._sent_status_version: dict[int, int] = {}
         self._last_header: dict[int, NodeHeader] = {}
         self._peer_joined = True
@@ -467,8 +468,11 @@ class TreeReplica:
             status_changed = False
             if self.role is ReplicaRole.ROBOT:
                 fresh = [field for field in state.fields.values() if getattr(field, "fresh", False)]
-                if fresh:
-                    self._status_version[node_id] = self._status_version.get(node_id, 0) + 1
+                if fresh or node_id not in self._status_version:
+                    # one counter for the whole replica, and a new version for a node seen anew:
+                    # a node deleted and made again never reuses a version an operator mirrored
+                    self._status_count += 1
+                    self._status_version[node_id] = self._status_count
                     for field in fresh:
                         field.fresh = False  # type: ignore[union-attr]
                 status_changed = self._status_version.get(

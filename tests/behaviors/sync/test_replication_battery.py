@@ -647,8 +647,10 @@ def test_replicas_converge_and_keep_every_edit(seed: int) -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", SLOW_SEEDS)
 def test_replicas_converge_and_keep_every_edit_heavy(seed: int) -> None:
+    # delays of up to 8 ticks per hop: a header set (30 ticks), a request and its payload
+    # can take 30 + 3 * 8 ticks to heal a loss, so the quiet phase is longer than the fast one's
     run_battery(
-        seed, Settings(ticks=400, quiet_ticks=40, max_delay=8, tree="door/DoorTraversal.json")
+        seed, Settings(ticks=400, quiet_ticks=90, max_delay=8, tree="door/DoorTraversal.json")
     )
 
 
