@@ -1,0 +1,1 @@
+"""Controllers that turn robot state or sensors into joint commands."""

@@ -1,0 +1,111 @@
+"""``bin/scenario``: runs a named scenario on the multi-process stack and reports its metrics."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+
+from robot.scenario.scenario_errors import ScenarioError
+from robot.scenario.scenario_registry import SCENARIOS, scenario
+from robot.scenario.scenario_runner import ScenarioResult, ScenarioRunner
+
+PROG = "scenario"
+# set inside the namespace so the re-executed harness does not unshare again
+NETNS_MARKER = "HUMANOID_IN_NETNS"
+
+
+def parse_params(pairs: list[str]) -> dict[str, str]:
+    """``KEY=VALUE`` pairs as a dict; raises ScenarioError on a malformed pair."""
+    params: dict[str, str] = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key:
+            raise ScenarioError(f"--param {pair!r}: expected KEY=VALUE")
+        params[key] = value
+    return params
+
+
+def isolated_command(argv: list[str]) -> list[str]:
+    """The command that re-runs this harness inside a private network namespace."""
+    inner = [arg for arg in argv if arg != "--isolated"]
+    script = 'ip link set lo up && ip route add 239.0.0.0/8 dev lo && exec "$@"'
+    return [
+        "unshare",
+        "--net",
+        "--map-root-user",
+        "env",
+        f"{NETNS_MARKER}=1",
+        "bash",
+        "-c",
+        script,
+        "bash",
+        sys.executable,
+        "-m",
+        "robot.scenario.scenario_command",
+        *inner,
+    ]
+
+
+def format_result(result: ScenarioResult) -> str:
+    """The human-readable report."""
+    verdict = "SUCCESS" if result.success else "FAILURE"
+    lines = [
+        f"scenario {result.scenario}: {verdict}{' (fell)' if result.fell else ''} after "
+        f"{result.robot_time_s:.3f} s robot time in {result.wall_time_s:.1f} s wall time",
+        "  params: " + ", ".join(f"{key}={value:g}" for key, value in result.params.items()),
+    ]
+    for key, value in result.metrics.items():
+        shown = "n/a" if math.isnan(value) else f"{value:.6g}"
+        lines.append(f"  {key}: {shown}")
+    if result.error:
+        lines.append(f"  error: {result.error}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run bin/scenario; exit 0 on success, 1 on failure, 2 on bad usage."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    listing = "\n".join(f"  {name}: {s.description}" for name, s in SCENARIOS.items())
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description=__doc__.split(": ", 1)[1],
+        epilog=f"scenarios:\n{listing}",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("name", help="the scenario: " + ", ".join(SCENARIOS))
+    parser.add_argument("--param", action="append", default=[], help="KEY=VALUE override")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the sim's world")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument(
+        "--isolated", action="store_true", help="run inside a private network namespace"
+    )
+    args = parser.parse_args(argv)
+    try:
+        definition = scenario(args.name)
+        params = definition.parameters(parse_params(args.param))
+    except ScenarioError as error:
+        print(f"{PROG}: {error}", file=sys.stderr)
+        return 2
+    if args.isolated and not os.environ.get(NETNS_MARKER):
+        if shutil.which("unshare") is None:
+            print(f"{PROG}: --isolated needs unshare (util-linux)", file=sys.stderr)
+            return 2
+        os.execvp("unshare", isolated_command(argv))
+    try:
+        result = ScenarioRunner(definition, params, seed=args.seed).run()
+    except ScenarioError as error:
+        print(f"{PROG}: {error}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(result.as_json()), flush=True)
+    else:
+        print(format_result(result), flush=True)
+    return 0 if result.success else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
