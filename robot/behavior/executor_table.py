@@ -15,6 +15,7 @@ from robot.behavior.motion.ability_hand_action_executor import AbilityHandAction
 from robot.behavior.motion.arm_action_executor import ArmActionExecutor
 from robot.behavior.motion.ez_gripper_action_executor import EZGripperActionExecutor
 from robot.behavior.motion.leg_action_executor import LegActionExecutor
+from robot.behavior.motion.mimic_action_executor import MimicActionExecutor
 from robot.behavior.motion.neck_action_executor import NeckActionExecutor
 from robot.behavior.motion.pelvis_action_executor import PelvisActionExecutor
 from robot.behavior.motion.screw_primitive_action_executor import ScrewPrimitiveActionExecutor
@@ -43,6 +44,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "EZGripperActionDefinition": EZGripperActionExecutor,
     "WalkActionDefinition": WalkActionExecutor,
     "ScrewPrimitiveActionDefinition": ScrewPrimitiveActionExecutor,
+    "MimicActionDefinition": MimicActionExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -244,12 +244,13 @@ def test_deleting_the_next_leaf_makes_its_successor_next() -> None:
     assert runner.started() == ["a", "c"]
 
 
-def test_a_leaf_type_without_an_executor_fails_that_node_only() -> None:
+def test_a_replay_without_a_file_fails_that_node_only() -> None:
     runner = Runner(node("ActionSequence", "root", node("MimicAction", "mimic"), wait("b")))
     runner.tick()
     mimic = runner.leaf("mimic")
     assert mimic.has_failed and runner.control.automatic_execution is False
-    assert "no executor for MimicActionDefinition" in mimic.recent_log_messages[-1]["message"]
+    assert "REPLAY needs a trajectoryFile" in mimic.recent_log_messages[-1]["message"]
+    assert runner.executor.next_index == 0
 
 
 def test_an_unknown_frame_fails_the_condition_with_the_name_in_its_log() -> None:

@@ -13,10 +13,10 @@ def test_look_around_runs_every_leaf_on_the_kinematic_robot() -> None:
     assert 10.0 < run.robot_time_s < 20.0  # the authored durations, not host speed
 
 
-def test_a_behavior_with_a_leaf_that_cannot_run_fails_and_says_why() -> None:
-    run = run_behavior(BehaviorFileLoader().load("gestures/Stretch.json").root, echo=False)
+def test_a_behavior_that_needs_perception_fails_and_says_why() -> None:
+    run = run_behavior(BehaviorFileLoader().load("table/ApproachTable.json").root, echo=False)
     assert not run.succeeded
     assert run.failures == [
-        "Leave any replay: NotImplementedError: no executor for MimicActionDefinition yet; "
-        "this robot cannot run it"
+        "Find table edge: no established 'TableEdge' in the behavior scene after 3 s "
+        "(is perception running?)"
     ]
