@@ -7,6 +7,7 @@ kinematic one, and every line it prints says so.
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 
 from behaviors.cli import library_demo
@@ -42,6 +43,7 @@ def main(argv: list[str] | None = None) -> int:
         "--limit", type=float, default=120.0, help="robot seconds each behavior may take"
     )
     args = parser.parse_args(argv)
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     if args.explain:
         extra = ["--library", args.library] if args.library else []
         return library_demo.main(extra + (["--plans"] if args.plans else []))

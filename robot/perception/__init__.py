@@ -1,0 +1,1 @@
+"""Perception: from the head camera to point clouds and detections."""
