@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from behaviors.fields.field_holder import FieldHolder
 from behaviors.fields.field_spec import FieldSpec, StatusSpec
-from behaviors.nodes.base.common_values import POSE, RATIO
+from behaviors.nodes.base.common_values import ANGLE, POSE, RATIO
 from behaviors.nodes.scene.scene_object_definition import SCENE_OBJECT_TYPES
 from behaviors.values.scalar_types import Boolean, Choice, Integer, Number, Text
 
@@ -30,6 +30,15 @@ class SceneObject(FieldHolder):
     confidence = StatusSpec("confidence", RATIO, 0.0, "detection confidence, 0 to 1")
     last_seen_time = StatusSpec(
         "lastSeenTime", Number("s"), 0.0, "robot time of the latest supporting detection [s]"
+    )
+    door_type = StatusSpec(
+        "doorType",
+        Choice("UNKNOWN", "LEFT_PUSH", "LEFT_PULL", "RIGHT_PUSH", "RIGHT_PULL"),
+        "UNKNOWN",
+        "a door frame's hinge side and opening direction, as perceived",
+    )
+    open_angle_in_degrees = StatusSpec(
+        "openAngleInDegrees", ANGLE, 0.0, "a door frame's panel angle from closed [deg]"
     )
     frozen = FieldSpec(
         "frozen",

@@ -50,6 +50,7 @@ class RootExecutor:
     - A goto continues at the first leaf at or under its target and completes at once; a
       missing target fails it. Checkpoints complete at once.
     - In preview mode, leaves compute what they would do, command nothing, and complete.
+    - Leaves under an inactive node (``isActive`` false) are skipped.
     - An exception inside an executor fails that node with its message in the node's log.
 
     Attributes:
@@ -200,16 +201,29 @@ class RootExecutor:
             return group
         for index in range(start + 1, end + 1):
             waited = self._waited[index]
-            if waited is not None and waited >= start:
+            if waited is not None and waited >= start or self._inactive(self.leaves[index]):
                 break
             group.append(index)
             if isinstance(self.leaves[index], GotoNodeState):
                 break
         return group
 
+    def _inactive(self, leaf: NodeState) -> bool:
+        """Whether the leaf is on a branch made inactive (one a door traversal did not choose)."""
+        node: NodeState | None = leaf
+        while node is not None:
+            if not node.is_active:
+                return True
+            node = node.parent
+        return False
+
     def _start_next(self, context: ExecutionContext) -> bool:
         """Start the next group if it may start now; return whether something started."""
         index = self.next_index
+        while index < len(self.leaves) and self._inactive(self.leaves[index]):
+            index += 1
+        if index != self.next_index:
+            self._set_next_index(index)
         if index >= len(self.leaves):
             return False
         manual = not self.control.automatic_execution

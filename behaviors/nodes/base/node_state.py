@@ -35,7 +35,8 @@ class NodeState(FieldHolder):
     definition_type: ClassVar[type[NodeDefinition]] = NodeDefinition
 
     is_active = StatusSpec(
-        "isActive", Boolean(), False, "whether the node is on the branch being executed"
+        "isActive", Boolean(), True,
+        "false on a branch a door traversal did not choose: execution skips its leaves",
     )
     recent_log_messages = StatusSpec(
         "recentLogMessages", LOG_MESSAGES, (), f"the last {MAX_LOG_MESSAGES} messages of this node"

@@ -71,13 +71,13 @@ def test_an_operator_mirrors_the_robot_status() -> None:
 
 def test_a_bad_status_in_a_payload_changes_nothing_and_names_the_field() -> None:
     robot = robot_state()
-    robot.is_active = True
+    robot.is_active = False
     message = robot.to_lcm()
     message.completed_footsteps = -1  # after isActive in field order
     mirror = WalkActionState(WalkActionDefinition(), node_id=7, role=ReplicaRole.OPERATOR)
     with pytest.raises(InvalidValueError, match="^completedFootsteps: expected at least 0"):
         mirror.mirror_lcm(message)
-    assert mirror.is_active is False
+    assert mirror.is_active is True
 
 
 def test_a_nan_status_in_a_payload_is_rejected() -> None:

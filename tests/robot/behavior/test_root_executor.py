@@ -276,3 +276,11 @@ def test_a_failing_inner_catch_is_caught_by_the_outer_fallback() -> None:
     runner = Runner(node("ActionSequence", "root", outer, wait("after")))
     runner.run()
     assert runner.started() == ["inner try", "inner catch", "outer catch", "after"]
+
+
+def test_leaves_under_an_inactive_node_are_skipped() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a", 0.1),
+                         node("ActionSequence", "branch", wait("b"), wait("c")), wait("d", 0.1)))
+    runner.tree.find("/branch").is_active = False
+    runner.run()
+    assert runner.started() == ["a", "d"] and runner.executor.finished
