@@ -2,19 +2,14 @@
 
 from __future__ import annotations
 
-import os
-
 import mujoco
 import numpy as np
 import pytest
 
 from lcmtypes import depth_image_t
-
-os.environ.setdefault("MUJOCO_GL", "egl")
-
-from robot.perception.depth_point_cloud import depth_array, points_in_world  # noqa: E402
-from robot.sim.camera_renderer import NO_DEPTH_NOISE, CameraRenderer  # noqa: E402
-from robot.sim.simulation import Simulation  # noqa: E402
+from robot.perception.depth_point_cloud import depth_array, points_in_world
+from robot.sim.camera_renderer import NO_DEPTH_NOISE, CameraRenderer
+from robot.sim.simulation import Simulation
 
 
 def geom_frame(sim: Simulation, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 
-# the GL back end is chosen when mujoco's rendering first loads; headless runs need egl or osmesa
-os.environ.setdefault("MUJOCO_GL", "egl")
+import pytest
 
-import pytest  # noqa: E402
-
-from lcmtypes import joint_command_t  # noqa: E402
-from robot.sim.simulation import Simulation  # noqa: E402
+from lcmtypes import joint_command_t
+from robot.sim.simulation import Simulation
 
 # stiff enough for legs and spine to carry the body without sagging backwards (kp 400 lets it fall
 # after about 1.5 s), soft for arms, neck and hands
