@@ -24,6 +24,7 @@ from robot.behavior.motion.wait_action_executor import WaitActionExecutor
 from robot.behavior.motion.walk_action_executor import WalkActionExecutor
 from robot.behavior.node_executor import NodeExecutor
 from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
+from robot.behavior.scene.door_traversal_executor import DoorTraversalExecutor
 from robot.behavior.scene.scene_action_executor import SceneActionExecutor
 
 EXECUTORS: dict[str, type[NodeExecutor]] = {
@@ -45,6 +46,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "WalkActionDefinition": WalkActionExecutor,
     "ScrewPrimitiveActionDefinition": ScrewPrimitiveActionExecutor,
     "MimicActionDefinition": MimicActionExecutor,
+    "DoorTraversalDefinition": DoorTraversalExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -22,3 +22,11 @@ class NodeExecutor:
 
     def update(self, context: ExecutionContext) -> None:
         """Every tick: keep status current (nothing for a plain grouping node)."""
+
+    def entry(self, leaf: NodeState, context: ExecutionContext) -> NodeState | None:
+        """When ``leaf``, below this node, is next: a node to continue at instead, or None."""
+        return None
+
+    def veto(self, leaf: NodeState, context: ExecutionContext) -> str | None:
+        """Why ``leaf``, below this node, must not start now (it then fails), or None."""
+        return None

@@ -50,7 +50,8 @@ class RootExecutor:
     - A goto continues at the first leaf at or under its target and completes at once; a
       missing target fails it. Checkpoints complete at once.
     - In preview mode, leaves compute what they would do, command nothing, and complete.
-    - Leaves under an inactive node (``isActive`` false) are skipped.
+    - Leaves under an inactive node (``isActive`` false) are skipped. A control node's executor
+      may redirect the next leaf (``entry``) or forbid starting it, which fails it (``veto``).
     - An exception inside an executor fails that node with its message in the node's log.
 
     Attributes:
@@ -208,6 +209,46 @@ class RootExecutor:
                 break
         return group
 
+    def _entry_index(self, index: int, context: ExecutionContext) -> int:
+        """The next leaf after skipping inactive branches and following redirects of ancestors."""
+        for _ in range(len(self.leaves) + 1):
+            while index < len(self.leaves) and self._inactive(self.leaves[index]):
+                index += 1
+            if index >= len(self.leaves):
+                return index
+            leaf = self.leaves[index]
+            target = None
+            for ancestor in self._ancestors(leaf):
+                executor = self.executors[ancestor.id]
+                found = self._guarded(executor, lambda e=executor: e.entry(leaf, context))
+                if isinstance(found, NodeState):
+                    target = found
+                    break
+            if target is None:
+                return index
+            redirected = self._first_leaf_at_or_after(target)
+            if redirected == index:
+                return index
+            index = redirected
+        return index
+
+    def _veto(self, leaf: NodeState, context: ExecutionContext) -> str | None:
+        for ancestor in self._ancestors(leaf):
+            executor = self.executors[ancestor.id]
+            reason = self._guarded(executor, lambda e=executor: e.veto(leaf, context))
+            if isinstance(reason, str):
+                return reason
+        return None
+
+    @staticmethod
+    def _ancestors(leaf: NodeState) -> list[NodeState]:
+        ancestors = []
+        node = leaf.parent
+        while node is not None:
+            ancestors.append(node)
+            node = node.parent
+        return ancestors
+
     def _inactive(self, leaf: NodeState) -> bool:
         """Whether the leaf is on a branch made inactive (one a door traversal did not choose)."""
         node: NodeState | None = leaf
@@ -219,12 +260,17 @@ class RootExecutor:
 
     def _start_next(self, context: ExecutionContext) -> bool:
         """Start the next group if it may start now; return whether something started."""
-        index = self.next_index
-        while index < len(self.leaves) and self._inactive(self.leaves[index]):
-            index += 1
+        index = self._entry_index(self.next_index, context)
         if index != self.next_index:
             self._set_next_index(index)
         if index >= len(self.leaves):
+            return False
+        reason = self._veto(self.leaves[index], context)
+        if reason is not None:
+            leaf = self.leaves[index]
+            leaf.log("ERROR", reason, context.now_s)
+            leaf.has_failed = True
+            self.control.automatic_execution = False
             return False
         manual = not self.control.automatic_execution
         if manual and not self.control.manual_step.pending:
