@@ -10,30 +10,22 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from lcmtypes import channels, sim_sensors_t
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
-from robot.estimation.estimation_errors import EstimationError
 from robot.estimation.state_estimator import StateEstimator
 from robot.model.robot_description import RobotDescription, load_robot_description
-from robot.process.heartbeat_publisher import HeartbeatPublisher
-
-LOG = logging.getLogger(__name__)
+from robot.process.sensor_process import SensorProcess
 
 PROCESS_NAME = "estimator"
 # the sim's control tick (MJCF timestep 0.002 s); only the heartbeat's health compares with it
 DEFAULT_EXPECTED_RATE_HZ = 500.0
-# short enough that SIGTERM/SIGINT and --duration are noticed promptly
-HANDLE_TIMEOUT_MS = 100
-# the first bad messages are all logged, then one in this many, so a broken sender cannot flood
-LOG_EVERY_BAD = 100
 
 
-class EstimatorProcess:
+class EstimatorProcess(SensorProcess):
     """Owns the LCM handle of a StateEstimator: decodes SIM_SENSORS, publishes ROBOT_STATE.
 
-    Every usable sensor message gives one ROBOT_STATE with the same utime; an undecodable or
-    unusable one is counted, logged, reported in the heartbeat and dropped. The HEARTBEAT
-    ("estimator") goes out at 2 Hz while sensor messages arrive.
+    Every usable sensor message gives one ROBOT_STATE with the same utime; the rest is
+    ``SensorProcess``'s: bad messages counted and dropped, the heartbeat ("estimator").
 
     Args:
         lc: the LCM handle.
@@ -43,6 +35,8 @@ class EstimatorProcess:
         **estimator_options: keyword arguments of ``StateEstimator``.
     """
 
+    output_channel = channels.ROBOT_STATE
+
     def __init__(
         self,
         lc: Any,
@@ -51,59 +45,14 @@ class EstimatorProcess:
         monotonic: Callable[[], float] = time.monotonic,
         **estimator_options: Any,
     ) -> None:
-        self.lc = lc
         self.estimator = StateEstimator(
             description or load_robot_description(), **estimator_options
         )
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, expected_rate_hz)
-        self.published = 0
-        self.bad_messages = 0
-        self.stopped = False
-        self._monotonic = monotonic
-        lc.subscribe(channels.SIM_SENSORS, self._on_sensors)
+        super().__init__(lc, PROCESS_NAME, expected_rate_hz, monotonic)
 
-    def _on_sensors(self, channel: str, data: bytes) -> None:
-        try:
-            sensors = sim_sensors_t.decode(data)
-            state = self.estimator.update(sensors)
-        except (ValueError, EstimationError) as error:
-            self._bad(channel, str(error))
-            return
-        self.lc.publish(channels.ROBOT_STATE, state.encode())
-        self.published += 1
-        self.heartbeat.iteration(self._monotonic(), state.utime)
-
-    def _bad(self, channel: str, reason: str) -> None:
-        self.bad_messages += 1
-        if self.bad_messages <= 10 or self.bad_messages % LOG_EVERY_BAD == 0:
-            LOG.warning("dropped a %s message (%d so far): %s", channel, self.bad_messages, reason)
-        self.heartbeat.error(f"bad {channel} message: {reason}")
-
-    def handle_pending(self) -> int:
-        """Handles every message already received, without waiting; returns how many."""
-        handled = 0
-        while self.lc.handle_timeout(0) > 0:
-            handled += 1
-        return handled
-
-    def stop(self) -> None:
-        """Ends ``run`` after the current message (safe from a signal handler)."""
-        self.stopped = True
-
-    def run(self, duration_s: float | None = None) -> None:
-        """Handles sensor messages as they come until ``stop`` or the duration is over.
-
-        Args:
-            duration_s: stop after this much wall time [s]; None runs until ``stop``.
-        """
-        start_s = self._monotonic()
-        while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
-            try:
-                self.lc.handle_timeout(HANDLE_TIMEOUT_MS)
-            except OSError:
-                # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
-                if self.stopped:
-                    return
+    def respond(self, sensors: Any) -> Any:
+        """The state estimate of one sensor message."""
+        return self.estimator.update(sensors)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -10,31 +10,23 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from lcmtypes import channels, sim_sensors_t
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from robot.control.pd_stand.pd_stand_controller import PdStandController
-from robot.control.pd_stand.pd_stand_errors import PdStandError
 from robot.model.robot_description import RobotDescription, load_robot_description
-from robot.process.heartbeat_publisher import HeartbeatPublisher
-
-LOG = logging.getLogger(__name__)
+from robot.process.sensor_process import SensorProcess
 
 PROCESS_NAME = "pd-stand"
 # the sim's control tick (MJCF timestep 0.002 s); only the heartbeat's health compares with it
 DEFAULT_EXPECTED_RATE_HZ = 500.0
-# short enough that SIGTERM/SIGINT and --duration are noticed promptly
-HANDLE_TIMEOUT_MS = 100
-# the first bad messages are all logged, then one in this many, so a broken sender cannot flood
-LOG_EVERY_BAD = 100
 
 
-class PdStandProcess:
+class PdStandProcess(SensorProcess):
     """Owns the LCM handle of a PdStandController: answers each SIM_SENSORS with a JOINT_COMMAND.
 
-    The command carries the sensors' utime, so the lockstep sim steps on it. An undecodable or
-    unusable sensor message is counted, logged, reported in the heartbeat and dropped (the sim
-    then times out on that tick and holds the previous command). The HEARTBEAT ("pd-stand") goes
-    out at 2 Hz while sensor messages arrive.
+    The command carries the sensors' utime, so the lockstep sim steps on it; an unusable sensor
+    message is dropped (the sim then times out on that tick and holds the previous command).
+    The rest is ``SensorProcess``'s, heartbeat "pd-stand" included.
 
     Args:
         lc: the LCM handle.
@@ -44,6 +36,8 @@ class PdStandProcess:
         **controller_options: keyword arguments of ``PdStandController``.
     """
 
+    output_channel = channels.JOINT_COMMAND
+
     def __init__(
         self,
         lc: Any,
@@ -52,50 +46,14 @@ class PdStandProcess:
         monotonic: Callable[[], float] = time.monotonic,
         **controller_options: Any,
     ) -> None:
-        self.lc = lc
         self.controller = PdStandController(
             description or load_robot_description(), **controller_options
         )
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, expected_rate_hz)
-        self.published = 0
-        self.bad_messages = 0
-        self.stopped = False
-        self._monotonic = monotonic
-        lc.subscribe(channels.SIM_SENSORS, self._on_sensors)
+        super().__init__(lc, PROCESS_NAME, expected_rate_hz, monotonic)
 
-    def _on_sensors(self, channel: str, data: bytes) -> None:
-        try:
-            command = self.controller.command(sim_sensors_t.decode(data))
-        except (ValueError, PdStandError) as error:
-            self.bad_messages += 1
-            if self.bad_messages <= 10 or self.bad_messages % LOG_EVERY_BAD == 0:
-                LOG.warning(
-                    "dropped a %s message (%d so far): %s", channel, self.bad_messages, error
-                )
-            self.heartbeat.error(f"bad {channel} message: {error}")
-            return
-        self.lc.publish(channels.JOINT_COMMAND, command.encode())
-        self.published += 1
-        self.heartbeat.iteration(self._monotonic(), command.utime)
-
-    def stop(self) -> None:
-        """Ends ``run`` after the current message (safe from a signal handler)."""
-        self.stopped = True
-
-    def run(self, duration_s: float | None = None) -> None:
-        """Answers sensor messages as they come until ``stop`` or the duration is over.
-
-        Args:
-            duration_s: stop after this much wall time [s]; None runs until ``stop``.
-        """
-        start_s = self._monotonic()
-        while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
-            try:
-                self.lc.handle_timeout(HANDLE_TIMEOUT_MS)
-            except OSError:
-                # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
-                if self.stopped:
-                    return
+    def respond(self, sensors: Any) -> Any:
+        """The joint command answering one sensor message."""
+        return self.controller.command(sensors)
 
 
 def main(argv: list[str] | None = None) -> int:
