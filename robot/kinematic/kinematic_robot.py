@@ -691,11 +691,7 @@ class KinematicRobot:
             start_s, start = queue.queue_start_s(self._now_s), tail.trajectory.final()
         trajectory = JointTrajectory(start_s, start, times_s, clamped)
         segment = Segment(message.command_id, trajectory, kind, target, control_frame, indices)
-        if override:
-            queue.override(segment)
-        else:
-            queue.queue(segment)
-        self._failures.pop(task_name, None)
+        self._enqueue(queue, segment, override, task_name)
 
     def _play_pose(
         self,
@@ -720,6 +716,12 @@ class KinematicRobot:
             start_s, start = queue.queue_start_s(self._now_s), tail.trajectory.final()
         trajectory = PoseTrajectory(start_s, start, times_s, tuple(poses))
         segment: Segment[pin.SE3] = Segment(command_id, trajectory, kind, target)
+        self._enqueue(queue, segment, override, task_name)
+
+    def _enqueue(
+        self, queue: TrajectoryQueue[Any], segment: Segment[Any], override: bool, task_name: str
+    ) -> None:
+        """Replace or extend a task's queue; a new command clears the task's last refusal."""
         if override:
             queue.override(segment)
         else:

@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import abc
 import logging
+import signal
+import sys
 import time
 from collections.abc import Callable
 from typing import Any
 
 from behaviors.errors import StackError
 from lcmtypes import channels, sim_sensors_t
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
@@ -18,6 +21,42 @@ LOG = logging.getLogger(__name__)
 HANDLE_TIMEOUT_MS = 100
 # the first bad messages are all logged, then one in this many, so a broken sender cannot flood
 LOG_EVERY_BAD = 100
+
+
+def serve(
+    process_name: str,
+    build: Callable[[Any], SensorProcess],
+    duration_s: float | None,
+    replies: str,
+) -> int:
+    """The ``main`` of a sensor process: open LCM, build, run until a signal, report; exit code.
+
+    Args:
+        process_name: the program's name, for its messages.
+        build: makes the process on the opened LCM handle.
+        duration_s: stop after this many seconds; None runs until SIGTERM or SIGINT.
+        replies: what its replies are called in the closing line, e.g. "states".
+    """
+    logging.basicConfig(level=logging.INFO, format=f"{process_name}: %(message)s")
+    try:
+        lc = open_lcm()
+    except LcmUnavailableError as error:
+        print(f"{process_name}: {error}", file=sys.stderr)
+        return 1
+    process = build(lc)
+    signal.signal(signal.SIGTERM, lambda *_: process.stop())
+    signal.signal(signal.SIGINT, lambda *_: process.stop())
+    print(
+        f"{process_name}: {channels.SIM_SENSORS} -> {process.output_channel} on {lcm_url()}",
+        flush=True,
+    )
+    process.run(duration_s)
+    print(
+        f"{process_name}: stopped after {process.published} {replies}, "
+        f"{process.bad_messages} bad messages",
+        flush=True,
+    )
+    return 0
 
 
 class SensorProcess(abc.ABC):

@@ -3,18 +3,15 @@
 from __future__ import annotations
 
 import argparse
-import logging
-import signal
 import sys
 import time
 from collections.abc import Callable
 from typing import Any
 
 from lcmtypes import channels
-from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from robot.control.pd_stand.pd_stand_controller import PdStandController
 from robot.model.robot_description import RobotDescription, load_robot_description
-from robot.process.sensor_process import SensorProcess
+from robot.process.sensor_process import SensorProcess, serve
 
 PROCESS_NAME = "pd-stand"
 # the sim's control tick (MJCF timestep 0.002 s); only the heartbeat's health compares with it
@@ -70,30 +67,16 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--duration", type=float, help="stop after this many seconds")
     args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.INFO, format=f"{PROCESS_NAME}: %(message)s")
-    try:
-        lc = open_lcm()
-    except LcmUnavailableError as error:
-        print(f"{PROCESS_NAME}: {error}", file=sys.stderr)
-        return 1
-    process = PdStandProcess(
-        lc,
-        expected_rate_hz=args.expected_rate,
-        gravity_compensation=not args.no_gravity_compensation,
+    return serve(
+        PROCESS_NAME,
+        lambda lc: PdStandProcess(
+            lc,
+            expected_rate_hz=args.expected_rate,
+            gravity_compensation=not args.no_gravity_compensation,
+        ),
+        args.duration,
+        "commands",
     )
-    signal.signal(signal.SIGTERM, lambda *_: process.stop())
-    signal.signal(signal.SIGINT, lambda *_: process.stop())
-    print(
-        f"{PROCESS_NAME}: {channels.SIM_SENSORS} -> {channels.JOINT_COMMAND} on {lcm_url()}",
-        flush=True,
-    )
-    process.run(args.duration)
-    print(
-        f"{PROCESS_NAME}: stopped after {process.published} commands, "
-        f"{process.bad_messages} bad messages",
-        flush=True,
-    )
-    return 0
 
 
 if __name__ == "__main__":
