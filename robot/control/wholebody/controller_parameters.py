@@ -1,0 +1,85 @@
+"""Weights, gains and limits of the whole-body controller, with units."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class ControllerParameters:
+    """Everything tunable of the whole-body controller.
+
+    Weights are relative: the momentum rows are in N and N m, the motion-task rows in m/s^2 and
+    rad/s^2, so a momentum weight counts about the mass squared more than the same task weight.
+
+    Attributes:
+        momentum_linear_weight_xy: horizontal linear momentum rate [-].
+        momentum_linear_weight_z: vertical linear momentum rate [-].
+        momentum_angular_weight: angular momentum rate [-].
+        cmp_feedback_gain: ``r = r_ref + k (xi - xi_ref)``, above 1 [-].
+        cmp_margin_m: the CMP stays this far inside the support polygon [m].
+        height_kp: pelvis height stiffness [1/s^2].
+        height_kd: pelvis height damping [1/s].
+        angular_momentum_damping: desired angular momentum rate per angular momentum [1/s].
+        support_foot_linear_weight: a support foot's linear acceleration [-].
+        support_foot_angular_weight: a support foot's angular acceleration [-].
+        support_foot_damping: a support foot's desired acceleration per velocity [1/s].
+        swing_foot_linear_weight: the swing foot's position [-].
+        swing_foot_angular_weight: the swing foot's orientation [-].
+        swing_kp: swing foot stiffness, position and orientation [1/s^2].
+        pelvis_orientation_weight: [-].
+        pelvis_orientation_kp: [1/s^2].
+        chest_orientation_weight: [-].
+        chest_orientation_kp: [1/s^2].
+        palm_linear_weight: a commanded palm's position [-].
+        palm_angular_weight: a commanded palm's orientation [-].
+        palm_kp: [1/s^2].
+        arm_joint_weight: arm joints in joint space [-].
+        neck_joint_weight: [-].
+        spine_joint_weight: [-].
+        hand_joint_weight: fingers and gripper [-].
+        leg_posture_weight: the legs' nominal posture, to settle the null space [-].
+        joint_kp: joint-space stiffness [1/s^2].
+        joint_acceleration_weight: regularization of every qdd [-].
+        rho_weight: regularization of every contact multiplier [-].
+        rho_min_n: the least force along each friction-cone basis vector [N].
+        friction_coefficient: the friction assumed at the soles, margin included [-].
+        joint_acceleration_limit: |qdd| of every joint [rad/s^2].
+        hand_kp_nm_per_rad: position gain of the finger and gripper motors (PD in the drive).
+        hand_kd_nm_s_per_rad: their velocity gain.
+    """
+
+    momentum_linear_weight_xy: float = 0.05
+    momentum_linear_weight_z: float = 0.05
+    momentum_angular_weight: float = 0.005
+    cmp_feedback_gain: float = 2.0
+    cmp_margin_m: float = 0.01
+    height_kp: float = 50.0
+    height_kd: float = 14.0
+    angular_momentum_damping: float = 5.0
+    support_foot_linear_weight: float = 50.0
+    support_foot_angular_weight: float = 5.0
+    support_foot_damping: float = 20.0
+    swing_foot_linear_weight: float = 30.0
+    swing_foot_angular_weight: float = 5.0
+    swing_kp: float = 400.0
+    pelvis_orientation_weight: float = 5.0
+    pelvis_orientation_kp: float = 100.0
+    chest_orientation_weight: float = 5.0
+    chest_orientation_kp: float = 100.0
+    palm_linear_weight: float = 10.0
+    palm_angular_weight: float = 5.0
+    palm_kp: float = 150.0
+    arm_joint_weight: float = 1.0
+    neck_joint_weight: float = 1.0
+    spine_joint_weight: float = 0.2
+    hand_joint_weight: float = 0.1
+    leg_posture_weight: float = 0.002
+    joint_kp: float = 100.0
+    joint_acceleration_weight: float = 1e-4
+    rho_weight: float = 1e-5
+    rho_min_n: float = 2.0
+    friction_coefficient: float = 0.6
+    joint_acceleration_limit: float = 300.0
+    hand_kp_nm_per_rad: float = 100.0
+    hand_kd_nm_s_per_rad: float = 5.0

@@ -1,0 +1,139 @@
+"""Builds the momentum-based whole-body QP of one tick (Koolen et al. 2016) and reads its answer.
+
+Decision variables ``x = [qdd, rho]``: the nv generalized accelerations, then four friction-cone
+multipliers per contact point. The objective weighs the centroidal momentum rate error, the
+motion tasks and a regularization; the constraints are the floating base's six rows of the
+equations of motion, ``rho >= rho_min`` and the joint acceleration bounds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import NamedTuple
+
+import numpy as np
+import numpy.typing as npt
+
+from robot.control.wholebody.motion_task import JointTask, MotionTask
+
+FloatArray = npt.NDArray[np.float64]
+
+
+class QpProblem(NamedTuple):
+    """``min 1/2 x'Hx + f'x`` s.t. ``A_eq x = b_eq`` and ``lower <= x <= upper``.
+
+    Attributes:
+        hessian: H, n x n, positive definite.
+        gradient: f, n.
+        equality_matrix: A_eq, 6 x n.
+        equality_vector: b_eq, 6.
+        lower: per-variable lower bounds (-inf for none).
+        upper: per-variable upper bounds (+inf for none).
+    """
+
+    hessian: FloatArray
+    gradient: FloatArray
+    equality_matrix: FloatArray
+    equality_vector: FloatArray
+    lower: FloatArray
+    upper: FloatArray
+
+
+class MomentumObjective(NamedTuple):
+    """The desired centroidal momentum rate and its weights.
+
+    Attributes:
+        desired_rate: linear [N] then angular [N m] momentum rate about the CoM, world axes.
+        weights: six non-negative weights [-].
+    """
+
+    desired_rate: FloatArray
+    weights: FloatArray
+
+
+class Regularization(NamedTuple):
+    """Small weights that keep the Hessian positive definite.
+
+    Attributes:
+        joint_acceleration: on every qdd [-].
+        rho: on every multiplier [-].
+    """
+
+    joint_acceleration: float = 1e-4
+    rho: float = 1e-5
+
+
+def build_qp(
+    *,
+    mass_matrix: FloatArray,
+    nonlinear_effects: FloatArray,
+    centroidal_matrix: FloatArray,
+    centroidal_drift: FloatArray,
+    contact_force_map: FloatArray,
+    momentum: MomentumObjective,
+    motion_tasks: Sequence[MotionTask],
+    joint_tasks: Sequence[JointTask],
+    regularization: Regularization,
+    rho_min: float,
+    joint_acceleration_lower: FloatArray,
+    joint_acceleration_upper: FloatArray,
+) -> QpProblem:
+    """The QP of one tick, assembled with whole-array operations.
+
+    Args:
+        mass_matrix: M, nv x nv.
+        nonlinear_effects: h = C v + g, nv.
+        centroidal_matrix: A, 6 x nv, so that the centroidal momentum is A v.
+        centroidal_drift: A-dot v, 6.
+        contact_force_map: J_c^T B, nv x n_rho (zero columns when no contact).
+        momentum: the desired momentum rate.
+        motion_tasks: frame tasks.
+        joint_tasks: joint-space tasks.
+        regularization: the small weights.
+        rho_min: lower bound of every multiplier [N].
+        joint_acceleration_lower: per joint (nv - 6) [rad/s^2].
+        joint_acceleration_upper: per joint (nv - 6) [rad/s^2].
+    """
+    nv = mass_matrix.shape[0]
+    n_rho = contact_force_map.shape[1]
+    n = nv + n_rho
+    rows = [centroidal_matrix, *(task.jacobian for task in motion_tasks)]
+    targets = [
+        momentum.desired_rate - centroidal_drift,
+        *(task.desired_acceleration - task.drift for task in motion_tasks),
+    ]
+    weights = np.concatenate([momentum.weights, *(task.weights for task in motion_tasks)])
+    stacked = np.vstack(rows)
+    target = np.concatenate(targets)
+    weighted = stacked * weights[:, np.newaxis]
+    hessian = np.zeros((n, n))
+    hessian[:nv, :nv] = stacked.T @ weighted
+    gradient = np.zeros(n)
+    gradient[:nv] = -(weighted.T @ target)
+    diagonal = np.full(n, regularization.rho)
+    diagonal[:nv] = regularization.joint_acceleration
+    for task in joint_tasks:
+        np.add.at(diagonal, task.indices, task.weights)
+        np.add.at(gradient, task.indices, -task.weights * task.desired_acceleration)
+    hessian[np.diag_indices(n)] += diagonal
+    # floating-base rows of M qdd + h = J_c^T B rho
+    equality_matrix = np.hstack([mass_matrix[:6], -contact_force_map[:6]])
+    equality_vector = -nonlinear_effects[:6]
+    lower = np.full(n, -np.inf)
+    upper = np.full(n, np.inf)
+    lower[6:nv] = joint_acceleration_lower
+    upper[6:nv] = joint_acceleration_upper
+    lower[nv:] = rho_min
+    return QpProblem(hessian, gradient, equality_matrix, equality_vector, lower, upper)
+
+
+def joint_torques(
+    solution: FloatArray,
+    mass_matrix: FloatArray,
+    nonlinear_effects: FloatArray,
+    contact_force_map: FloatArray,
+) -> FloatArray:
+    """Inverse dynamics: ``M qdd + h - J_c^T B rho``, the nv generalized forces of a solution."""
+    nv = mass_matrix.shape[0]
+    qdd, rho = solution[:nv], solution[nv:]
+    return np.asarray(mass_matrix @ qdd + nonlinear_effects - contact_force_map @ rho, dtype=float)
