@@ -38,6 +38,10 @@ BEHAVIOR_SCENE = "BEHAVIOR_SCENE"  # behavior_scene_t: one per replica per tick,
 CLOCK_PING = "CLOCK_PING"  # clock_ping_t: 5 Hz per peer
 CLOCK_PONG = "CLOCK_PONG"  # clock_pong_t: one per ping heard
 
+# AI2R: the tree's interface to an external reasoning module.
+AI2R_STATUS = "AI2R_STATUS"  # ai2r_status_t: each AI2R node, 10 Hz and after each command
+AI2R_COMMAND = "AI2R_COMMAND"  # ai2r_command_t: goto requests from the reasoning module
+
 # Every process.
 HEARTBEAT = "HEARTBEAT"  # heartbeat_t: 2 Hz per process
 
@@ -73,6 +77,8 @@ CHANNEL_TYPES: dict[str, str] = {
     BEHAVIOR_SCENE: "behavior_scene_t",
     CLOCK_PING: "clock_ping_t",
     CLOCK_PONG: "clock_pong_t",
+    AI2R_STATUS: "ai2r_status_t",
+    AI2R_COMMAND: "ai2r_command_t",
     HEARTBEAT: "heartbeat_t",
     DETECTIONS: "detection_list_t",
     POINT_CLOUD: "point_cloud_t",

@@ -12,6 +12,7 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.root_executor import RootExecutor
@@ -27,8 +28,9 @@ class BehaviorHost:
     """The robot replica: it owns execution, so it runs with or without any operator.
 
     Each tick merges what operators sent, runs the tree (``RootExecutor``), and publishes the
-    tree and the behavior scene. Leaf types whose executor is not built yet fail when started,
-    saying so; the scene stays empty until perception fills it.
+    tree and the behavior scene. AI2R nodes take goto requests from AI2R_COMMAND and publish
+    their status through the outbox. Leaf types whose executor is not built yet fail when
+    started, saying so; the scene stays empty until perception fills it.
 
     Args:
         lc: the LCM handle.
@@ -47,6 +49,7 @@ class BehaviorHost:
         self.context = ExecutionContext(scene=self.scene)
         self.robot_frames = RobotFrames(load_robot_description())
         self.feedback = ControllerFeedback(lc, on_state=self._update_frames)
+        self.ai2r_inbox = AI2RCommandInbox(lc)
         self.lc = lc
         self.progress: list[tuple[float, str, str]] = []
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
@@ -66,6 +69,7 @@ class BehaviorHost:
         self.context.now_s = replica.now_s
         self.context.preview = bool(replica.control.preview_mode)
         self.feedback.fill(self.context)
+        self.ai2r_inbox.fill(self.context)
         self.executor.tick(self.context)
         for channel, message in self.context.outbox:
             self.lc.publish(channel, message.encode())

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from behaviors.frames.reference_frame_tree import ReferenceFrameTree
+from behaviors.nodes.base.node_state import NodeState
 
 
 @dataclass
@@ -28,6 +29,17 @@ class ExecutionContext:
         preview: actions show what they would do and command nothing.
         outbox: (channel, LCM message) pairs to publish after the tick.
         jump_to: set by a goto: the name of the node execution continues at ("Next" for none).
+        ai2r_commands: decoded ``ai2r_command_t`` received since the last tick, for AI2R nodes.
+        next_leaf: written by the root executor before the nodes' updates: the leaf at the next
+            execution index, or None past the end.
+        automatic_execution: written by the root executor before the updates: whether
+            automatic execution is on.
+        goto_request: set by an AI2R node's update: the node to continue at; the root executor
+            moves the next execution index to its first leaf, clears failure flags and turns
+            automatic execution on, after the updates of the tick.
+        stop_automatic_execution: set by a node's ``entry`` hook (an AI2R run that reached
+            its end): the root executor turns automatic execution off and starts nothing more
+            this tick.
     """
 
     now_s: float = 0.0
@@ -41,6 +53,11 @@ class ExecutionContext:
     preview: bool = False
     outbox: list[tuple[str, Any]] = field(default_factory=list)
     jump_to: str | None = None
+    ai2r_commands: list[Any] = field(default_factory=list)
+    next_leaf: NodeState | None = None
+    automatic_execution: bool = False
+    goto_request: NodeState | None = None
+    stop_automatic_execution: bool = False
     _next_command_id: int = 0
 
     def command(self, channel: str, message: Any) -> int:

@@ -23,6 +23,7 @@ from robot.behavior.motion.spine_action_executor import SpineActionExecutor
 from robot.behavior.motion.wait_action_executor import WaitActionExecutor
 from robot.behavior.motion.walk_action_executor import WalkActionExecutor
 from robot.behavior.node_executor import NodeExecutor
+from robot.behavior.scene.ai2r_node_executor import AI2RNodeExecutor
 from robot.behavior.scene.building_exploration_executor import BuildingExplorationExecutor
 from robot.behavior.scene.door_traversal_executor import DoorTraversalExecutor
 from robot.behavior.scene.scene_action_executor import SceneActionExecutor
@@ -47,6 +48,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
     "ScrewPrimitiveActionDefinition": ScrewPrimitiveActionExecutor,
     "MimicActionDefinition": MimicActionExecutor,
     "DoorTraversalDefinition": DoorTraversalExecutor,
+    "AI2RNodeDefinition": AI2RNodeExecutor,
 }
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 

@@ -48,7 +48,10 @@ class RootExecutor:
       that is a subtree. A try that succeeds skips the catch leaves. Fallbacks nest: the
       innermost fallback still trying catches.
     - A goto continues at the first leaf at or under its target and completes at once; a
-      missing target fails it. Checkpoints complete at once.
+      missing target fails it. Checkpoints complete at once. A node's update may request a
+      run from a node (``ExecutionContext.goto_request``, used by AI2R): the index moves there
+      after the updates, failure flags clear and automatic execution turns on; an ``entry``
+      hook may stop automatic execution (``ExecutionContext.stop_automatic_execution``).
     - In preview mode, leaves compute what they would do, command nothing, and complete.
     - Leaves under an inactive node (``isActive`` false) are skipped. A control node's executor
       may redirect the next leaf (``entry``) or forbid starting it, which fails it (``veto``).
@@ -178,8 +181,16 @@ class RootExecutor:
             for leaf in self.leaves:
                 leaf.has_failed = False
             self._try_failed.clear()
+        context.next_leaf = (
+            self.leaves[self.next_index] if self.next_index < len(self.leaves) else None
+        )
+        context.automatic_execution = bool(self.control.automatic_execution)
+        context.goto_request = None
         for executor in self.executors.values():
             self._guarded(executor, lambda executor=executor: executor.update(context))
+        if context.goto_request is not None:
+            self._take_goto_request(context.goto_request)
+            context.goto_request = None
         for leaf_id in sorted(self.executing, key=self._index_of.__getitem__):
             self._step(self.executors[leaf_id], context)  # type: ignore[arg-type]
         for _ in range(len(self.leaves) + 1):
@@ -263,6 +274,10 @@ class RootExecutor:
         index = self._entry_index(self.next_index, context)
         if index != self.next_index:
             self._set_next_index(index)
+        if context.stop_automatic_execution:
+            context.stop_automatic_execution = False
+            self.control.automatic_execution = False
+            return False
         if index >= len(self.leaves):
             return False
         reason = self._veto(self.leaves[index], context)
@@ -325,6 +340,23 @@ class RootExecutor:
             return False
         self._set_next_index(self._first_leaf_at_or_after(state))
         return True
+
+    def _take_goto_request(self, target: NodeState) -> None:
+        """An external request (AI2R) to run from ``target``: the index goes to its first leaf.
+
+        Like a goto it moves the index; unlike one it also clears failure flags and turns
+        automatic execution on, since the requester asks for a run, not only a position.
+        Leaves already executing run on.
+        """
+        if target.id not in self.tree:
+            LOG.warning("ignored a request to go to '%s': it is not in the tree", target.name)
+            return
+        for leaf in self.leaves:
+            leaf.has_failed = False
+        self._try_failed.clear()
+        self._set_next_index(self._first_leaf_at_or_after(target))
+        if not self.control.automatic_execution:
+            self.control.automatic_execution = True
 
     def _step(self, executor: ActionExecutor, context: ExecutionContext) -> None:
         outcome = self._guarded(executor, lambda: executor.step(context))
