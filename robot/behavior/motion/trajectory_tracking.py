@@ -162,7 +162,9 @@ class TaskTracker:
     Each tick, given ``context.task_status[task_name]``:
 
     - the task reports our command id: its errors are copied into the state; progress >= 1 with
-      both errors within tolerance is SUCCEEDED, anything else RUNNING;
+      both errors within tolerance is SUCCEEDED; inactive before progress 1 means the
+      controller refused or dropped it (an unreachable pose): FAILED with a log line saying how
+      far the robot is from the target; anything else RUNNING;
     - it reports another, non-zero id (not one of ours) that is newer than ours, or any other id
       after it had reported ours: our command was superseded, FAILED with a log line;
     - no status yet, an older id (the controller has not taken ours yet) or 0 (holding): RUNNING.
@@ -215,6 +217,19 @@ class TaskTracker:
             return task_id
         return None
 
+    def _dropped_message(self, linear_error_m: float, angular_error_rad: float) -> str:
+        if self.joint_space:
+            left = f"{math.degrees(angular_error_rad):.1f} deg from the target joint angles"
+        else:
+            left = (
+                f"{linear_error_m * 100.0:.1f} cm and {math.degrees(angular_error_rad):.1f} deg "
+                "from the target"
+            )
+        return (
+            f"the controller refused or dropped command {self.command_id} on task "
+            f"'{self.task_name}' before finishing (out of reach?); the robot is {left}"
+        )
+
     def update(self, state: ActionNodeState, context: ExecutionContext) -> ActionOutcome:
         """The outcome so far; copies the tracking errors into ``state``."""
         other_id = self.superseded_by(context)
@@ -233,6 +248,10 @@ class TaskTracker:
             (task.linear_error, task.angular_error), f"tracking errors of task '{self.task_name}'"
         )
         copy_errors(state, float(linear_error_m), float(angular_error_rad), self.joint_space)
+        if not task.active and task.progress < 1.0:
+            message = self._dropped_message(float(linear_error_m), float(angular_error_rad))
+            state.log("ERROR", message, context.now_s)
+            return ActionOutcome.FAILED
         within = (
             linear_error_m <= self.position_tolerance_m
             and angular_error_rad <= self.angular_tolerance_rad
