@@ -914,6 +914,10 @@ class KinematicRobot:
         message.tick_compute_time_s = 0.0
         message.tick_period_s = self._period_s
         message.ticks_overrun = 0
+        message.mode_reason = "kinematic robot"
+        message.commands_rejected = len(self.rejections)
+        last = self.rejections[-1] if self.rejections else None
+        message.last_rejection = "" if last is None else f"{last.channel}: {last.reason}"
         return message
 
     def task_status_message(self) -> task_status_t:

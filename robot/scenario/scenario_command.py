@@ -9,6 +9,7 @@ import os
 import shutil
 import sys
 
+from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_registry import SCENARIOS, scenario
 from robot.scenario.scenario_runner import ScenarioResult, ScenarioRunner
@@ -66,6 +67,21 @@ def format_result(result: ScenarioResult) -> str:
     return "\n".join(lines)
 
 
+def scenario_help(definition: ScenarioDefinition) -> str:
+    """The parameters of one scenario, with defaults and meanings."""
+    lines = [
+        f"usage: {PROG} {definition.name} [--param KEY=VALUE ...] [--seed N] [--json] [--isolated]",
+        "",
+        f"{definition.name}: {definition.description} (stack: {definition.stack})",
+        "",
+        "parameters:",
+    ]
+    for key, value in definition.defaults.items():
+        meaning = definition.help.get(key, "")
+        lines.append(f"  {key}={value:g}" + (f"  {meaning}" if meaning else ""))
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run bin/scenario; exit 0 on success, 1 on failure, 2 on bad usage."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -83,6 +99,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--isolated", action="store_true", help="run inside a private network namespace"
     )
+    named = [arg for arg in argv if not arg.startswith("-")]
+    if named and named[0] in SCENARIOS and ("--help" in argv or "-h" in argv):
+        print(scenario_help(SCENARIOS[named[0]]))
+        return 0
     args = parser.parse_args(argv)
     try:
         definition = scenario(args.name)

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import NamedTuple
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 from robot.scenario.scenario_errors import ScenarioParameterError
 
@@ -30,21 +31,31 @@ class PushSpec(NamedTuple):
 class ScenarioDefinition:
     """What a scenario runs and how it is judged.
 
-    Every scenario runs the lockstep sim on the flat world, the PD stand and the estimator. Its
-    parameters are numbers; ``duration_s`` (robot time) and ``min_pelvis_height_m`` (below it the
-    robot fell) are always present. A scenario with ``push_time_s`` sends a push on the pelvis of
-    ``push_force_{x,y,z}_n`` for ``push_duration_s``; one with ``max_position_error_m`` /
-    ``max_orientation_error_deg`` also requires the estimator to stay within them.
+    Every scenario runs the lockstep sim on the flat world and the estimator, with the PD
+    stand or the whole-body controller (``stack``). Its parameters are numbers;
+    ``duration_s`` (robot time) and ``min_pelvis_height_m`` (below it the robot fell) are always
+    present. A scenario with ``push_time_s`` sends a push on the pelvis: ``push_force_{x,y,z}_n``
+    for ``push_duration_s``, or ``push_impulse_n_s`` towards ``push_direction_deg`` (0 is +x,
+    90 is +y) spread over ``push_duration_s``. One with ``max_position_error_m`` /
+    ``max_orientation_error_deg`` also requires the estimator to stay within them, and any
+    ``max_<metric>`` parameter bounds that metric.
 
     Attributes:
         name: e.g. ``pd_stand``.
         description: one line for listings.
         defaults: parameter name to default value.
+        stack: ``pd_stand`` or ``controller``.
+        commands: builds the commands sent at ``command_time_s`` from the latest ROBOT_STATE,
+            and the targets the final ground truth is judged against; None sends nothing.
+        help: parameter name to what it means, for ``bin/scenario NAME --help``.
     """
 
     name: str
     description: str
     defaults: Mapping[str, float]
+    stack: str = "pd_stand"
+    commands: Callable[[Mapping[str, float], Any], Any] | None = None
+    help: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
 
     def parameters(self, overrides: Mapping[str, str | float]) -> dict[str, float]:
         """The defaults with ``overrides`` applied, each checked.
@@ -82,8 +93,14 @@ class ScenarioDefinition:
         """The push of a parameter set, None without ``push_time_s``."""
         if "push_time_s" not in params:
             return None
-        force = (params["push_force_x_n"], params["push_force_y_n"], params["push_force_z_n"])
-        return PushSpec(params["push_time_s"], "pelvis", force, params["push_duration_s"])
+        duration_s = params["push_duration_s"]
+        if "push_impulse_n_s" in params:
+            angle = math.radians(params["push_direction_deg"])
+            magnitude_n = params["push_impulse_n_s"] / duration_s
+            force = (magnitude_n * math.cos(angle), magnitude_n * math.sin(angle), 0.0)
+        else:
+            force = (params["push_force_x_n"], params["push_force_y_n"], params["push_force_z_n"])
+        return PushSpec(params["push_time_s"], "pelvis", force, duration_s)
 
     @staticmethod
     def judge(params: Mapping[str, float], metrics: Mapping[str, float]) -> tuple[bool, bool]:
@@ -98,4 +115,10 @@ class ScenarioDefinition:
             success = success and (
                 metrics["estimator_orientation_error_max_deg"] < params["max_orientation_error_deg"]
             )
+        for key, limit in params.items():
+            metric = key.removeprefix("max_")
+            if key.startswith("max_") and metric in metrics:
+                success = success and metrics[metric] <= limit
+        if metrics.get("controller_damping", 0.0) > 0.0:
+            success = False
         return success, fell

@@ -14,8 +14,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
-from lcmtypes import channels, ground_truth_t, robot_state_estimate_t, sim_control_t, vector3d_t
+from lcmtypes import (
+    channels,
+    controller_mode_t,
+    controller_status_t,
+    ground_truth_t,
+    robot_state_estimate_t,
+    sim_control_t,
+    vector3d_t,
+)
 from lcmtypes.connection import open_lcm
+from robot.scenario.controller_scenarios import evaluate
 from robot.scenario.scenario_definition import PushSpec, ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_metrics import ScenarioMetrics
@@ -96,10 +105,11 @@ class ScenarioResult:
 class ScenarioRunner:
     """Starts the processes of a scenario, watches GROUND_TRUTH and ROBOT_STATE, stops them.
 
-    The PD stand and the estimator start first; the lockstep sim starts once both have said they
-    listen, so no tick goes unanswered. The run ends when ground truth reaches ``duration_s`` of
-    robot time; every child is then stopped by pid (SIGTERM, SIGKILL after a timeout), also when
-    anything fails.
+    The PD stand or the controller (``stack``) and the estimator start first; the lockstep sim
+    starts once both have said they listen, so no tick goes unanswered. At ``command_time_s``
+    the scenario's commands go out, built from the latest ROBOT_STATE. The run ends when ground
+    truth reaches ``duration_s`` of robot time; every child is then stopped by pid (SIGTERM,
+    SIGKILL after a timeout), also when anything fails.
 
     Args:
         definition: the scenario.
@@ -126,6 +136,12 @@ class ScenarioRunner:
         self.children: list[ChildProcess] = []
         self.metrics = ScenarioMetrics()
         self.push_sent_at_s: float | None = None
+        self.commands_sent_at_s: float | None = None
+        self.targets: dict[str, Any] = {}
+        self.last_truth: Any = None
+        self.last_estimate: Any = None
+        self.damping_reason = ""
+        self.sim_started_s: float | None = None
         self._logs = tempfile.TemporaryDirectory(prefix="scenario-")
 
     def _start(self, name: str, module: str, *args: str) -> ChildProcess:
@@ -182,6 +198,19 @@ class ScenarioRunner:
         lc.publish(channels.SIM_CONTROL, control.encode())
         self.push_sent_at_s = self.metrics.robot_time_s
 
+    def _send_commands(self, lc: Any) -> None:
+        build = self.definition.commands
+        if build is None or self.commands_sent_at_s is not None or self.last_estimate is None:
+            return
+        if self.metrics.robot_time_s < self.params.get("command_time_s", 0.0):
+            return
+        commands = build(self.params, self.last_estimate)
+        for channel, message in commands.messages:
+            message.utime = int(self.last_estimate.utime)
+            lc.publish(channel, message.encode())
+        self.targets = dict(commands.targets)
+        self.commands_sent_at_s = self.metrics.robot_time_s
+
     def run(self) -> ScenarioResult:
         """Runs the scenario to its end (or failure) and stops every child."""
         start_s = time.monotonic()
@@ -195,6 +224,15 @@ class ScenarioRunner:
         metrics = self.metrics.summary()
         if self.push_sent_at_s is not None:
             metrics["push_sent_at_s"] = self.push_sent_at_s
+        if self.sim_started_s is not None:
+            wall_s = time.monotonic() - self.sim_started_s
+            metrics["real_time_factor"] = self.metrics.robot_time_s / wall_s if wall_s else 0.0
+        if self.definition.stack == "controller":
+            metrics["controller_damping"] = float(bool(self.damping_reason))
+            if self.targets and self.last_truth is not None:
+                metrics.update(evaluate(self.targets, self.last_truth))
+            if self.damping_reason and not error:
+                error = f"the controller entered damping: {self.damping_reason}"
         success, fell = self.definition.judge(self.params, metrics)
         result = ScenarioResult(
             scenario=self.definition.name,
@@ -220,17 +258,31 @@ class ScenarioRunner:
             truth = ground_truth_t.decode(data)
             if truth.utime <= duration_utime:
                 metrics.add_truth(truth)
+                self.last_truth = truth
 
         def on_estimate(_: str, data: bytes) -> None:
             estimate = robot_state_estimate_t.decode(data)
             if estimate.utime <= duration_utime:
                 metrics.add_estimate(estimate)
+                self.last_estimate = estimate
+
+        def on_status(_: str, data: bytes) -> None:
+            status = controller_status_t.decode(data)
+            if status.mode == controller_mode_t.DAMPING and not self.damping_reason:
+                self.damping_reason = status.mode_reason
 
         lc.subscribe(channels.GROUND_TRUTH, on_truth)
         lc.subscribe(channels.ROBOT_STATE, on_estimate)
-        pd_stand = self._start("pd-stand", "robot.control.pd_stand.pd_stand_process")
+        lc.subscribe(channels.CONTROLLER_STATUS, on_status)
+        if self.definition.stack == "controller":
+            solver = "osqp" if self.params.get("osqp", 0.0) else "quadprog"
+            control = self._start(
+                "controller", "robot.control.wholebody.controller_process", "--solver", solver
+            )
+        else:
+            control = self._start("pd-stand", "robot.control.pd_stand.pd_stand_process")
         estimator = self._start("estimator", "robot.estimation.estimator_process")
-        self._wait_ready(pd_stand, f"-> {channels.JOINT_COMMAND}")
+        self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
         self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
         self._start(
             "sim",
@@ -244,6 +296,7 @@ class ScenarioRunner:
             "--command-timeout",
             str(SIM_COMMAND_TIMEOUT_S),
         )
+        self.sim_started_s = time.monotonic()
         push = self.definition.push(self.params)
         progress_s, progress_utime = time.monotonic(), metrics.last_truth_utime
         while metrics.last_truth_utime is None or metrics.last_truth_utime < duration_utime:
@@ -251,6 +304,7 @@ class ScenarioRunner:
             if push is not None and self.push_sent_at_s is None:
                 if metrics.robot_time_s >= push.time_s:
                     self._send_push(lc, push)
+            self._send_commands(lc)
             if metrics.last_truth_utime != progress_utime:
                 progress_s, progress_utime = time.monotonic(), metrics.last_truth_utime
             elif time.monotonic() - progress_s > STALL_TIMEOUT_S:

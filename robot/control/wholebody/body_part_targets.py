@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -30,7 +31,8 @@ class BodyPartTargets(NamedTuple):
             over the pelvis's heading.
         pelvis_offset: the pelvis relative to its standing pose over the mid-feet frame.
         lifted_foot: the side of a foot under a single-foot command, or None.
-        lifted_foot_target: that foot's target.
+        lifted_foot_target: that foot's target, None while the weight moves off it.
+        gripper_force_limit_n: the most the gripper may squeeze [N].
     """
 
     joint_positions: FloatArray
@@ -41,6 +43,7 @@ class BodyPartTargets(NamedTuple):
     pelvis_offset: pin.SE3
     lifted_foot: str | None = None
     lifted_foot_target: PoseTarget | None = None
+    gripper_force_limit_n: float = math.inf
 
 
 def standing_targets(standing_posture: FloatArray) -> BodyPartTargets:

@@ -52,6 +52,10 @@ JOINT_WEIGHT_GROUPS = {
 }
 
 
+# joints driven by a task-space target keep this fraction of their joint-space weight
+FREED_JOINT_WEIGHT_SCALE = 0.01
+
+
 class TickTiming(NamedTuple):
     """Where one tick's compute time went [s]."""
 
@@ -74,19 +78,20 @@ class TickResult(NamedTuple):
     """What one tick decided.
 
     Attributes:
-        torques_nm: per actuated joint (description actuator order) [N m, N].
-        hand_position_targets: per actuated joint, the PD position target (fingers, gripper).
+        torques_nm: per actuated joint (description actuator order) [N m, N]; the fingers and
+            the gripper get joint PD torques, within the gripper's force limit.
         qdd: the solved generalized accelerations.
         walking: this tick's walking targets.
         balance: the capture point and CMP.
+        support_points_xy: the contact points in support, on the ground [m].
         timing: compute time per stage.
     """
 
     torques_nm: FloatArray
-    hand_position_targets: FloatArray
     qdd: FloatArray
     walking: WalkingTargets
     balance: BalanceState
+    support_points_xy: FloatArray
     timing: TickTiming
 
 
@@ -138,6 +143,9 @@ class WholeBodyController:
         self.hand_actuators = np.array(
             [n in hand_joints for n in description.actuator_joint_names], dtype=bool
         )
+        gripper = set(description.joint_group("right_gripper"))
+        hand_names = [n for n in description.actuator_joint_names if n in hand_joints]
+        self._gripper_among_hands = np.array([n in gripper for n in hand_names], dtype=bool)
         self._joint_groups = {
             group: np.array(description.joint_indices(group)) for group in JOINT_WEIGHT_GROUPS
         }
@@ -168,7 +176,10 @@ class WholeBodyController:
         soles = {side: model.pose(f"{side.lower()}_sole") for side in SIDES}
         walking = self.walking.update(now_s, dt_s, soles, state.contacts, self.icp_error_m)
         support = walking.support_sides
-        lifted = targets.lifted_foot if not self.walking.walking else None
+        # a foot under a single-foot command is lifted once its trajectory has started
+        lifted = targets.lifted_foot if targets.lifted_foot_target is not None else None
+        if self.walking.walking:
+            lifted = None
         if lifted is not None:
             support = tuple(side for side in support if side != lifted)
 
@@ -179,7 +190,8 @@ class WholeBodyController:
             maps.append(contact_force_map(jacobian, basis))
             polygon.append(points[:, :2])
         force_map = np.hstack(maps)
-        hull = shrink(convex_hull(np.vstack(polygon)), p.cmp_margin_m)
+        support_points = np.vstack(polygon)
+        hull = shrink(convex_hull(support_points), p.cmp_margin_m)
 
         balance = self._balance(walking, soles, support, targets, hull)
         momentum = self._momentum_objective(balance, soles, support, targets)
@@ -204,8 +216,7 @@ class WholeBodyController:
         solve_s = self._clock()
         generalized = joint_torques(solution, model.mass_matrix, model.nonlinear_effects, force_map)
         torques = np.clip(generalized[6:][self._actuated], -self._effort, self._effort)
-        torques[self.hand_actuators] = 0.0
-        hand_targets = targets.joint_positions[self._actuated]
+        torques[self.hand_actuators] = self._hand_torques(state, targets)
         end_s = self._clock()
         timing = TickTiming(
             model_s - start_s,
@@ -214,7 +225,20 @@ class WholeBodyController:
             end_s - solve_s,
             end_s - start_s,
         )
-        return TickResult(torques, hand_targets, solution[: model.nv], walking, balance, timing)
+        return TickResult(torques, solution[: model.nv], walking, balance, support_points, timing)
+
+    def _hand_torques(self, state: RobotState, targets: BodyPartTargets) -> FloatArray:
+        # light fingers are driven by joint PD rather than through the QP
+        p = self.parameters
+        joints = self._actuated[self.hand_actuators]
+        torques = p.hand_kp_nm_per_rad * (
+            targets.joint_positions[joints] - state.q[7:][joints]
+        ) + p.hand_kd_nm_s_per_rad * (targets.joint_velocities[joints] - state.v[6:][joints])
+        limits = self._effort[self.hand_actuators].copy()
+        limits[self._gripper_among_hands] = np.minimum(
+            limits[self._gripper_among_hands], targets.gripper_force_limit_n
+        )
+        return np.asarray(np.clip(torques, -limits, limits), dtype=float)
 
     # ------------------------------------------------------------------------------ balance
 
@@ -223,6 +247,10 @@ class WholeBodyController:
     ) -> FloatArray:
         if len(support) == 1:
             return np.asarray(soles[support[0]].translation[:2], dtype=float)
+        if targets.lifted_foot is not None:
+            # the weight moves onto the other foot before this one lifts
+            other = SIDES[1 - SIDES.index(targets.lifted_foot)]
+            return np.asarray(soles[other].translation[:2], dtype=float)
         mid = self._mid_feet(soles)
         return np.asarray(mid.act(targets.pelvis_offset.translation)[:2], dtype=float)
 
@@ -415,11 +443,19 @@ class WholeBodyController:
         gains = critically_damped(p.joint_kp)
         q, v = state.q[7:], state.v[6:]
         tasks = []
+        freed = {f"{side.lower()}_arm" for side in targets.palms}
+        if targets.chest_orientation is not None:
+            freed.add("spine")
         for group, indices in self._joint_groups.items():
             weight = getattr(p, JOINT_WEIGHT_GROUPS[group])
-            desired = gains.kp * (targets.joint_positions[indices] - q[indices]) + gains.kd * (
-                targets.joint_velocities[indices] - v[indices]
-            )
+            if group in freed:
+                # a task-space target drives these joints; joint space only damps them
+                desired = -gains.kd * v[indices]
+                weight *= FREED_JOINT_WEIGHT_SCALE
+            else:
+                desired = gains.kp * (targets.joint_positions[indices] - q[indices]) + gains.kd * (
+                    targets.joint_velocities[indices] - v[indices]
+                )
             tasks.append(JointTask(group, 6 + indices, desired, np.full(len(indices), weight)))
         return tasks
 

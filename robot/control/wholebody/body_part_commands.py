@@ -1,0 +1,580 @@
+"""The body-part command API: checks each command, keeps its trajectory, gives targets per tick.
+
+Joint trajectories (neck, arms, spine, dexterous hand, gripper, whole body) and task-space
+trajectories (palms, chest orientation, pelvis, a single foot) start at the state of the tick
+the command arrives on; their frames (``frame_name``) are resolved then. A finished palm
+trajectory keeps holding its last pose relative to the chest until the arm gets a joint command.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from lcmtypes import (
+    arm_trajectory_t,
+    chest_trajectory_t,
+    dexterous_hand_command_t,
+    foot_trajectory_t,
+    gripper_command_t,
+    hand_pose_trajectory_t,
+    neck_trajectory_t,
+    pelvis_trajectory_t,
+    task_tracking_t,
+    whole_body_trajectory_t,
+)
+from robot.control.wholebody.body_part_targets import BodyPartTargets, PoseTarget
+from robot.control.wholebody.command_checks import (
+    finite,
+    is_override,
+    matrix,
+    side_name,
+    sized,
+    waypoint_times,
+)
+from robot.control.wholebody.controller_errors import CommandRejectedError
+from robot.kinematic.lcm_conversions import (
+    MalformedMessageError,
+    rotation_from_quaternion,
+    se3_from_pose,
+)
+from robot.kinematic.trajectories import (
+    MINIMUM_JERK_PEAK_SPEED_RATIO,
+    JointTrajectory,
+    PoseTrajectory,
+    Segment,
+    TrajectoryQueue,
+)
+from robot.model.robot_description import SIDES, RobotDescription
+from robot.state.robot_frames import ROBOT_FRAME_NAMES, mid_feet_z_up
+
+FloatArray = npt.NDArray[np.float64]
+
+JOINT_GROUPS = ("neck", "left_arm", "right_arm", "spine", "left_hand", "right_gripper")
+# the finger pads touch at zero slide: each finger's inner face is 1 cm from the palm's mid-plane
+GRIPPER_CLOSED_APERTURE_M = 0.02
+GRIPPER_APERTURE_SPEED_M_PER_S = 0.1
+HAND_DEFAULT_SPEED_RAD_PER_S = 2.0
+# before a foot lifts, the weight moves onto the other foot for this long [s]
+WEIGHT_SHIFT_S = 1.0
+# the pelvis box, relative to standing over the mid-feet frame, balance can hold [m]
+PELVIS_REACH_LOWER_M = np.array([-0.08, -0.06, -0.25])
+PELVIS_REACH_UPPER_M = np.array([0.08, 0.06, 0.02])
+PELVIS_MAX_TILT_RAD = 0.4
+MAX_FOOT_DISTANCE_M = 0.5
+# central differences of the trajectories give the feed-forward velocity [s]
+VELOCITY_STEP_S = 0.005
+
+
+@dataclass
+class _LiftedFoot:
+    side: str
+    queue: TrajectoryQueue[pin.SE3] = field(default_factory=TrajectoryQueue)
+    load_at_end: bool = True
+
+
+class BodyPartCommands:
+    """The accepted body-part commands of the controller and the targets they give.
+
+    Args:
+        description: the robot description.
+        standing_pelvis_in_mid_feet: the pelvis pose over the mid-feet frame when standing.
+    """
+
+    def __init__(self, description: RobotDescription, standing_pelvis_in_mid_feet: pin.SE3):
+        self.description = description
+        self.standing_pelvis_in_mid_feet = pin.SE3(standing_pelvis_in_mid_feet)
+        self.lower = np.asarray(description.position_lower, dtype=float)
+        self.upper = np.asarray(description.position_upper, dtype=float)
+        self.hold = np.array(description.standing_posture, dtype=float)
+        self.joint_queues: dict[str, TrajectoryQueue[FloatArray]] = {
+            name: TrajectoryQueue() for name in (*JOINT_GROUPS, "whole_body")
+        }
+        self.palm_queues: dict[str, TrajectoryQueue[pin.SE3]] = {
+            side: TrajectoryQueue() for side in SIDES
+        }
+        self.palm_control_frames: dict[str, pin.SE3] = {}
+        self.palm_holds_in_chest: dict[str, pin.SE3] = {}
+        self.chest_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
+        self.chest_hold_in_pelvis_heading: FloatArray | None = None
+        self.pelvis_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
+        self.pelvis_offset = pin.SE3.Identity()
+        self.lifted: _LiftedFoot | None = None
+        self.gripper_force_limit_n = float(
+            description.effort_limits[
+                list(description.actuator_joint_names).index(
+                    description.joint_group("right_gripper")[0]
+                )
+            ]
+        )
+        self.now_s = 0.0
+        self.joints = self.hold.copy()
+        self.poses: dict[str, pin.SE3] = {}
+
+    # ------------------------------------------------------------------------------- state
+
+    def observe(self, now_s: float, joints: FloatArray, poses: Mapping[str, pin.SE3]) -> None:
+        """The robot at the latest tick: joint positions and ``ROBOT_FRAME_NAMES`` poses."""
+        self.now_s = now_s
+        self.joints = np.asarray(joints, dtype=float)
+        self.poses = dict(poses)
+
+    def frame(self, frame_name: str) -> pin.SE3:
+        """The world pose of a trajectory frame: ``world`` or a robot frame, any spelling."""
+        key = frame_name.replace("_", "").lower()
+        if key == "world":
+            return pin.SE3.Identity()
+        aliases = {name.lower(): name for name in ROBOT_FRAME_NAMES}
+        aliases["midfeet"] = "MidFeetZUp"
+        if key not in aliases:
+            known = ", ".join(["world", *ROBOT_FRAME_NAMES])
+            raise CommandRejectedError(f"unknown trajectory frame {frame_name!r}; known: {known}")
+        return pin.SE3(self.poses[aliases[key]])
+
+    def _mid_feet(self) -> pin.SE3:
+        return mid_feet_z_up(self.poses["LeftSole"], self.poses["RightSole"])
+
+    # ---------------------------------------------------------------------------- commands
+
+    def handle(self, kind: str, message: Any, walking: bool) -> None:
+        """Takes one decoded command of a body part.
+
+        Args:
+            kind: ``neck``, ``arm``, ``hand_pose``, ``chest``, ``pelvis``, ``foot``, ``hand``,
+                ``gripper`` or ``whole_body``.
+            message: the decoded message.
+            walking: footsteps are queued or in progress.
+
+        Raises:
+            CommandRejectedError: the command is malformed or cannot be done; nothing changed.
+        """
+        try:
+            getattr(self, f"_{kind}")(message, walking)
+        except MalformedMessageError as error:
+            raise CommandRejectedError(str(error)) from error
+
+    def _neck(self, message: neck_trajectory_t, walking: bool) -> None:
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "neck")
+        yaw = sized(message.yaw, message.num_waypoints, "neck yaw")
+        pitch = sized(message.pitch, message.num_waypoints, "neck pitch")
+        self._play_joints("neck", message, times_s, np.column_stack([yaw, pitch]))
+
+    def _arm(self, message: arm_trajectory_t, walking: bool) -> None:
+        side = side_name(message.side, "arm")
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "arm")
+        positions = matrix(message.positions, message.num_waypoints, 7, "arm positions")
+        self._play_joints(f"{side.lower()}_arm", message, times_s, positions)
+        self.palm_queues[side].clear()
+        self.palm_queues[side].last = None
+        self.palm_holds_in_chest.pop(side, None)
+
+    def _hand_pose(self, message: hand_pose_trajectory_t, walking: bool) -> None:
+        side = side_name(message.side, "hand pose")
+        waypoints = sized(message.waypoints, message.num_waypoints, "hand pose")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "hand pose")
+        frame = self.frame(message.frame_name)
+        control = se3_from_pose(message.control_frame, "control frame")
+        weights = message.orientation_weights
+        finite("orientation weights", weights.x, weights.y, weights.z)
+        targets = [frame * se3_from_pose(w.pose, "hand pose waypoint") for w in waypoints]
+        palm = self.poses[f"{side.title()}Palm"]
+        for target in targets:
+            reach_m = float(np.linalg.norm(target.translation - self.poses["Chest"].translation))
+            if reach_m > 0.9:
+                raise CommandRejectedError(
+                    f"{side} palm waypoint {reach_m:.2f} m from the chest is out of reach "
+                    "(at most 0.9 m)"
+                )
+        override = is_override(message.execution_mode)
+        queue = self.palm_queues[side]
+        if override or not queue.segments:
+            start_s, start = self.now_s, palm * control
+        else:
+            start_s, start = queue.queue_start_s(self.now_s), queue.segments[-1].trajectory.final()
+        trajectory = PoseTrajectory(start_s, start, times_s, tuple(targets))
+        segment: Segment[pin.SE3] = Segment(
+            message.command_id, trajectory, task_tracking_t.KIND_POSE, control_frame=control
+        )
+        queue.override(segment) if override else queue.queue(segment)
+        self.palm_control_frames[side] = control
+        self.palm_holds_in_chest.pop(side, None)
+
+    def _chest(self, message: chest_trajectory_t, walking: bool) -> None:
+        if message.mode == chest_trajectory_t.MODE_JOINTS:
+            times_s = waypoint_times(message.num_joint_waypoints, message.joint_time_s, "chest")
+            positions = matrix(message.joint_positions, message.num_joint_waypoints, 3, "spine")
+            self._play_joints("spine", message, times_s, positions)
+            self.chest_queue.clear()
+            self.chest_queue.last = None
+            self.chest_hold_in_pelvis_heading = None
+            return
+        if message.mode != chest_trajectory_t.MODE_ORIENTATION:
+            raise CommandRejectedError(
+                f"unknown chest mode {message.mode}; known: MODE_JOINTS, MODE_ORIENTATION"
+            )
+        waypoints = sized(message.orientation_waypoints, message.num_orientation_waypoints, "chest")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "chest")
+        frame = self.frame(message.frame_name)
+        heading = self._mid_feet().rotation
+        targets = []
+        for w in waypoints:
+            rotation = frame.rotation @ rotation_from_quaternion(w.orientation, "chest orientation")
+            relative = heading.T @ rotation
+            if math.acos(float(np.clip(relative[2, 2], -1.0, 1.0))) > 0.5:
+                raise CommandRejectedError(
+                    "chest orientation tilts more than 0.5 rad from upright; the spine cannot"
+                )
+            targets.append(pin.SE3(rotation, np.zeros(3)))
+        override = is_override(message.execution_mode)
+        queue = self.chest_queue
+        start = pin.SE3(self.poses["Chest"].rotation, np.zeros(3))
+        if not override and queue.segments:
+            start = queue.segments[-1].trajectory.final()
+        start_s = self.now_s if override else queue.queue_start_s(self.now_s)
+        segment: Segment[pin.SE3] = Segment(
+            message.command_id,
+            PoseTrajectory(start_s, start, times_s, tuple(targets)),
+            task_tracking_t.KIND_ORIENTATION,
+        )
+        queue.override(segment) if override else queue.queue(segment)
+
+    def _pelvis(self, message: pelvis_trajectory_t, walking: bool) -> None:
+        if message.mode not in (pelvis_trajectory_t.MODE_POSE, pelvis_trajectory_t.MODE_HEIGHT):
+            raise CommandRejectedError(
+                f"unknown pelvis mode {message.mode}; known: MODE_POSE, MODE_HEIGHT"
+            )
+        waypoints = sized(message.waypoints, message.num_waypoints, "pelvis")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "pelvis")
+        frame = self.frame(message.frame_name)
+        mid = self._mid_feet()
+        override = is_override(message.execution_mode)
+        queue = self.pelvis_queue
+        previous = (
+            pin.SE3(self.pelvis_offset)
+            if override or not queue.segments
+            else queue.segments[-1].trajectory.final()
+        )
+        offsets = []
+        for waypoint in waypoints:
+            in_world = frame * se3_from_pose(waypoint.pose, "pelvis waypoint")
+            in_mid = mid.actInv(in_world)
+            offset = pin.SE3(
+                in_mid.rotation,
+                in_mid.translation - self.standing_pelvis_in_mid_feet.translation,
+            )
+            if message.mode == pelvis_trajectory_t.MODE_HEIGHT:
+                offset = pin.SE3(previous.rotation, previous.translation.copy())
+                offset.translation[2] = (
+                    in_world.translation[2]
+                    - mid.translation[2]
+                    - self.standing_pelvis_in_mid_feet.translation[2]
+                )
+            _check_pelvis_offset(offset)
+            offsets.append(offset)
+            previous = offset
+        start = pin.SE3(self.pelvis_offset) if override or not queue.segments else previous
+        start_s = self.now_s if override else queue.queue_start_s(self.now_s)
+        kind = (
+            task_tracking_t.KIND_SCALAR
+            if message.mode == pelvis_trajectory_t.MODE_HEIGHT
+            else task_tracking_t.KIND_POSE
+        )
+        segment: Segment[pin.SE3] = Segment(
+            message.command_id, PoseTrajectory(start_s, start, times_s, tuple(offsets)), kind
+        )
+        queue.override(segment) if override else queue.queue(segment)
+
+    def _foot(self, message: foot_trajectory_t, walking: bool) -> None:
+        side = side_name(message.side, "foot")
+        if walking:
+            raise CommandRejectedError("foot trajectories are refused while walking")
+        if self.lifted is not None and self.lifted.side != side:
+            raise CommandRejectedError(
+                f"cannot lift the {side} foot: the {self.lifted.side} foot is lifted"
+            )
+        other = SIDES[1 - SIDES.index(side)]
+        waypoints = sized(message.waypoints, message.num_waypoints, "foot")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "foot")
+        frame = self.frame(message.frame_name)
+        poses = [frame * se3_from_pose(w.pose, "foot waypoint") for w in waypoints]
+        support = self.poses[f"{other.title()}Sole"]
+        for pose in poses:
+            distance_m = float(np.linalg.norm(pose.translation[:2] - support.translation[:2]))
+            if distance_m > MAX_FOOT_DISTANCE_M or pose.translation[2] < support.translation[2]:
+                raise CommandRejectedError(
+                    f"{side} foot waypoint out of reach: {distance_m:.2f} m from the {other} "
+                    f"foot (at most {MAX_FOOT_DISTANCE_M} m) and not below it"
+                )
+        lifted = self.lifted or _LiftedFoot(side)
+        override = is_override(message.execution_mode)
+        if override or not lifted.queue.segments:
+            # a foot on the ground first waits for the weight to move onto the other foot
+            delay_s = WEIGHT_SHIFT_S if self.lifted is None else 0.0
+            start_s, start = self.now_s + delay_s, self.poses[f"{side.title()}Sole"]
+        else:
+            start_s = lifted.queue.queue_start_s(self.now_s)
+            start = lifted.queue.segments[-1].trajectory.final()
+        segment: Segment[pin.SE3] = Segment(
+            message.command_id,
+            PoseTrajectory(start_s, pin.SE3(start), times_s, tuple(poses)),
+            task_tracking_t.KIND_POSE,
+        )
+        lifted.queue.override(segment) if override else lifted.queue.queue(segment)
+        lifted.load_at_end = bool(message.load_at_end)
+        self.lifted = lifted
+
+    def _hand(self, message: dexterous_hand_command_t, walking: bool) -> None:
+        side = side_name(message.side, "dexterous hand")
+        if self.description.hand_type(side) != "ABILITY_HAND":
+            raise CommandRejectedError(
+                f"the {side} side carries {self.description.hand_type(side)}, not a dexterous hand"
+            )
+        positions = np.array(sized(message.positions, 6, "hand positions"), dtype=float)
+        velocities = np.array(sized(message.velocities, 6, "hand velocities"), dtype=float)
+        finite("hand positions", *positions)
+        finite("hand velocities", *velocities)
+        indices = list(self.description.joint_indices("left_hand"))
+        lower, upper = self.lower[indices], self.upper[indices]
+        start = self.joints[indices]
+        if message.mode == dexterous_hand_command_t.MODE_VELOCITY:
+            # run each joint at its velocity to its limit
+            target = np.where(velocities > 0.0, upper, np.where(velocities < 0.0, lower, start))
+            speeds = np.where(np.abs(velocities) > 0.0, np.abs(velocities), 1.0)
+            duration_s = float(np.max(np.abs(target - start) / speeds))
+        elif message.mode == dexterous_hand_command_t.MODE_POSITION:
+            target = np.clip(positions, lower, upper)
+            speeds = np.where(
+                np.abs(velocities) > 0.0, np.abs(velocities), HAND_DEFAULT_SPEED_RAD_PER_S
+            )
+            duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
+                np.max(np.abs(target - start) / speeds)
+            )
+        else:
+            raise CommandRejectedError(
+                f"unknown hand mode {message.mode}; known: MODE_POSITION, MODE_VELOCITY"
+            )
+        trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
+        self.joint_queues["left_hand"].override(
+            Segment(
+                message.command_id,
+                trajectory,
+                task_tracking_t.KIND_JOINTS,
+                joint_indices=tuple(indices),
+            )
+        )
+
+    def _gripper(self, message: gripper_command_t, walking: bool) -> None:
+        side = side_name(message.side, "gripper")
+        if self.description.hand_type(side) != "EZ_GRIPPER":
+            raise CommandRejectedError(
+                f"the {side} side carries {self.description.hand_type(side)}, not a gripper"
+            )
+        finite("gripper aperture and force limit", message.aperture, message.force_limit)
+        if message.aperture < 0.0 or message.force_limit < 0.0:
+            raise CommandRejectedError("gripper aperture and force limit must not be negative")
+        indices = list(self.description.joint_indices("right_gripper"))
+        slide_m = 0.5 * (message.aperture - GRIPPER_CLOSED_APERTURE_M)
+        target = np.clip(np.full(len(indices), slide_m), self.lower[indices], self.upper[indices])
+        start = self.joints[indices]
+        duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
+            2.0 * np.max(np.abs(target - start)) / GRIPPER_APERTURE_SPEED_M_PER_S
+        )
+        trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
+        self.joint_queues["right_gripper"].override(
+            Segment(
+                message.command_id,
+                trajectory,
+                task_tracking_t.KIND_JOINTS,
+                joint_indices=tuple(indices),
+            )
+        )
+        self.gripper_force_limit_n = float(message.force_limit)
+
+    def _whole_body(self, message: whole_body_trajectory_t, walking: bool) -> None:
+        if walking:
+            raise CommandRejectedError("whole-body trajectories are refused while walking")
+        names = sized(message.joint_names, message.num_joints, "whole-body joint names")
+        for name in names:
+            if name not in self.description.joint_names:
+                raise CommandRejectedError(f"unknown joint {name!r} in the whole-body trajectory")
+        override = is_override(message.execution_mode)
+        if message.num_waypoints == 0:
+            if not override:
+                raise CommandRejectedError("a QUEUE whole-body trajectory needs waypoints")
+            self.joint_queues["whole_body"].clear()
+            self.pelvis_queue.clear()
+            return
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "whole-body")
+        positions = matrix(message.positions, message.num_waypoints, len(names), "whole-body")
+        if message.num_pelvis_poses not in (0, message.num_waypoints):
+            raise CommandRejectedError("whole-body num_pelvis_poses must be 0 or num_waypoints")
+        pelvis_poses = sized(message.pelvis_poses, message.num_pelvis_poses, "pelvis poses")
+        offsets = []
+        if pelvis_poses:
+            frame = self.frame(message.frame_name)
+            mid = self._mid_feet()
+            for pose in pelvis_poses:
+                in_mid = mid.actInv(frame * se3_from_pose(pose, "whole-body pelvis pose"))
+                offset = pin.SE3(
+                    in_mid.rotation,
+                    in_mid.translation - self.standing_pelvis_in_mid_feet.translation,
+                )
+                _check_pelvis_offset(offset)
+                offsets.append(offset)
+        # balance keeps the feet where they are, so the recording's leg joints are not replayed
+        legs = set(
+            self.description.joint_group("left_leg") + self.description.joint_group("right_leg")
+        )
+        columns = [i for i, name in enumerate(names) if name not in legs]
+        indices = tuple(self.description.joint_index(names[i]) for i in columns)
+        self._play_joints(
+            "whole_body", message, times_s, positions[:, columns], joint_indices=indices
+        )
+        if offsets:
+            start = pin.SE3(self.pelvis_offset)
+            segment: Segment[pin.SE3] = Segment(
+                message.command_id,
+                PoseTrajectory(self.now_s, start, times_s, tuple(offsets)),
+                task_tracking_t.KIND_POSE,
+            )
+            self.pelvis_queue.override(segment)
+
+    def _play_joints(
+        self,
+        group: str,
+        message: Any,
+        times_s: tuple[float, ...],
+        positions: FloatArray,
+        joint_indices: tuple[int, ...] | None = None,
+    ) -> None:
+        indices = self.description.joint_indices(group) if joint_indices is None else joint_indices
+        finite(f"{group} positions", *positions.ravel())
+        clamped = np.clip(positions, self.lower[list(indices)], self.upper[list(indices)])
+        queue = self.joint_queues[group]
+        override = is_override(message.execution_mode)
+        tail = queue.segments[-1] if queue.segments else None
+        if override or tail is None or tail.joint_indices != indices:
+            start_s, start = self.now_s, self.joints[list(indices)]
+        else:
+            start_s, start = queue.queue_start_s(self.now_s), tail.trajectory.final()
+        segment = Segment(
+            message.command_id,
+            JointTrajectory(start_s, start, times_s, clamped),
+            task_tracking_t.KIND_JOINTS,
+            joint_indices=indices,
+        )
+        queue.override(segment) if override else queue.queue(segment)
+
+    def clear(self) -> None:
+        """Stops every trajectory where it is (entering damping or stop)."""
+        for queue in self.joint_queues.values():
+            queue.clear()
+        for palm in self.palm_queues.values():
+            palm.clear()
+        self.chest_queue.clear()
+        self.pelvis_queue.clear()
+        self.palm_holds_in_chest.clear()
+        self.lifted = None
+
+    # ----------------------------------------------------------------------------- targets
+
+    def targets(self, now_s: float) -> BodyPartTargets:
+        """What the body parts should do at ``now_s``; finished trajectories hold their end."""
+        positions = self.hold
+        velocities = np.zeros_like(positions)
+        for name in (*JOINT_GROUPS, "whole_body"):
+            queue = self.joint_queues[name]
+            value = queue.advance(now_s)
+            if value is None:
+                continue
+            segment = queue.segments[0] if queue.segments else queue.last
+            assert segment is not None
+            indices = list(segment.joint_indices)
+            positions[indices] = value
+            if queue.segments:
+                velocities[indices] = _rate(segment.trajectory, now_s)
+        palms: dict[str, PoseTarget] = {}
+        chest = self.poses.get("Chest")
+        for side, queue in self.palm_queues.items():
+            value = queue.advance(now_s)
+            if queue.segments and value is not None:
+                palms[side] = PoseTarget(value, _pose_rate(queue.segments[0].trajectory, now_s))
+            elif value is not None and chest is not None:
+                self.palm_holds_in_chest[side] = chest.actInv(value)
+            if side not in palms and side in self.palm_holds_in_chest and chest is not None:
+                palms[side] = PoseTarget(chest * self.palm_holds_in_chest[side], np.zeros(6))
+        chest_value = self.chest_queue.advance(now_s)
+        chest_orientation = None
+        if chest_value is not None:
+            chest_orientation = chest_value.rotation
+        elif self.chest_queue.last is not None:
+            chest_orientation = self.chest_queue.last.trajectory.final().rotation
+        pelvis_value = self.pelvis_queue.advance(now_s)
+        if pelvis_value is not None:
+            self.pelvis_offset = pelvis_value
+        lifted_side, lifted_target = None, None
+        if self.lifted is not None:
+            lifted_side = self.lifted.side
+            queue = self.lifted.queue
+            value = queue.advance(now_s)
+            if value is not None:
+                velocity = (
+                    _pose_rate(queue.segments[0].trajectory, now_s)
+                    if queue.segments
+                    else np.zeros(6)
+                )
+                lifted_target = PoseTarget(value, velocity)
+            elif queue.last is not None:
+                lifted_target = PoseTarget(queue.last.trajectory.final(), np.zeros(6))
+            if not queue.segments and queue.last is not None and self.lifted.load_at_end:
+                self.lifted = None
+                lifted_side, lifted_target = None, None
+        return BodyPartTargets(
+            positions.copy(),
+            velocities,
+            palms,
+            dict(self.palm_control_frames),
+            chest_orientation,
+            pin.SE3(self.pelvis_offset),
+            lifted_side,
+            lifted_target,
+            self.gripper_force_limit_n,
+        )
+
+
+def _rate(trajectory: Any, now_s: float) -> FloatArray:
+    after = trajectory.sample(now_s + VELOCITY_STEP_S)
+    before = trajectory.sample(max(now_s - VELOCITY_STEP_S, trajectory.start_time_s))
+    span_s = now_s + VELOCITY_STEP_S - max(now_s - VELOCITY_STEP_S, trajectory.start_time_s)
+    return np.asarray((after - before) / span_s, dtype=float)
+
+
+def _pose_rate(trajectory: Any, now_s: float) -> FloatArray:
+    start_s = max(now_s - VELOCITY_STEP_S, trajectory.start_time_s)
+    before = trajectory.sample(start_s)
+    after = trajectory.sample(now_s + VELOCITY_STEP_S)
+    span_s = now_s + VELOCITY_STEP_S - start_s
+    linear = (after.translation - before.translation) / span_s
+    angular = before.rotation @ pin.log3(before.rotation.T @ after.rotation) / span_s
+    return np.concatenate([linear, angular])
+
+
+def _check_pelvis_offset(offset: pin.SE3) -> None:
+    delta = offset.translation
+    if np.any(delta < PELVIS_REACH_LOWER_M) or np.any(delta > PELVIS_REACH_UPPER_M):
+        raise CommandRejectedError(
+            f"pelvis waypoint out of reach: {np.round(delta, 3).tolist()} m from standing "
+            f"(allowed {PELVIS_REACH_LOWER_M.tolist()} to {PELVIS_REACH_UPPER_M.tolist()})"
+        )
+    tilt_rad = math.acos(float(np.clip(offset.rotation[2, 2], -1.0, 1.0)))
+    yaw_rad = abs(math.atan2(offset.rotation[1, 0], offset.rotation[0, 0]))
+    if tilt_rad > PELVIS_MAX_TILT_RAD or yaw_rad > PELVIS_MAX_TILT_RAD:
+        raise CommandRejectedError(
+            f"pelvis waypoint turns more than {PELVIS_MAX_TILT_RAD} rad from the feet"
+        )

@@ -1,0 +1,178 @@
+"""``bin/controller``: the whole-body controller on LCM, state and commands in, torques out."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import signal
+import sys
+import time
+from collections.abc import Callable
+from typing import Any
+
+import lcmtypes
+from behaviors.errors import StackError
+from lcmtypes import channels, controller_mode_t, robot_state_estimate_t
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from robot.control.wholebody.controller_session import COMMAND_CHANNELS, ControllerSession
+from robot.control.wholebody.qp_solvers import SOLVERS
+from robot.model.robot_description import RobotDescription, load_robot_description
+from robot.process.heartbeat_publisher import HeartbeatPublisher
+
+LOG = logging.getLogger(__name__)
+
+PROCESS_NAME = "controller"
+DEFAULT_EXPECTED_RATE_HZ = 500.0
+HANDLE_TIMEOUT_MS = 20
+# no ROBOT_STATE for this long (wall time) after the first: the drives get damping [s]
+DEFAULT_STATE_TIMEOUT_S = 0.5
+LOG_EVERY_BAD = 100
+
+
+class ControllerProcess:
+    """Owns the LCM handle of a ControllerSession.
+
+    Each ROBOT_STATE is answered by one JOINT_COMMAND with its utime (the lockstep sim steps on
+    it), a CONTROLLER_STATUS, a TASK_STATUS and the FOOTSTEP_STATUS events of the tick.
+    Commands are decoded and handed to the session; a refusal is logged. When ROBOT_STATE goes
+    silent for ``state_timeout_s``, the controller enters DAMPING and sends a damping command
+    for the next tick. Undecodable messages are counted, logged and dropped.
+
+    Args:
+        lc: the LCM handle.
+        description: the robot description; loaded from the default MJCF when None.
+        solver: ``quadprog`` or ``osqp``.
+        state_timeout_s: wall time without ROBOT_STATE before damping [s].
+        monotonic: the wall clock [s].
+    """
+
+    def __init__(
+        self,
+        lc: Any,
+        description: RobotDescription | None = None,
+        *,
+        solver: str = "quadprog",
+        state_timeout_s: float = DEFAULT_STATE_TIMEOUT_S,
+        monotonic: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self.lc = lc
+        self.session = ControllerSession(description or load_robot_description(), solver=solver)
+        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, DEFAULT_EXPECTED_RATE_HZ)
+        self.state_timeout_s = state_timeout_s
+        self.published = 0
+        self.bad_messages = 0
+        self.rejected = 0
+        self.stopped = False
+        self._monotonic = monotonic
+        self._last_state_s: float | None = None
+        self._last_utime = 0
+        self._silent = False
+        lc.subscribe(channels.ROBOT_STATE, self._on_state)
+        for channel in COMMAND_CHANNELS:
+            lc.subscribe(channel, self._on_command)
+
+    def _bad(self, channel: str, error: Exception) -> None:
+        self.bad_messages += 1
+        if self.bad_messages <= 10 or self.bad_messages % LOG_EVERY_BAD == 0:
+            LOG.warning("dropped a %s message (%d so far): %s", channel, self.bad_messages, error)
+        self.heartbeat.error(f"bad {channel} message: {error}")
+
+    def _on_state(self, channel: str, data: bytes) -> None:
+        try:
+            output = self.session.tick(robot_state_estimate_t.decode(data))
+        except (ValueError, StackError) as error:
+            self._bad(channel, error)
+            return
+        self._last_state_s = self._monotonic()
+        self._last_utime = output.joint_command.utime
+        self._silent = False
+        self.lc.publish(channels.JOINT_COMMAND, output.joint_command.encode())
+        self.lc.publish(channels.CONTROLLER_STATUS, output.status.encode())
+        self.lc.publish(channels.TASK_STATUS, output.task_status.encode())
+        for event in output.footstep_events:
+            self.lc.publish(channels.FOOTSTEP_STATUS, event.encode())
+        self.published += 1
+        self.heartbeat.iteration(self._monotonic(), output.joint_command.utime)
+
+    def _on_command(self, channel: str, data: bytes) -> None:
+        message_type = getattr(lcmtypes, channels.CHANNEL_TYPES[channel])
+        try:
+            message = message_type.decode(data)
+        except ValueError as error:
+            self._bad(channel, error)
+            return
+        outcome = self.session.command(channel, message)
+        if not outcome.accepted:
+            self.rejected += 1
+            LOG.warning("refused a %s command: %s", channel, outcome.reason)
+            self.heartbeat.error(f"refused {channel}: {outcome.reason}")
+
+    def check_state_timeout(self) -> None:
+        """Damps the drives once ROBOT_STATE has been silent for the timeout."""
+        if self._last_state_s is None or self._silent:
+            return
+        silent_s = self._monotonic() - self._last_state_s
+        if silent_s < self.state_timeout_s:
+            return
+        self._silent = True
+        self.session.mode = controller_mode_t.DAMPING
+        self.session.mode_reason = f"stale state: no ROBOT_STATE for {silent_s:.2f} s"
+        LOG.warning(self.session.mode_reason)
+        period_us = max(int(round(self.session._period_s * 1e6)), 1)
+        command = self.session.damping_command(self._last_utime + period_us)
+        self.lc.publish(channels.JOINT_COMMAND, command.encode())
+
+    def stop(self) -> None:
+        """Ends ``run`` after the current message (safe from a signal handler)."""
+        self.stopped = True
+
+    def run(self, duration_s: float | None = None) -> None:
+        """Handles messages until ``stop`` or the duration is over."""
+        start_s = self._monotonic()
+        while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
+            try:
+                self.lc.handle_timeout(HANDLE_TIMEOUT_MS)
+            except OSError:
+                if self.stopped:
+                    return
+                raise
+            self.check_state_timeout()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run bin/controller."""
+    parser = argparse.ArgumentParser(prog=PROCESS_NAME, description=__doc__.split(": ", 1)[1])
+    parser.add_argument("--solver", choices=sorted(SOLVERS), default="quadprog")
+    parser.add_argument(
+        "--state-timeout",
+        type=float,
+        default=DEFAULT_STATE_TIMEOUT_S,
+        help="wall time without ROBOT_STATE before damping [s]",
+    )
+    parser.add_argument("--duration", type=float, help="stop after this many seconds")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format=f"{PROCESS_NAME}: %(message)s")
+    try:
+        lc = open_lcm()
+    except LcmUnavailableError as error:
+        print(f"{PROCESS_NAME}: {error}", file=sys.stderr)
+        return 1
+    process = ControllerProcess(lc, solver=args.solver, state_timeout_s=args.state_timeout)
+    signal.signal(signal.SIGTERM, lambda *_: process.stop())
+    signal.signal(signal.SIGINT, lambda *_: process.stop())
+    print(
+        f"{PROCESS_NAME}: {channels.ROBOT_STATE} -> {channels.JOINT_COMMAND} on {lcm_url()} "
+        f"({args.solver})",
+        flush=True,
+    )
+    process.run(args.duration)
+    print(
+        f"{PROCESS_NAME}: stopped after {process.published} commands, {process.rejected} "
+        f"refused commands, {process.bad_messages} bad messages",
+        flush=True,
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
