@@ -105,10 +105,24 @@ class OsqpSolver(QpSolver):
     def solve(self, problem: QpProblem) -> FloatArray:
         """The minimizer within the tolerance."""
         n = problem.hessian.shape[0]
-        m_eq = problem.equality_matrix.shape[0]
         constraints = np.vstack([problem.equality_matrix, np.eye(n)])
         lower = np.concatenate([problem.equality_vector, problem.lower])
         upper = np.concatenate([problem.equality_vector, problem.upper])
+        if np.any(lower > upper):
+            self._pattern = None
+            raise QpFailedError("osqp: a lower bound is above its upper bound")
+        try:
+            return self._solve(problem, constraints, lower, upper)
+        except ValueError as error:
+            # OSQP's own data checks (its exception is a ValueError)
+            self._pattern = None
+            raise QpFailedError(f"osqp: {error}") from error
+
+    def _solve(
+        self, problem: QpProblem, constraints: FloatArray, lower: FloatArray, upper: FloatArray
+    ) -> FloatArray:
+        n = problem.hessian.shape[0]
+        m_eq = problem.equality_matrix.shape[0]
         pattern = self._pattern
         if pattern is None or pattern.size != n:
             pattern = _pattern(n, m_eq)
@@ -148,7 +162,7 @@ class OsqpSolver(QpSolver):
                 u=upper,
             )
         assert self._solver is not None
-        result = self._solver.solve()
+        result = self._solver.solve(raise_error=False)
         status = str(result.info.status)
         if result.x is None or not status.startswith("solved"):
             self._pattern = None

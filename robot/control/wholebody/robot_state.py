@@ -75,10 +75,26 @@ def robot_state_from_message(message: Any, description: RobotDescription) -> Rob
     ]
     positions = np.asarray(message.position, dtype=float)
     velocities = np.asarray(message.velocity, dtype=float)
-    if not (all(math.isfinite(x) for x in values) and np.all(np.isfinite(positions))):
-        raise ControllerError("robot state has a value that is not finite")
-    if not np.all(np.isfinite(velocities)):
-        raise ControllerError("robot state has a joint velocity that is not finite")
+    fields = (
+        "pelvis orientation w",
+        "pelvis orientation x",
+        "pelvis orientation y",
+        "pelvis orientation z",
+        "pelvis position x",
+        "pelvis position y",
+        "pelvis position z",
+        "pelvis linear velocity x",
+        "pelvis linear velocity y",
+        "pelvis linear velocity z",
+        "pelvis angular velocity x",
+        "pelvis angular velocity y",
+        "pelvis angular velocity z",
+    )
+    bad = [name for name, x in zip(fields, values) if not math.isfinite(x)]
+    bad += [f"position of {names[i]}" for i in np.flatnonzero(~np.isfinite(positions))]
+    bad += [f"velocity of {names[i]}" for i in np.flatnonzero(~np.isfinite(velocities))]
+    if bad:
+        raise ControllerError(f"robot state is not finite in: {', '.join(bad)}")
     norm = math.sqrt(sum(x * x for x in wxyz))
     if abs(norm - 1.0) > 1e-3:
         raise ControllerError(f"robot state pelvis orientation is not a unit quaternion ({norm})")

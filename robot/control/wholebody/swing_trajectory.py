@@ -35,19 +35,37 @@ def _minimum_jerk(s: float) -> tuple[float, float, float]:
 
 
 def _bump(s: float) -> tuple[float, float, float]:
-    # 16 s^2 (1-s)^2: zero with zero slope at both ends, 1 at the middle
+    # 64 s^3 (1-s)^3: zero with zero slope and curvature at both ends, 1 at the middle
+    u, du = s * (1.0 - s), 1.0 - 2.0 * s
     return (
-        16.0 * s * s * (1.0 - s) ** 2,
-        32.0 * s * (1.0 - s) * (1.0 - 2.0 * s),
-        32.0 * (1.0 - 6.0 * s + 6.0 * s * s),
+        64.0 * u**3,
+        192.0 * u * u * du,
+        384.0 * u * du * du - 384.0 * u * u,
     )
+
+
+_PHASES = np.linspace(0.0, 1.0, 4001)
+
+
+def _rise_for_apex(delta_z_m: float, apex_above_start_m: float) -> float:
+    # the bump's height that puts the highest point of minimum jerk plus bump at the apex
+    jerk = _PHASES**3 * (10.0 - 15.0 * _PHASES + 6.0 * _PHASES**2)
+    bump = 64.0 * (_PHASES * (1.0 - _PHASES)) ** 3
+    rise_m = apex_above_start_m - 0.5 * delta_z_m
+    for _ in range(20):
+        peak_m = float(np.max(delta_z_m * jerk + rise_m * bump))
+        if abs(peak_m - apex_above_start_m) < 1e-6:
+            break
+        rise_m += apex_above_start_m - peak_m
+    return rise_m
 
 
 class SwingTrajectory:
     """A swing parameterized by its phase s in 0..1.
 
     The horizontal motion and the rotation follow a minimum-jerk profile; the height adds an
-    arc whose apex is ``height_m`` above the higher end. Time enters through the phase rate
+    arc, scaled so that the highest point is ``height_m`` above the higher end; its acceleration
+    is zero at lift-off and touchdown. Time enters through the phase rate
     (``1 / duration``), which the controller may raise to finish a swing early.
 
     Args:
@@ -61,11 +79,8 @@ class SwingTrajectory:
         self.end = pin.SE3(end)
         self.height_m = height_m
         self._delta = end.translation - start.translation
-        self._rise_m = (
-            max(start.translation[2], end.translation[2])
-            + height_m
-            - 0.5 * (start.translation[2] + end.translation[2])
-        )
+        delta_z_m = float(end.translation[2] - start.translation[2])
+        self._rise_m = _rise_for_apex(delta_z_m, max(delta_z_m, 0.0) + height_m)
         # the rotation turns about one axis fixed in the start frame
         self._axis_angle = pin.log3(start.rotation.T @ end.rotation)
 

@@ -62,6 +62,8 @@ class WholeBodyModel:
         self.centroidal_momentum = np.zeros(6)
         self.com_position_m = np.zeros(3)
         self.com_velocity_m_per_s = np.zeros(3)
+        # per-update memo of frame quantities: tasks ask for the same frames more than once
+        self._memo: dict[tuple[str, str], FloatArray] = {}
 
     def _frame_id(self, name: str) -> int:
         if not self.model.existFrame(name):
@@ -72,6 +74,7 @@ class WholeBodyModel:
         """Recomputes everything at configuration ``q`` (pinocchio order) and velocity ``v``."""
         model, data = self.model, self.data
         self.q, self.v = q, v
+        self._memo = {}
         pin.computeAllTerms(model, data, q, v)
         upper = data.M
         self.mass_matrix = np.triu(upper) + np.triu(upper, 1).T
@@ -81,9 +84,9 @@ class WholeBodyModel:
         pin.forwardKinematics(model, data, q, v, self._zero_v)
         pin.updateFramePlacements(model, data)
         pin.computeCentroidalMomentumTimeVariation(model, data, q, v, self._zero_v)
-        self.centroidal_drift = np.array(data.dhg)
-        self.centroidal_momentum = np.array(data.hg)
-        self.com_position_m = np.array(data.com[0])
+        self.centroidal_drift = data.dhg.vector.copy()
+        self.centroidal_momentum = data.hg.vector.copy()
+        self.com_position_m = np.array(data.com[0], copy=True)
         self.com_velocity_m_per_s = self.centroidal_momentum[:3] / self.total_mass_kg
 
     def pose(self, task_frame: str) -> pin.SE3:
@@ -91,26 +94,39 @@ class WholeBodyModel:
         return pin.SE3(self.data.oMf[self.frame_ids[task_frame]])
 
     def jacobian(self, task_frame: str) -> FloatArray:
-        """The 6 x nv Jacobian of a task frame: linear then angular velocity in world axes."""
-        return np.asarray(
-            pin.getFrameJacobian(
-                self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
+        """The 6 x nv Jacobian of a task frame: linear then angular velocity in world axes.
+
+        The arrays returned by ``jacobian``, ``velocity`` and ``drift`` are shared until the
+        next ``update``: copy before changing them.
+        """
+        key = ("jacobian", task_frame)
+        if key not in self._memo:
+            self._memo[key] = np.asarray(
+                pin.getFrameJacobian(
+                    self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
+                )
             )
-        )
+        return self._memo[key]
 
     def velocity(self, task_frame: str) -> FloatArray:
         """The frame's linear and angular velocity in world axes [m/s, rad/s]."""
-        twist = pin.getFrameVelocity(
-            self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
-        )
-        return np.concatenate([twist.linear, twist.angular])
+        key = ("velocity", task_frame)
+        if key not in self._memo:
+            twist = pin.getFrameVelocity(
+                self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
+            )
+            self._memo[key] = np.concatenate([twist.linear, twist.angular])
+        return self._memo[key]
 
     def drift(self, task_frame: str) -> FloatArray:
         """J-dot v of a task frame: its classical acceleration at zero joint acceleration."""
-        acceleration = pin.getFrameClassicalAcceleration(
-            self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
-        )
-        return np.concatenate([acceleration.linear, acceleration.angular])
+        key = ("drift", task_frame)
+        if key not in self._memo:
+            acceleration = pin.getFrameClassicalAcceleration(
+                self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
+            )
+            self._memo[key] = np.concatenate([acceleration.linear, acceleration.angular])
+        return self._memo[key]
 
     def contact_points(self, side: str) -> tuple[FloatArray, FloatArray]:
         """The sole corners of a foot: positions (4 x 3) and stacked linear Jacobians (12 x nv)."""
