@@ -33,7 +33,8 @@ class ControllerProcess:
     """Owns the LCM handle of a ControllerSession.
 
     Each ROBOT_STATE is answered by one JOINT_COMMAND with its utime (the lockstep sim steps on
-    it), a CONTROLLER_STATUS, a TASK_STATUS and the FOOTSTEP_STATUS events of the tick.
+    it), a CONTROLLER_STATUS and the FOOTSTEP_STATUS events of the tick; TASK_STATUS goes out
+    at 50 Hz and on footstep events.
     Commands are decoded and handed to the session; a refusal is logged. When ROBOT_STATE goes
     silent for ``state_timeout_s``, the controller enters DAMPING and sends a damping command
     for the next tick. Undecodable messages are counted, logged and dropped.
@@ -88,7 +89,8 @@ class ControllerProcess:
         self._silent = False
         self.lc.publish(channels.JOINT_COMMAND, output.joint_command.encode())
         self.lc.publish(channels.CONTROLLER_STATUS, output.status.encode())
-        self.lc.publish(channels.TASK_STATUS, output.task_status.encode())
+        if output.task_status is not None:
+            self.lc.publish(channels.TASK_STATUS, output.task_status.encode())
         for event in output.footstep_events:
             self.lc.publish(channels.FOOTSTEP_STATUS, event.encode())
         self.published += 1

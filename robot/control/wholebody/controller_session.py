@@ -69,6 +69,8 @@ COMMAND_CHANNELS = (
     channels.CONTROLLER_FOOTSTEPS,
     channels.CONTROLLER_MODE,
 )
+# TASK_STATUS goes out every this many ticks (50 Hz at 500 Hz): far above the behaviors' 30 Hz
+TASK_STATUS_EVERY_TICKS = 10
 DEFAULT_SWING_HEIGHT_M = 0.08
 DEFAULT_SWING_DURATION_S = 0.7
 DEFAULT_TRANSFER_DURATION_S = 0.25
@@ -92,13 +94,13 @@ class ControllerOutput(NamedTuple):
     Attributes:
         joint_command: for JOINT_COMMAND, stamped with the state's utime.
         status: for CONTROLLER_STATUS.
-        task_status: for TASK_STATUS.
+        task_status: for TASK_STATUS, every ``TASK_STATUS_EVERY_TICKS`` ticks; else None.
         footstep_events: for FOOTSTEP_STATUS, in order.
     """
 
     joint_command: joint_command_t
     status: controller_status_t
-    task_status: task_status_t
+    task_status: task_status_t | None
     footstep_events: list[footstep_status_t]
 
 
@@ -141,6 +143,7 @@ class ControllerSession:
         self.commands_rejected = 0
         self.last_rejection = ""
         self.ticks_overrun = 0
+        self.ticks = 0
         self._footstep_progress = (0, 0, 0)  # command_id, footsteps, completed
         self._last_result: TickResult | None = None
         self._last_utime: int | None = None
@@ -302,7 +305,7 @@ class ControllerSession:
                 events = self.controller.walking.take_events()
                 heights = np.array([self._poses[f"{s.title()}Sole"].translation[2] for s in SIDES])
                 fall = self.safety.fall(
-                    pelvis, heights, result.balance.icp_xy, result.support_points_xy
+                    pelvis, heights, result.balance.icp_xy, result.support_hull_xy
                 )
                 if fall:
                     self._damp(fall)
@@ -313,10 +316,12 @@ class ControllerSession:
                 command_id, total, done = self._footstep_progress
                 if command_id == event.footstep.command_id:
                     self._footstep_progress = (command_id, total, done + 1)
+        report = self.ticks % TASK_STATUS_EVERY_TICKS == 0 or bool(events)
+        self.ticks += 1
         return ControllerOutput(
             self._joint_command(state.utime, state.v[6:]),
             self._status(state.utime),
-            self._task_status(state.utime, state.time_s),
+            self._task_status(state.utime, state.time_s) if report else None,
             [_footstep_message(event) for event in events],
         )
 

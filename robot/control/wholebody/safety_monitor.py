@@ -8,7 +8,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from robot.control.wholebody.support_polygon import convex_hull, project_into
+from robot.control.wholebody.support_polygon import project_into
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -56,20 +56,22 @@ class SafetyMonitor:
         return ""
 
     def fall(
-        self,
-        pelvis: pin.SE3,
-        sole_heights_m: FloatArray,
-        icp_xy: FloatArray,
-        support_points_xy: FloatArray,
+        self, pelvis: pin.SE3, sole_heights_m: FloatArray, icp_xy: FloatArray, hull: FloatArray
     ) -> str:
-        """Why the robot has fallen, from the pelvis and the capture point."""
+        """Why the robot has fallen, from the pelvis and the capture point.
+
+        Args:
+            pelvis: the pelvis pose in world.
+            sole_heights_m: the soles' heights [m].
+            icp_xy: the capture point [m].
+            hull: the support polygon, counter-clockwise [m].
+        """
         height_m = float(pelvis.translation[2] - np.min(sole_heights_m))
         if height_m < self.min_height_m:
             return f"fall: pelvis {height_m:.2f} m above the feet (limit {self.min_height_m:.2f} m)"
         tilt_rad = math.acos(float(np.clip(pelvis.rotation[2, 2], -1.0, 1.0)))
         if tilt_rad > self.max_tilt_rad:
             return f"fall: pelvis tilted {math.degrees(tilt_rad):.0f} deg"
-        hull = convex_hull(support_points_xy)
         outside_m = float(np.linalg.norm(project_into(hull, icp_xy) - icp_xy))
         if outside_m > self.max_capture_point_outside_m:
             return (

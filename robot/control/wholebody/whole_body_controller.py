@@ -83,7 +83,7 @@ class TickResult(NamedTuple):
         qdd: the solved generalized accelerations.
         walking: this tick's walking targets.
         balance: the capture point and CMP.
-        support_points_xy: the contact points in support, on the ground [m].
+        support_hull_xy: the support polygon (counter-clockwise), on the ground [m].
         timing: compute time per stage.
     """
 
@@ -91,7 +91,7 @@ class TickResult(NamedTuple):
     qdd: FloatArray
     walking: WalkingTargets
     balance: BalanceState
-    support_points_xy: FloatArray
+    support_hull_xy: FloatArray
     timing: TickTiming
 
 
@@ -149,6 +149,13 @@ class WholeBodyController:
         self._joint_groups = {
             group: np.array(description.joint_indices(group)) for group in JOINT_WEIGHT_GROUPS
         }
+        self._joint_weights = {
+            group: np.full(
+                len(indices), float(getattr(self.parameters, JOINT_WEIGHT_GROUPS[group]))
+            )
+            for group, indices in self._joint_groups.items()
+        }
+        self._velocity_indices = {group: 6 + i for group, i in self._joint_groups.items()}
         limit = self.parameters.joint_acceleration_limit
         self._qdd_lower = np.full(nj, -limit)
         self._qdd_upper = np.full(nj, limit)
@@ -190,8 +197,8 @@ class WholeBodyController:
             maps.append(contact_force_map(jacobian, basis))
             polygon.append(points[:, :2])
         force_map = np.hstack(maps)
-        support_points = np.vstack(polygon)
-        hull = shrink(convex_hull(support_points), p.cmp_margin_m)
+        support_hull = convex_hull(np.vstack(polygon))
+        hull = shrink(support_hull, p.cmp_margin_m)
 
         balance = self._balance(walking, soles, support, targets, hull)
         momentum = self._momentum_objective(balance, soles, support, targets)
@@ -225,7 +232,7 @@ class WholeBodyController:
             end_s - solve_s,
             end_s - start_s,
         )
-        return TickResult(torques, solution[: model.nv], walking, balance, support_points, timing)
+        return TickResult(torques, solution[: model.nv], walking, balance, support_hull, timing)
 
     def _hand_torques(self, state: RobotState, targets: BodyPartTargets) -> FloatArray:
         # light fingers are driven by joint PD rather than through the QP
@@ -447,16 +454,16 @@ class WholeBodyController:
         if targets.chest_orientation is not None:
             freed.add("spine")
         for group, indices in self._joint_groups.items():
-            weight = getattr(p, JOINT_WEIGHT_GROUPS[group])
+            weights = self._joint_weights[group]
             if group in freed:
                 # a task-space target drives these joints; joint space only damps them
                 desired = -gains.kd * v[indices]
-                weight *= FREED_JOINT_WEIGHT_SCALE
+                weights = weights * FREED_JOINT_WEIGHT_SCALE
             else:
                 desired = gains.kp * (targets.joint_positions[indices] - q[indices]) + gains.kd * (
                     targets.joint_velocities[indices] - v[indices]
                 )
-            tasks.append(JointTask(group, 6 + indices, desired, np.full(len(indices), weight)))
+            tasks.append(JointTask(group, self._velocity_indices[group], desired, weights))
         return tasks
 
 

@@ -45,8 +45,41 @@ def test_parameters_override_defaults_and_are_checked() -> None:
     with pytest.raises(ScenarioParameterError, match="must be finite"):
         push.parameters({"push_time_s": "nan"})
     with pytest.raises(UnknownScenarioError):
-        scenario("walk")
-    assert set(SCENARIOS) == {"pd_stand", "pd_stand_push"}
+        scenario("wlak")
+    assert {"pd_stand", "pd_stand_push", "stand", "walk", "hand_reach"} <= set(SCENARIOS)
+
+
+def test_an_impulse_push_is_spread_over_its_duration_towards_its_direction() -> None:
+    push = scenario("stand_push")
+    params = push.parameters({"push_direction_deg": "90", "push_impulse_n_s": "10"})
+    spec = push.push(params)
+    assert spec is not None and spec.duration_s == 0.1
+    assert spec.force_in_world_n[0] == pytest.approx(0.0, abs=1e-9)
+    assert spec.force_in_world_n[1] == pytest.approx(100.0)
+
+
+def test_max_parameters_bound_their_metrics_and_damping_fails_a_run() -> None:
+    walk = scenario("walk")
+    params = walk.parameters({})
+    good = {
+        "pelvis_height_min_m": 0.9,
+        "robot_time_s": params["duration_s"],
+        "final_stance_position_error_m": 0.01,
+        "final_stance_yaw_error_deg": 1.0,
+        "controller_damping": 0.0,
+    }
+    assert walk.judge(params, good) == (True, False)
+    assert walk.judge(params, {**good, "final_stance_position_error_m": 0.05}) == (False, False)
+    assert walk.judge(params, {**good, "controller_damping": 1.0}) == (False, False)
+
+
+def test_scenario_help_lists_every_parameter_with_its_meaning(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["walk", "--help"]) == 0
+    out = capsys.readouterr().out
+    assert "step_length_m=0.25  forward move of the mid-feet frame per step" in out
+    assert "max_final_stance_position_error_m=0.03" in out
 
 
 def test_the_push_scenario_also_requires_an_accurate_estimator() -> None:

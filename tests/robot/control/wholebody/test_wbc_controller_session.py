@@ -1,0 +1,195 @@
+"""The controller session in closed loop with the in-process sim and estimator."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from lcmtypes import (
+    channels,
+    controller_mode_t,
+    hand_pose_trajectory_t,
+    neck_trajectory_t,
+    se3_waypoint_t,
+    vector3d_t,
+)
+from robot.control.wholebody.controller_errors import QpFailedError
+from robot.control.wholebody.controller_session import ControllerSession
+from robot.control.wholebody.momentum_qp import QpProblem
+from robot.control.wholebody.qp_solvers import QpSolver
+from robot.estimation.state_estimator import StateEstimator
+from robot.kinematic.lcm_conversions import pose_message
+from robot.model.robot_description import RobotDescription
+from robot.scenario.controller_scenarios import footstep_message, plan_footsteps
+from robot.sim.simulation import Simulation
+
+
+class Loop:
+    """Sim, estimator and session in lockstep, one call per control tick."""
+
+    def __init__(self, description: RobotDescription, solver: str = "quadprog") -> None:
+        self.sim = Simulation("flat", description=description)
+        self.estimator = StateEstimator(description)
+        self.session = ControllerSession(description, solver=solver)
+        self.state = None
+        self.task_status = None
+
+    def run(self, duration_s: float) -> Iterator[None]:
+        for _ in range(int(round(duration_s / self.sim.timestep_s))):
+            self.state = self.estimator.update(self.sim.sensors_message())
+            self.output = self.session.tick(self.state)
+            self.task_status = self.output.task_status or self.task_status
+            self.sim.apply(self.output.joint_command)
+            self.sim.step()
+            yield
+
+    def advance(self, duration_s: float) -> None:
+        for _ in self.run(duration_s):
+            pass
+
+    def truth_pelvis_height_m(self) -> float:
+        return float(self.sim.data.body("pelvis").xpos[2])
+
+
+@pytest.fixture()
+def loop(description: RobotDescription) -> Loop:
+    return Loop(description)
+
+
+def _hand_pose(loop: Loop, target: pin.SE3, frame_name: str = "world") -> hand_pose_trajectory_t:
+    message = hand_pose_trajectory_t()
+    message.command_id = 11
+    message.side = hand_pose_trajectory_t.LEFT
+    message.execution_mode = hand_pose_trajectory_t.OVERRIDE
+    message.frame_name = frame_name
+    message.control_frame = pose_message(pin.SE3.Identity())
+    message.position_weights = vector3d_t()
+    weights = vector3d_t()
+    weights.x = weights.y = weights.z = 1.0
+    message.orientation_weights = weights
+    waypoint = se3_waypoint_t()
+    waypoint.time_s = 1.0
+    waypoint.pose = pose_message(target)
+    message.waypoints = [waypoint]
+    message.num_waypoints = 1
+    return message
+
+
+def test_it_stands_balanced_and_reports_status(loop: Loop) -> None:
+    loop.advance(2.0)
+    status = loop.output.status
+    assert status.mode == controller_mode_t.WALKING and status.qp_ok
+    assert status.qp_solver == "quadprog"
+    assert loop.truth_pelvis_height_m() == pytest.approx(0.924, abs=0.01)
+    icp = np.array([status.capture_point_actual.x, status.capture_point_actual.y])
+    desired = np.array([status.capture_point_desired.x, status.capture_point_desired.y])
+    assert np.linalg.norm(icp - desired) < 0.005
+    names = [task.task_name for task in loop.task_status.tasks]
+    assert "footsteps" in names and "left_arm" in names
+    assert len(loop.output.joint_command.joint_names) == 38
+
+
+def test_a_hand_pose_is_reached_in_task_space_while_balancing(loop: Loop) -> None:
+    loop.advance(0.1)
+    palm = loop.session._poses["LeftPalm"]
+    target = pin.SE3(palm.rotation, palm.translation + np.array([0.1, 0.0, 0.1]))
+    assert loop.session.command(
+        channels.CONTROLLER_HAND_POSE_TRAJECTORY, _hand_pose(loop, target)
+    ).accepted
+    loop.advance(2.5)
+    truth = loop.sim.data.body("left_palm")
+    assert np.linalg.norm(truth.xpos - target.translation) < 0.02
+    rotation = truth.xmat.reshape(3, 3)
+    assert math.degrees(np.linalg.norm(pin.log3(rotation.T @ target.rotation))) < 3.0
+    tracking = {t.task_name: t for t in loop.task_status.tasks}["left_arm"]
+    assert tracking.command_id == 11 and tracking.linear_error < 0.02
+
+
+def test_nan_and_unknown_frames_are_refused_and_the_rest_keeps_working(loop: Loop) -> None:
+    loop.advance(0.1)
+    palm = loop.session._poses["LeftPalm"]
+    bad = _hand_pose(loop, palm)
+    bad.waypoints[0].pose.position.x = math.nan
+    outcome = loop.session.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, bad)
+    assert not outcome.accepted and "finite" in outcome.reason
+    unknown = _hand_pose(loop, palm, frame_name="door_pnael")
+    outcome = loop.session.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, unknown)
+    assert not outcome.accepted
+    assert "unknown trajectory frame 'door_pnael'; known: world, Pelvis" in outcome.reason
+    neck = neck_trajectory_t()
+    neck.command_id, neck.num_waypoints = 12, 1
+    neck.time_s, neck.yaw, neck.pitch = [0.5], [0.4], [0.2]
+    assert loop.session.command(channels.CONTROLLER_NECK_TRAJECTORY, neck).accepted
+    loop.advance(1.5)
+    status = loop.output.status
+    assert status.mode == controller_mode_t.WALKING
+    assert status.commands_rejected == 2 and "door_pnael" in status.last_rejection
+    joints = dict(zip(loop.state.joint_names, loop.state.position))
+    assert joints["neck_yaw"] == pytest.approx(0.4, abs=0.03)
+
+
+def test_a_stale_state_puts_it_in_damping_with_the_reason(loop: Loop) -> None:
+    loop.advance(0.2)
+    late = loop.estimator.update(loop.sim.sensors_message())
+    late.utime += 200_000
+    output = loop.session.tick(late)
+    assert output.status.mode == controller_mode_t.DAMPING
+    assert output.status.mode_reason.startswith("stale state: 202 ms")
+    assert max(output.joint_command.kd) > 0.0 and not any(output.joint_command.torque)
+    refused = loop.session.command(channels.CONTROLLER_NECK_TRAJECTORY, neck_trajectory_t())
+    assert not refused.accepted and "request WALKING first" in refused.reason
+
+
+class _FailingSolver(QpSolver):
+    name = "failing"
+
+    def solve(self, problem: QpProblem) -> np.ndarray:
+        raise QpFailedError("no solution (scripted)")
+
+
+def test_a_failed_qp_damps_and_walking_can_be_requested_again(loop: Loop) -> None:
+    loop.advance(0.2)
+    working = loop.session.controller.solver
+    loop.session.controller.solver = _FailingSolver()
+    loop.advance(0.01)
+    assert loop.output.status.mode == controller_mode_t.DAMPING
+    assert "QP failed: no solution (scripted)" in loop.output.status.mode_reason
+    loop.session.controller.solver = working
+    request = controller_mode_t()
+    request.mode, request.reason = controller_mode_t.WALKING, "test"
+    assert loop.session.command(channels.CONTROLLER_MODE, request).accepted
+    loop.advance(1.0)
+    assert loop.output.status.mode == controller_mode_t.WALKING
+    assert loop.truth_pelvis_height_m() > 0.85
+
+
+@pytest.mark.slow
+def test_a_shove_beyond_recovery_ends_in_damping_with_the_fall(loop: Loop) -> None:
+    loop.advance(0.5)
+    loop.sim.push("pelvis", np.array([0.0, 900.0, 0.0]), 0.2)
+    for _ in loop.run(3.0):
+        if loop.output.status.mode == controller_mode_t.DAMPING:
+            break
+    assert loop.output.status.mode == controller_mode_t.DAMPING
+    assert loop.output.status.mode_reason.startswith("fall: ")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("solver", ["quadprog", "osqp"])
+def test_it_walks_four_steps_to_the_commanded_stance(
+    description: RobotDescription, solver: str
+) -> None:
+    loop = Loop(description, solver)
+    loop.advance(0.5)
+    planned = plan_footsteps(loop.state, 4, 0.25, 0.0, 0.0, "LEFT")
+    message = footstep_message(planned, 0.7, 0.25)
+    assert loop.session.command(channels.CONTROLLER_FOOTSTEPS, message).accepted
+    loop.advance(6.0)
+    assert loop.output.status.mode == controller_mode_t.WALKING
+    for side, target in dict(planned).items():
+        truth = loop.sim.data.site(f"{side.lower()}_sole").xpos
+        assert np.linalg.norm(truth[:2] - target.translation[:2]) < 0.03
