@@ -68,6 +68,7 @@ PELVIS_REACH_LOWER_M = np.array([-0.08, -0.06, -0.25])
 PELVIS_REACH_UPPER_M = np.array([0.08, 0.06, 0.02])
 PELVIS_MAX_TILT_RAD = 0.4
 MAX_FOOT_DISTANCE_M = 0.5
+FOOT_BELOW_TOLERANCE_M = 0.02
 # central differences of the trajectories give the feed-forward velocity [s]
 VELOCITY_STEP_S = 0.005
 
@@ -306,10 +307,12 @@ class BodyPartCommands:
         support = self.poses[f"{other.title()}Sole"]
         for pose in poses:
             distance_m = float(np.linalg.norm(pose.translation[:2] - support.translation[:2]))
-            if distance_m > MAX_FOOT_DISTANCE_M or pose.translation[2] < support.translation[2]:
+            below_m = float(support.translation[2] - pose.translation[2])
+            if distance_m > MAX_FOOT_DISTANCE_M or below_m > FOOT_BELOW_TOLERANCE_M:
                 raise CommandRejectedError(
                     f"{side} foot waypoint out of reach: {distance_m:.2f} m from the {other} "
-                    f"foot (at most {MAX_FOOT_DISTANCE_M} m) and not below it"
+                    f"foot and {below_m:.2f} m below it (at most {MAX_FOOT_DISTANCE_M} m away, "
+                    f"{FOOT_BELOW_TOLERANCE_M} m below)"
                 )
         lifted = self.lifted or _LiftedFoot(side)
         override = is_override(message.execution_mode)

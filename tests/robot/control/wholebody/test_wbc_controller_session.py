@@ -12,6 +12,9 @@ import pytest
 from lcmtypes import (
     channels,
     controller_mode_t,
+    dexterous_hand_command_t,
+    foot_trajectory_t,
+    gripper_command_t,
     hand_pose_trajectory_t,
     neck_trajectory_t,
     se3_waypoint_t,
@@ -193,3 +196,46 @@ def test_it_walks_four_steps_to_the_commanded_stance(
     for side, target in dict(planned).items():
         truth = loop.sim.data.site(f"{side.lower()}_sole").xpos
         assert np.linalg.norm(truth[:2] - target.translation[:2]) < 0.03
+
+
+@pytest.mark.slow
+def test_a_single_foot_lifts_after_the_weight_shift_and_lands_again(loop: Loop) -> None:
+    loop.advance(0.2)
+    sole = loop.session._poses["LeftSole"]
+    message = foot_trajectory_t()
+    message.command_id, message.side, message.frame_name = 21, foot_trajectory_t.LEFT, "world"
+    message.execution_mode = foot_trajectory_t.OVERRIDE
+    up, down = se3_waypoint_t(), se3_waypoint_t()
+    up.time_s, down.time_s = 1.0, 2.5
+    up.pose = pose_message(pin.SE3(sole.rotation, sole.translation + np.array([0.05, 0, 0.1])))
+    down.pose = pose_message(sole)
+    message.waypoints, message.num_waypoints, message.load_at_end = [up, down], 2, True
+    assert loop.session.command(channels.CONTROLLER_FOOT_TRAJECTORY, message).accepted
+    heights = []
+    for _ in loop.run(4.5):
+        heights.append(float(loop.sim.data.site("left_sole").xpos[2]))
+    assert max(heights[:400]) < 0.005  # the first second only moves the weight
+    assert max(heights) == pytest.approx(0.1, abs=0.01)
+    assert heights[-1] < 0.005 and loop.session.commands.lifted is None
+    assert loop.output.status.mode == controller_mode_t.WALKING
+
+
+def test_hand_and_gripper_reach_their_targets_within_the_force_limit(loop: Loop) -> None:
+    loop.advance(0.1)
+    hand = dexterous_hand_command_t()
+    hand.command_id, hand.side, hand.mode = 22, 0, dexterous_hand_command_t.MODE_POSITION
+    hand.positions, hand.velocities = [1.0] * 6, [0.0] * 6
+    gripper = gripper_command_t()
+    gripper.command_id, gripper.side, gripper.aperture, gripper.force_limit = 23, 1, 0.06, 20.0
+    assert loop.session.command(channels.CONTROLLER_HAND_COMMAND, hand).accepted
+    assert loop.session.command(channels.CONTROLLER_GRIPPER_COMMAND, gripper).accepted
+    wrong_side = gripper_command_t()
+    wrong_side.side = 0
+    refused = loop.session.command(channels.CONTROLLER_GRIPPER_COMMAND, wrong_side)
+    assert "the LEFT side carries ABILITY_HAND, not a gripper" in refused.reason
+    loop.advance(1.5)
+    joints = dict(zip(loop.state.joint_names, loop.state.position))
+    assert joints["left_index"] == pytest.approx(1.0, abs=0.05)
+    assert joints["right_gripper_left_finger"] == pytest.approx(0.02, abs=0.003)
+    torques = dict(zip(loop.output.joint_command.joint_names, loop.output.joint_command.torque))
+    assert abs(torques["right_gripper_left_finger"]) <= 20.0
