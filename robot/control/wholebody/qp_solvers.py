@@ -28,22 +28,62 @@ class QpSolver(abc.ABC):
 
 
 class QuadprogSolver(QpSolver):
-    """Goldfarb-Idnani dual active set (quadprog): exact, needs a positive definite Hessian."""
+    """Goldfarb-Idnani dual active set (quadprog): exact, needs a positive definite Hessian.
+
+    Finite bounds become one-sided inequality rows. Most bounds are far from active, so a
+    solve first keeps only the bounds that were active or violated before; if the answer
+    breaks any other bound, those join and it solves again. The problem is strictly convex, so
+    an answer that meets every bound is the minimizer of the full problem.
+
+    Args:
+        tolerance: how far past a bound a kept-out bound may be before it joins [-].
+    """
 
     name = "quadprog"
 
+    def __init__(self, tolerance: float = 1e-9) -> None:
+        self.tolerance = tolerance
+        self._working: npt.NDArray[np.bool_] | None = None
+
     def solve(self, problem: QpProblem) -> FloatArray:
-        """The exact minimizer; finite bounds become one-sided inequality rows."""
+        """The exact minimizer."""
         n = problem.hessian.shape[0]
-        identity = np.eye(n)
-        has_lower = np.isfinite(problem.lower)
-        has_upper = np.isfinite(problem.upper)
-        constraints = np.vstack(
-            [problem.equality_matrix, identity[has_lower], -identity[has_upper]]
-        )
-        bounds = np.concatenate(
-            [problem.equality_vector, problem.lower[has_lower], -problem.upper[has_upper]]
-        )
+        # rows of the bounds: +x >= lower, -x >= -upper, for every finite one
+        sign = np.concatenate([np.ones(n), -np.ones(n)])
+        variable = np.concatenate([np.arange(n), np.arange(n)])
+        value = np.concatenate([problem.lower, -problem.upper])
+        finite = np.isfinite(value)
+        sign, variable, value = sign[finite], variable[finite], value[finite]
+        working = self._working
+        if working is None or len(working) != len(value):
+            working = np.ones(len(value), dtype=bool)
+        for _ in range(4):
+            solution = self._solve(problem, sign[working], variable[working], value[working])
+            slack = sign * solution[variable] - value
+            violated = slack < -self.tolerance
+            if not np.any(violated & ~working):
+                break
+            working = working | violated
+        else:
+            working = np.ones(len(value), dtype=bool)
+            solution = self._solve(problem, sign, variable, value)
+            slack = sign * solution[variable] - value
+        # next tick starts from the bounds that are active now
+        self._working = slack < 1e-6 * np.maximum(1.0, np.abs(value))
+        return solution
+
+    def _solve(
+        self,
+        problem: QpProblem,
+        sign: FloatArray,
+        variable: npt.NDArray[np.int64],
+        value: FloatArray,
+    ) -> FloatArray:
+        n = problem.hessian.shape[0]
+        rows = np.zeros((len(value), n))
+        rows[np.arange(len(value)), variable] = sign
+        constraints = np.vstack([problem.equality_matrix, rows])
+        bounds = np.concatenate([problem.equality_vector, value])
         try:
             solution = quadprog.solve_qp(
                 problem.hessian,
@@ -53,6 +93,7 @@ class QuadprogSolver(QpSolver):
                 problem.equality_matrix.shape[0],
             )[0]
         except ValueError as error:
+            self._working = None
             raise QpFailedError(f"quadprog: {error}") from error
         return np.asarray(solution, dtype=float)
 
