@@ -53,7 +53,9 @@ def plan_footsteps(
     z_m = float(min(left_sole_in_world.translation[2], right_sole_in_world.translation[2]))
     feet = {"LEFT": left_sole_in_world, "RIGHT": right_sole_in_world}
     middle = (left_sole_in_world.translation + right_sole_in_world.translation) / 2
-    yaw = _wrap((_yaw(left_sole_in_world) + _yaw(right_sole_in_world)) / 2)
+    # the mean on the circle: soles at 179 and -179 deg face 180, not 0
+    left_yaw = _yaw(left_sole_in_world)
+    yaw = _wrap(left_yaw + _wrap(_yaw(right_sole_in_world) - left_yaw) / 2)
     position = middle[:2].copy()
     steps: list[PlannedStep] = []
     for goal in goals_in_world:
