@@ -103,7 +103,8 @@ class BodyPartCommands:
         self.palm_control_frames: dict[str, pin.SE3] = {}
         self.palm_holds_in_chest: dict[str, pin.SE3] = {}
         self.chest_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
-        self.chest_hold_in_pelvis_heading: FloatArray | None = None
+        # a spine joint command keeps the spine in joint space until a chest orientation
+        self.spine_in_joint_space = False
         self.pelvis_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
         self.pelvis_offset = pin.SE3.Identity()
         self.lifted: _LiftedFoot | None = None
@@ -213,7 +214,7 @@ class BodyPartCommands:
             self._play_joints("spine", message, times_s, positions)
             self.chest_queue.clear()
             self.chest_queue.last = None
-            self.chest_hold_in_pelvis_heading = None
+            self.spine_in_joint_space = True
             return
         if message.mode != chest_trajectory_t.MODE_ORIENTATION:
             raise CommandRejectedError(
@@ -244,6 +245,7 @@ class BodyPartCommands:
             task_tracking_t.KIND_ORIENTATION,
         )
         queue.override(segment) if override else queue.queue(segment)
+        self.spine_in_joint_space = False
 
     def _pelvis(self, message: pelvis_trajectory_t, walking: bool) -> None:
         if message.mode not in (pelvis_trajectory_t.MODE_POSE, pelvis_trajectory_t.MODE_HEIGHT):
@@ -436,6 +438,10 @@ class BodyPartCommands:
         )
         columns = [i for i, name in enumerate(names) if name not in legs]
         indices = tuple(self.description.joint_index(names[i]) for i in columns)
+        if set(self.description.joint_group("spine")) & {names[i] for i in columns}:
+            self.chest_queue.clear()
+            self.chest_queue.last = None
+            self.spine_in_joint_space = True
         self._play_joints(
             "whole_body", message, times_s, positions[:, columns], joint_indices=indices
         )
@@ -548,6 +554,7 @@ class BodyPartCommands:
             lifted_side,
             lifted_target,
             self.gripper_force_limit_n,
+            self.spine_in_joint_space,
         )
 
 

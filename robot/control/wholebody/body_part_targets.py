@@ -29,6 +29,8 @@ class BodyPartTargets(NamedTuple):
         palm_control_frames: side to the controlled frame in the palm frame.
         chest_orientation: the chest's desired rotation in world, or None to keep it upright
             over the pelvis's heading.
+        spine_in_joint_space: the spine follows joint targets (a spine joint command or a
+            whole-body trajectory), so no chest orientation is held.
         pelvis_offset: the pelvis relative to its standing pose over the mid-feet frame.
         lifted_foot: the side of a foot under a single-foot command, or None.
         lifted_foot_target: that foot's target, None while the weight moves off it.
@@ -44,6 +46,7 @@ class BodyPartTargets(NamedTuple):
     lifted_foot: str | None = None
     lifted_foot_target: PoseTarget | None = None
     gripper_force_limit_n: float = math.inf
+    spine_in_joint_space: bool = False
 
 
 def standing_targets(standing_posture: FloatArray) -> BodyPartTargets:

@@ -401,21 +401,25 @@ class WholeBodyController:
                 np.full(3, p.pelvis_orientation_weight),
             )
         )
-        chest_desired = heading if targets.chest_orientation is None else targets.chest_orientation
-        tasks.append(
-            MotionTask(
-                "chest",
-                model.jacobian("chest")[3:],
-                orientation_feedback(
-                    chest_desired,
-                    model.pose("chest").rotation,
-                    model.velocity("chest")[3:],
-                    critically_damped(p.chest_orientation_kp),
-                ),
-                model.drift("chest")[3:],
-                np.full(3, p.chest_orientation_weight),
+        # a spine under joint targets turns the chest with it; otherwise the chest is held
+        if not targets.spine_in_joint_space:
+            chest_desired = (
+                heading if targets.chest_orientation is None else targets.chest_orientation
             )
-        )
+            tasks.append(
+                MotionTask(
+                    "chest",
+                    model.jacobian("chest")[3:],
+                    orientation_feedback(
+                        chest_desired,
+                        model.pose("chest").rotation,
+                        model.velocity("chest")[3:],
+                        critically_damped(p.chest_orientation_kp),
+                    ),
+                    model.drift("chest")[3:],
+                    np.full(3, p.chest_orientation_weight),
+                )
+            )
         palm_gains = critically_damped(p.palm_kp)
         palm_weights = np.array([p.palm_linear_weight] * 3 + [p.palm_angular_weight] * 3)
         for side, target in targets.palms.items():
