@@ -1,7 +1,7 @@
-"""``bin/demo``: check the behavior library, then run behaviors on the kinematic robot.
+"""``bin/demo``: check the behavior library, then run behaviors on the simulated robot.
 
-Until the dynamic stack (simulator, estimator, whole-body controller) walks, the robot is the
-kinematic one, and every line it prints says so.
+The robot is the dynamic stack (MuJoCo sim, state estimator, whole-body controller) in one
+process and in lockstep, or with ``--kinematic`` the kinematic robot; every line says which.
 """
 
 from __future__ import annotations
@@ -16,8 +16,12 @@ from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
 from behaviors.registry.node_registry import NODE_TYPES
 from robot.behavior.executor_table import missing_executors
-from robot.demo.kinematic_demo import run_behavior
+from robot.demo.behavior_demo import run_behavior
+from robot.demo.dynamic_session import DynamicSession
+from robot.demo.kinematic_session import KinematicSession
+from robot.demo.robot_session import RobotSession
 
+# the behaviors bin/demo runs by default, on either robot
 DEFAULT_TREES = ("look/LookAround.json", "gestures/Wave.json", "walk/WalkSquare.json")
 
 
@@ -29,6 +33,11 @@ def main(argv: list[str] | None = None) -> int:
         action="append",
         metavar="NAME",
         help=f"a behavior to run (repeatable; default: {', '.join(DEFAULT_TREES)})",
+    )
+    parser.add_argument(
+        "--kinematic",
+        action="store_true",
+        help="run on the kinematic robot instead of the dynamic stack",
     )
     parser.add_argument("--library", help="library folder (default behaviors/library)")
     parser.add_argument("--quiet", action="store_true", help="only the summary of each run")
@@ -68,25 +77,34 @@ def main(argv: list[str] | None = None) -> int:
     )
     for problem in invalid:
         print(problem)
+    session: type[RobotSession] = KinematicSession if args.kinematic else DynamicSession
+    robot = session.description.split(" (")[0]
+    print(f"robot: {session.description}")
+    trees = args.tree or DEFAULT_TREES
     results = []
-    for name in args.tree or DEFAULT_TREES:
+    for name in trees:
         try:
             root = loader.load(name).root
         except BehaviorFileError as error:
             print(error)
             return 1
-        print(f"\n== {name} on the KINEMATIC robot")
-        run = run_behavior(root, limit_s=args.limit, echo=not args.quiet)
+        print(f"\n== {name} on {robot}")
+        run = run_behavior(root, limit_s=args.limit, echo=not args.quiet, session_factory=session)
         results.append(run)
         verdict = "succeeded" if run.succeeded else "FAILED"
         print(
-            f"   {verdict}: {run.started} leaf starts over {run.leaves} leaves in "
-            f"{run.robot_time_s:.1f} s of robot time ({run.wall_time_s:.1f} s on this host)"
+            f"   {verdict} ({run.robot}): {run.started} leaf starts over {run.leaves} leaves in "
+            f"{run.robot_time_s:.1f} s of robot time ({run.wall_time_s:.1f} s on this host, "
+            f"real-time factor {run.real_time_factor:.2f}; set-up {run.setup_time_s:.1f} s)"
         )
         for failure in run.failures:
             print(f"   failure: {failure}")
+        if run.timed_out:
+            print(f"   failure: not finished after {args.limit:g} s of robot time (--limit)")
+        for line in run.diagnostics:
+            print(f"   {run.robot} robot: {line}")
     succeeded = sum(run.succeeded for run in results)
-    print(f"\n{succeeded} of {len(results)} behaviors succeeded on the kinematic robot")
+    print(f"\n{succeeded} of {len(results)} behaviors succeeded on {robot.lower()}")
     return 0 if succeeded == len(results) and not invalid else 1
 
 

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import time
-
 import lcm
+import pinocchio as pin
 
 from behaviors.nodes.base.node_definition import NodeDefinition
-from robot.behavior.behavior_host import BehaviorHost
-from robot.behavior.root_executor import RootExecutor
+from robot.demo.robot_session import RobotSession
 from robot.kinematic.kinematic_robot import KinematicRobot
 from robot.kinematic.kinematic_robot_process import KinematicRobotProcess
 
@@ -16,70 +14,56 @@ ROBOT_RATE_HZ = 250
 SYNC_RATE_HZ = 30
 
 
-class KinematicSession:
+class KinematicSession(RobotSession):
     """A tree hosted on the kinematic robot: both share an in-process LCM (``memq://``).
 
     Each ``step`` runs 250/30 robot ticks, then one behavior tick, so runs are repeatable and
-    as fast as the host allows. The LCM edges are the real ones (``KinematicRobotProcess`` and
-    ``BehaviorHost``), so what passes here passes over the network too.
+    as fast as the host allows. The robot moves exactly as commanded: no dynamics, no estimator.
 
     Args:
         root: the tree to run.
         automatic: start with automatic execution on.
     """
 
+    kind = "kinematic"
+    description = "the KINEMATIC robot (no dynamics; it moves exactly as commanded)"
+
     def __init__(self, root: NodeDefinition, automatic: bool = True) -> None:
-        self.lc = lcm.LCM("memq://")
-        self.robot_process = KinematicRobotProcess(self.lc, rate_hz=ROBOT_RATE_HZ)
-        self.robot_process.tick()
-        self.robot_process.handle_pending()
-        self.host = BehaviorHost(self.lc, root)
-        self.host.replica.set_execution("automaticExecution", automatic)
-        self.start_s = self.host.clock.now_s()
+        lc = lcm.LCM("memq://")
+        self.robot_process = KinematicRobotProcess(lc, rate_hz=ROBOT_RATE_HZ)
         self._ticks_per_sync = ROBOT_RATE_HZ // SYNC_RATE_HZ
+        super().__init__(lc, root, automatic)
 
     @property
     def robot(self) -> KinematicRobot:
         """The kinematic robot (its state is the ground truth of a run)."""
         return self.robot_process.robot
 
-    @property
-    def executor(self) -> RootExecutor | None:
-        """The host's root executor, once the first behavior tick made it."""
-        return self.host.executor
+    def true_frame_pose_in_world(self, name: str) -> pin.SE3:
+        """A robot frame of the kinematic robot: what it commands is where it is."""
+        return self.robot.frame_pose_in_world(name)
 
     @property
-    def elapsed_s(self) -> float:
-        """Robot time since the session started [s]."""
-        return self.host.clock.now_s() - self.start_s
+    def commands_rejected(self) -> int:
+        """Commands the kinematic robot refused so far."""
+        return self.robot.rejected_count
 
-    @property
-    def done(self) -> bool:
-        """Every leaf ran, or automatic execution stopped (a failure, or by request)."""
-        executor = self.executor
-        return executor is not None and (
-            executor.finished or not self.host.replica.control.automatic_execution
-        )
+    def diagnostics(self) -> list[str]:
+        """The robot's refusals, when there were any."""
+        rejections = self.robot.controller_status_message()
+        if not rejections.commands_rejected:
+            return []
+        return [
+            f"the robot refused {rejections.commands_rejected} commands; last: "
+            f"{rejections.last_rejection}"
+        ]
 
-    @property
-    def succeeded(self) -> bool:
-        """Every leaf ran and no failure stopped automatic execution."""
-        executor = self.executor
-        return bool(
-            executor and executor.finished and self.host.replica.control.automatic_execution
-        )
+    def prime(self) -> None:
+        """One robot tick: the first ROBOT_STATE."""
+        self.robot_process.tick()
 
-    def step(self) -> None:
-        """One behavior tick after the robot ticks that precede it."""
+    def advance_robot(self) -> None:
+        """250/30 robot ticks, each answering the commands that arrived before it."""
         for _ in range(self._ticks_per_sync):
             self.robot_process.tick()
             self.robot_process.handle_pending()
-        self.host.loop.sync.tick(self.host.clock.now_s(), time.monotonic(), self.host.execute)
-        self.robot_process.handle_pending()
-
-    def run(self, limit_s: float = 120.0) -> None:
-        """Step until ``done`` or ``limit_s`` of robot time passed."""
-        while self.elapsed_s < limit_s:
-            self.step()
-            if self.done:
-                return

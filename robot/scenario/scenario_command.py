@@ -1,4 +1,7 @@
-"""``bin/scenario``: runs a named scenario on the multi-process stack and reports its metrics."""
+"""``bin/scenario``: runs a named scenario on the multi-process stack and reports its metrics.
+
+The ``behavior`` scenario runs a behavior tree in this process instead (``BehaviorScenario``).
+"""
 
 from __future__ import annotations
 
@@ -9,6 +12,7 @@ import os
 import shutil
 import sys
 
+from robot.scenario.behavior_scenario import BEHAVIOR_STACK, BehaviorScenario
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_registry import SCENARIOS, scenario
@@ -57,11 +61,17 @@ def format_result(result: ScenarioResult) -> str:
     lines = [
         f"scenario {result.scenario}: {verdict}{' (fell)' if result.fell else ''} after "
         f"{result.robot_time_s:.3f} s robot time in {result.wall_time_s:.1f} s wall time",
-        "  params: " + ", ".join(f"{key}={value:g}" for key, value in result.params.items()),
+        "  params: "
+        + ", ".join(
+            f"{key}={value}" if isinstance(value, str) else f"{key}={value:g}"
+            for key, value in result.params.items()
+        ),
     ]
     for key, value in result.metrics.items():
         shown = "n/a" if math.isnan(value) else f"{value:.6g}"
         lines.append(f"  {key}: {shown}")
+    for failure in result.failures:
+        lines.append(f"  failure: {failure}")
     if result.error:
         lines.append(f"  error: {result.error}")
     return "\n".join(lines)
@@ -76,6 +86,10 @@ def scenario_help(definition: ScenarioDefinition) -> str:
         "",
         "parameters:",
     ]
+    for key, spec in definition.strings.items():
+        meaning = definition.help.get(key, "")
+        lines.append(f"  {key}={spec.default}" + (f"  {meaning}" if meaning else ""))
+        lines.append(f"      {spec.what}: {', '.join(spec.choices())}")
     for key, value in definition.defaults.items():
         meaning = definition.help.get(key, "")
         lines.append(f"  {key}={value:g}" + (f"  {meaning}" if meaning else ""))
@@ -106,7 +120,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         definition = scenario(args.name)
-        params = definition.parameters(parse_params(args.param))
+        overrides = parse_params(args.param)
+        params = definition.parameters(overrides)
+        strings = definition.string_parameters(overrides)
     except ScenarioError as error:
         print(f"{PROG}: {error}", file=sys.stderr)
         return 2
@@ -116,7 +132,10 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         os.execvp("unshare", isolated_command(argv))
     try:
-        result = ScenarioRunner(definition, params, seed=args.seed).run()
+        if definition.stack == BEHAVIOR_STACK:
+            result = BehaviorScenario(definition, params, strings, seed=args.seed).run()
+        else:
+            result = ScenarioRunner(definition, params, seed=args.seed).run()
     except ScenarioError as error:
         print(f"{PROG}: {error}", file=sys.stderr)
         return 1

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, NamedTuple
@@ -28,15 +28,33 @@ class PushSpec(NamedTuple):
 
 
 @dataclass(frozen=True)
+class StringParameter:
+    """A scenario parameter whose value is a name, one of a set known when it is checked.
+
+    Attributes:
+        default: the value when none is given.
+        choices: the valid values (called when a value is checked, e.g. the library's trees).
+        what: what a value is, for messages (``"a tree of the behavior library"``).
+    """
+
+    default: str
+    choices: Callable[[], Sequence[str]]
+    what: str = "one of"
+
+
+@dataclass(frozen=True)
 class ScenarioDefinition:
     """What a scenario runs and how it is judged.
 
-    Every scenario runs the lockstep sim on the flat world and the estimator, with the PD
-    stand or the whole-body controller (``stack``). Its parameters are numbers;
-    ``duration_s`` (robot time) and ``min_pelvis_height_m`` (below it the robot fell) are always
-    present. A scenario with ``push_time_s`` sends a push on the pelvis: ``push_force_{x,y,z}_n``
-    for ``push_duration_s``, or ``push_impulse_n_s`` towards ``push_direction_deg`` (0 is +x,
-    90 is +y) spread over ``push_duration_s``. One with ``max_position_error_m`` /
+    A ``pd_stand`` or ``controller`` scenario runs the lockstep sim on the flat world and the
+    estimator, with the PD stand or the whole-body controller (``stack``), as processes
+    (``ScenarioRunner``); a ``behavior`` scenario runs a behavior tree in one process
+    (``robot.scenario.behavior_scenario``). Its parameters are numbers (``defaults``) and names
+    (``strings``, each checked against its choices); ``duration_s`` (robot time) and
+    ``min_pelvis_height_m`` (below it the robot fell) are always present. A scenario with
+    ``push_time_s`` sends a push on the pelvis: ``push_force_{x,y,z}_n`` for
+    ``push_duration_s``, or ``push_impulse_n_s`` towards ``push_direction_deg`` (0 is +x, 90 is
+    +y) spread over ``push_duration_s``. One with ``max_position_error_m`` /
     ``max_orientation_error_deg`` also requires the estimator to stay within them, and any
     ``max_<metric>`` parameter bounds that metric.
 
@@ -44,10 +62,13 @@ class ScenarioDefinition:
         name: e.g. ``pd_stand``.
         description: one line for listings.
         defaults: parameter name to default value.
-        stack: ``pd_stand`` or ``controller``.
+        stack: ``pd_stand``, ``controller`` or ``behavior``.
         commands: builds the commands sent at ``command_time_s`` from the latest ROBOT_STATE,
             and the targets the final ground truth is judged against; None sends nothing.
         help: parameter name to what it means, for ``bin/scenario NAME --help``.
+        strings: the parameters whose values are names, by name.
+        check: further checks of a numeric parameter set (e.g. that a flag is 0 or 1); raises
+            ScenarioParameterError.
     """
 
     name: str
@@ -56,9 +77,13 @@ class ScenarioDefinition:
     stack: str = "pd_stand"
     commands: Callable[[Mapping[str, float], Any], Any] | None = None
     help: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    strings: Mapping[str, StringParameter] = field(default_factory=lambda: MappingProxyType({}))
+    check: Callable[[Mapping[str, float]], None] | None = None
 
     def parameters(self, overrides: Mapping[str, str | float]) -> dict[str, float]:
-        """The defaults with ``overrides`` applied, each checked.
+        """The numeric defaults with ``overrides`` applied, each checked.
+
+        Overrides of string parameters are left to ``string_parameters``.
 
         Raises:
             ScenarioParameterError: an unknown name (the message lists the valid ones) or a value
@@ -66,10 +91,12 @@ class ScenarioDefinition:
         """
         params = dict(self.defaults)
         for key, raw in overrides.items():
+            if key in self.strings:
+                continue
             if key not in self.defaults:
                 raise ScenarioParameterError(
                     f"unknown parameter {key!r} of scenario {self.name!r}; valid: "
-                    f"{', '.join(sorted(self.defaults))}"
+                    f"{', '.join(sorted([*self.defaults, *self.strings]))}"
                 )
             try:
                 value = float(raw)
@@ -86,7 +113,32 @@ class ScenarioDefinition:
             raise ScenarioParameterError(
                 f"duration_s of scenario {self.name!r} must be positive, got {params['duration_s']}"
             )
+        if self.check is not None:
+            self.check(params)
         return params
+
+    def string_parameters(self, overrides: Mapping[str, str | float]) -> dict[str, str]:
+        """The string parameters' defaults with ``overrides`` applied, each checked.
+
+        Overrides of numeric parameters are left to ``parameters``.
+
+        Raises:
+            ScenarioParameterError: a value that is not one of its parameter's choices (the
+                message lists them).
+        """
+        values = {key: spec.default for key, spec in self.strings.items()}
+        for key, raw in overrides.items():
+            spec = self.strings.get(key)
+            if spec is None:
+                continue
+            choices = list(spec.choices())
+            if not isinstance(raw, str) or raw not in choices:
+                raise ScenarioParameterError(
+                    f"parameter {key!r} of scenario {self.name!r} must be {spec.what}, got "
+                    f"{raw!r}; valid: {', '.join(choices)}"
+                )
+            values[key] = raw
+        return values
 
     @staticmethod
     def push(params: Mapping[str, float]) -> PushSpec | None:

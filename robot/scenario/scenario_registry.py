@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from types import MappingProxyType
 
+from robot.scenario.behavior_scenario import BEHAVIOR_SCENARIO
 from robot.scenario.controller_scenarios import (
     hand_reach_commands,
     pose_body_commands,
@@ -184,6 +185,7 @@ SCENARIOS: Mapping[str, ScenarioDefinition] = MappingProxyType(
                 }
             ),
         ),
+        "behavior": BEHAVIOR_SCENARIO,
     }
 )
 

@@ -70,10 +70,14 @@ class ChildProcess:
 
 @dataclass
 class ScenarioResult:
-    """The outcome of one run; ``as_json`` gives the object ``bin/scenario --json`` prints."""
+    """The outcome of one run; ``as_json`` gives the object ``bin/scenario --json`` prints.
+
+    ``failures`` are the lines of what failed inside the run (a behavior's failed leaves, each
+    with its last log message); ``error`` is why the run itself could not go on.
+    """
 
     scenario: str
-    params: dict[str, float]
+    params: dict[str, float | str]
     success: bool
     fell: bool
     metrics: dict[str, float]
@@ -81,6 +85,7 @@ class ScenarioResult:
     wall_time_s: float
     error: str = ""
     child_pids: list[int] = field(default_factory=list)
+    failures: list[str] = field(default_factory=list)
 
     def as_json(self) -> dict[str, Any]:
         """The JSON object: NaN metrics become null."""
@@ -97,6 +102,8 @@ class ScenarioResult:
             "robot_time_s": self.robot_time_s,
             "wall_time_s": self.wall_time_s,
         }
+        if self.failures:
+            result["failures"] = self.failures
         if self.error:
             result["error"] = self.error
         return result
@@ -236,7 +243,7 @@ class ScenarioRunner:
         success, fell = self.definition.judge(self.params, metrics)
         result = ScenarioResult(
             scenario=self.definition.name,
-            params=self.params,
+            params=dict(self.params),
             success=success and not error,
             fell=fell,
             metrics=metrics,

@@ -22,10 +22,22 @@ def run(*command: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
 
 @pytest.mark.slow
 def test_demo_runs_a_behavior_on_the_kinematic_robot_and_exits_zero() -> None:
-    result = run("bin/demo", "--quiet", "--tree", "gestures/Wave.json")
+    result = run("bin/demo", "--kinematic", "--quiet", "--tree", "gestures/Wave.json")
     assert result.returncode == 0, result.stdout + result.stderr
     assert "== gestures/Wave.json on the KINEMATIC robot" in result.stdout
+    assert "succeeded (kinematic)" in result.stdout
     assert "1 of 1 behaviors succeeded on the kinematic robot" in result.stdout
+
+
+@pytest.mark.slow
+def test_demo_runs_on_the_dynamic_stack_by_default_and_exits_zero() -> None:
+    result = run("bin/demo", "--quiet", "--tree", "gestures/Wave.json")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "robot: the DYNAMIC stack (MuJoCo sim, state estimator" in result.stdout
+    assert "== gestures/Wave.json on the DYNAMIC stack" in result.stdout
+    assert "succeeded (dynamic)" in result.stdout
+    assert "KINEMATIC" not in result.stdout
+    assert "1 of 1 behaviors succeeded on the dynamic stack" in result.stdout
 
 
 @pytest.mark.slow
