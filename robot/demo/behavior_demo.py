@@ -87,11 +87,9 @@ def run_behavior(
             break
     executor = session.executor
     succeeded = session.succeeded
-    failures = []
-    for leaf in executor.leaves if executor and not succeeded else ():
-        if leaf.has_failed:
-            reason = leaf.recent_log_messages[-1]["message"] if leaf.recent_log_messages else ""
-            failures.append(f"{leaf.name}: {reason}")
+    failures = (
+        [] if succeeded else [f"{name}: {reason}" for name, reason in session.failures().items()]
+    )
     return DemoRun(
         name=str(root.name),
         robot=session.kind,

@@ -91,6 +91,15 @@ class RobotSession(abc.ABC):
             executor and executor.finished and self.host.replica.control.automatic_execution
         )
 
+    def failures(self) -> dict[str, str]:
+        """Each failed leaf's name and its last log message."""
+        executor = self.executor
+        return {
+            leaf.name: leaf.recent_log_messages[-1]["message"] if leaf.recent_log_messages else ""
+            for leaf in (executor.leaves if executor else ())
+            if leaf.has_failed
+        }
+
     def handle_pending(self) -> int:
         """Handles every message already queued on the session's LCM; returns how many."""
         handled = 0

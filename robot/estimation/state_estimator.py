@@ -12,9 +12,9 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from lcmtypes import quaternion_t, robot_state_estimate_t, twist3d_t, vector3d_t
+from robot.command_api.lcm_conversions import pose_message, vector_message
 from robot.estimation.estimation_errors import EstimationError
 from robot.estimation.foot_switch import FootSwitch
-from robot.kinematic.lcm_conversions import pose_message, vector_message
 from robot.model.model_errors import RobotModelError
 from robot.model.robot_description import SIDES, RobotDescription
 

@@ -31,9 +31,15 @@ from lcmtypes import (
     twist3d_t,
     whole_body_trajectory_t,
 )
-from robot.kinematic.frame_ik import ORIENTATION, POSE, POSITION, solve_frame_ik
-from robot.kinematic.lcm_conversions import (
-    MalformedMessageError,
+from robot.command_api.command_checks import (
+    is_override,
+    matrix,
+    side_name,
+    sized,
+    waypoint_times,
+)
+from robot.command_api.command_errors import CommandRejectedError
+from robot.command_api.lcm_conversions import (
     check_finite,
     orientation_vector,
     pose_message,
@@ -42,7 +48,8 @@ from robot.kinematic.lcm_conversions import (
     se3_from_pose,
     vector_message,
 )
-from robot.kinematic.trajectories import (
+from robot.command_api.task_names import TASK_NAMES
+from robot.command_api.trajectories import (
     MINIMUM_JERK_PEAK_SPEED_RATIO,
     JointTrajectory,
     JointVelocityRun,
@@ -50,6 +57,7 @@ from robot.kinematic.trajectories import (
     Segment,
     TrajectoryQueue,
 )
+from robot.kinematic.frame_ik import ORIENTATION, POSE, POSITION, solve_frame_ik
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import ROBOT_FRAME_NAMES, RobotFrames, mid_feet_z_up
 
@@ -57,19 +65,6 @@ FloatArray = npt.NDArray[np.float64]
 
 QP_SOLVER_NAME = "kinematic"
 JOINT_TASKS = ("neck", "left_arm", "right_arm", "spine", "left_hand", "right_gripper")
-TASK_NAMES = (
-    "neck",
-    "left_arm",
-    "right_arm",
-    "spine",
-    "pelvis",
-    "left_foot",
-    "right_foot",
-    "left_hand",
-    "right_gripper",
-    "footsteps",
-    "whole_body",
-)
 SOLE_FRAMES = {"LEFT": "left_sole", "RIGHT": "right_sole"}
 PALM_FRAMES = {"LEFT": "left_palm", "RIGHT": "right_palm"}
 
@@ -260,7 +255,7 @@ class KinematicRobot:
             if self.mode != controller_mode_t.WALKING and channel != channels.CONTROLLER_MODE:
                 raise _Refused(f"the robot is in controller mode {self.mode}, not WALKING")
             handler(message)
-        except (_Refused, MalformedMessageError) as error:
+        except (_Refused, CommandRejectedError) as error:
             self.rejections.append(CommandRejection(self._now_s, channel, command_id, str(error)))
             if isinstance(error, _Refused) and error.failure is not None:
                 self._failures[error.task] = error.failure
@@ -283,32 +278,30 @@ class KinematicRobot:
         }
 
     def _neck(self, message: neck_trajectory_t) -> None:
-        times_s = _waypoint_times(message.num_waypoints, message.time_s, "neck")
-        yaw = _sized(message.yaw, message.num_waypoints, "neck yaw")
-        pitch = _sized(message.pitch, message.num_waypoints, "neck pitch")
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "neck")
+        yaw = sized(message.yaw, message.num_waypoints, "neck yaw")
+        pitch = sized(message.pitch, message.num_waypoints, "neck pitch")
         positions = np.column_stack([yaw, pitch])
         self._play_joints("neck", message, times_s, positions)
 
     def _arm(self, message: arm_trajectory_t) -> None:
-        side = _side(message.side, "arm")
-        times_s = _waypoint_times(message.num_waypoints, message.time_s, "arm")
-        positions = _matrix(message.positions, message.num_waypoints, 7, "arm positions")
+        side = side_name(message.side, "arm")
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "arm")
+        positions = matrix(message.positions, message.num_waypoints, 7, "arm positions")
         self._play_joints(f"{side.lower()}_arm", message, times_s, positions)
 
     def _chest(self, message: chest_trajectory_t) -> None:
         if message.mode == chest_trajectory_t.MODE_JOINTS:
-            times_s = _waypoint_times(message.num_joint_waypoints, message.joint_time_s, "chest")
-            positions = _matrix(message.joint_positions, message.num_joint_waypoints, 3, "spine")
+            times_s = waypoint_times(message.num_joint_waypoints, message.joint_time_s, "chest")
+            positions = matrix(message.joint_positions, message.num_joint_waypoints, 3, "spine")
             self._play_joints("spine", message, times_s, positions)
             return
         if message.mode != chest_trajectory_t.MODE_ORIENTATION:
             raise _Refused(
                 f"unknown chest mode {message.mode}; known: MODE_JOINTS, MODE_ORIENTATION"
             )
-        waypoints = _sized(
-            message.orientation_waypoints, message.num_orientation_waypoints, "chest"
-        )
-        times_s = _waypoint_times(len(waypoints), [w.time_s for w in waypoints], "chest")
+        waypoints = sized(message.orientation_waypoints, message.num_orientation_waypoints, "chest")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "chest")
         frame = self._trajectory_frame(message.frame_name)
         targets = [
             frame.rotation @ rotation_from_quaternion(w.orientation, "chest orientation")
@@ -350,9 +343,9 @@ class KinematicRobot:
         )
 
     def _hand_pose(self, message: hand_pose_trajectory_t) -> None:
-        side = _side(message.side, "hand pose")
-        waypoints = _sized(message.waypoints, message.num_waypoints, "hand pose")
-        times_s = _waypoint_times(len(waypoints), [w.time_s for w in waypoints], "hand pose")
+        side = side_name(message.side, "hand pose")
+        waypoints = sized(message.waypoints, message.num_waypoints, "hand pose")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "hand pose")
         frame = self._trajectory_frame(message.frame_name)
         control_frame = se3_from_pose(message.control_frame, "control frame")
         weights = message.orientation_weights
@@ -404,13 +397,13 @@ class KinematicRobot:
         )
 
     def _hand(self, message: dexterous_hand_command_t) -> None:
-        side = _side(message.side, "dexterous hand")
+        side = side_name(message.side, "dexterous hand")
         if self.description.hand_type(side) != "ABILITY_HAND":
             raise _Refused(
                 f"the {side} side carries {self.description.hand_type(side)}, not a dexterous hand"
             )
-        positions = _sized(message.positions, 6, "hand positions")
-        velocities = np.array(_sized(message.velocities, 6, "hand velocities"), dtype=float)
+        positions = sized(message.positions, 6, "hand positions")
+        velocities = np.array(sized(message.velocities, 6, "hand velocities"), dtype=float)
         check_finite("hand positions", *positions)
         check_finite("hand velocities", *velocities)
         indices = self.description.joint_indices("left_hand")
@@ -447,7 +440,7 @@ class KinematicRobot:
         self._failures.pop("left_hand", None)
 
     def _gripper(self, message: gripper_command_t) -> None:
-        side = _side(message.side, "gripper")
+        side = side_name(message.side, "gripper")
         if self.description.hand_type(side) != "EZ_GRIPPER":
             raise _Refused(
                 f"the {side} side carries {self.description.hand_type(side)}, not a gripper"
@@ -475,12 +468,12 @@ class KinematicRobot:
     def _pelvis_command(self, message: pelvis_trajectory_t) -> None:
         if message.mode not in (pelvis_trajectory_t.MODE_POSE, pelvis_trajectory_t.MODE_HEIGHT):
             raise _Refused(f"unknown pelvis mode {message.mode}; known: MODE_POSE, MODE_HEIGHT")
-        waypoints = _sized(message.waypoints, message.num_waypoints, "pelvis")
-        times_s = _waypoint_times(len(waypoints), [w.time_s for w in waypoints], "pelvis")
+        waypoints = sized(message.waypoints, message.num_waypoints, "pelvis")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "pelvis")
         frame = self._trajectory_frame(message.frame_name)
         reference = self._reference()
         queue = self._pelvis_queue
-        override = _override(message.execution_mode)
+        override = is_override(message.execution_mode)
         tail = queue.tail()
         previous = (
             pin.SE3(self._pelvis_offset) if override or tail is None else tail.trajectory.final()
@@ -503,20 +496,20 @@ class KinematicRobot:
         self._play_pose(queue, message.command_id, override, times_s, offsets, kind, "pelvis")
 
     def _foot(self, message: foot_trajectory_t) -> None:
-        side = _side(message.side, "foot")
+        side = side_name(message.side, "foot")
         if self._walking():
             raise _Refused("foot trajectories are refused while walking")
         other = SIDES[1 - SIDES.index(side)]
         if not self._loaded[other] or self._foot_queues[other].segments:
             raise _Refused(f"cannot lift the {side} foot: the {other} foot is not supporting")
-        waypoints = _sized(message.waypoints, message.num_waypoints, "foot")
-        times_s = _waypoint_times(len(waypoints), [w.time_s for w in waypoints], "foot")
+        waypoints = sized(message.waypoints, message.num_waypoints, "foot")
+        times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "foot")
         frame = self._trajectory_frame(message.frame_name)
         poses = [frame * se3_from_pose(w.pose, "foot waypoint") for w in waypoints]
         for pose in poses:
             _check_step(pose, self._soles[other], f"{side} foot waypoint")
         queue = self._foot_queues[side]
-        override = _override(message.execution_mode)
+        override = is_override(message.execution_mode)
         self._play_pose(
             queue,
             message.command_id,
@@ -532,22 +525,22 @@ class KinematicRobot:
     def _whole_body(self, message: whole_body_trajectory_t) -> None:
         if self._walking():
             raise _Refused("whole-body trajectories are refused while walking")
-        names = _sized(message.joint_names, message.num_joints, "whole-body joint names")
+        names = sized(message.joint_names, message.num_joints, "whole-body joint names")
         for name in names:
             if name not in self.description.joint_names:
                 raise _Refused(f"unknown joint {name!r} in the whole-body trajectory")
-        override = _override(message.execution_mode)
+        override = is_override(message.execution_mode)
         if message.num_waypoints == 0:
             if not override:
                 raise _Refused("a QUEUE whole-body trajectory needs waypoints")
             self._joint_queues["whole_body"].clear()
             self._pelvis_queue.clear()
             return
-        times_s = _waypoint_times(message.num_waypoints, message.time_s, "whole-body")
-        positions = _matrix(message.positions, message.num_waypoints, len(names), "whole-body")
+        times_s = waypoint_times(message.num_waypoints, message.time_s, "whole-body")
+        positions = matrix(message.positions, message.num_waypoints, len(names), "whole-body")
         if message.num_pelvis_poses not in (0, message.num_waypoints):
             raise _Refused("whole-body num_pelvis_poses must be 0 or num_waypoints")
-        pelvis_poses = _sized(message.pelvis_poses, message.num_pelvis_poses, "pelvis poses")
+        pelvis_poses = sized(message.pelvis_poses, message.num_pelvis_poses, "pelvis poses")
         offsets = []
         if pelvis_poses:
             frame = self._trajectory_frame(message.frame_name)
@@ -577,8 +570,8 @@ class KinematicRobot:
             )
 
     def _footstep_list(self, message: footstep_list_t) -> None:
-        override = _override(message.execution_mode)
-        footsteps = _sized(message.footsteps, message.num_footsteps, "footsteps")
+        override = is_override(message.execution_mode)
+        footsteps = sized(message.footsteps, message.num_footsteps, "footsteps")
         check_finite(
             "footstep list durations",
             message.swing_duration_s,
@@ -598,7 +591,7 @@ class KinematicRobot:
             stance[SIDES[step.side]] = step.sole_pose
         planned = []
         for index, footstep in enumerate(footsteps):
-            side = _side(footstep.side, f"footstep {index}")
+            side = side_name(footstep.side, f"footstep {index}")
             pose = se3_from_pose(footstep.sole_pose, f"footstep {index} sole pose")
             check_finite(
                 f"footstep {index} timing", footstep.swing_duration_s, footstep.swing_height_m
@@ -683,7 +676,7 @@ class KinematicRobot:
         lower, upper = self._lower[list(indices)], self._upper[list(indices)]
         clamped = np.clip(positions, lower, upper)
         queue = self._joint_queues[task_name]
-        override = _override(message.execution_mode)
+        override = is_override(message.execution_mode)
         tail = queue.tail()
         if override or tail is None or tail.joint_indices != indices:
             start_s, start = self._now_s, self._joints[list(indices)]
@@ -734,7 +727,7 @@ class KinematicRobot:
         # IK of queued waypoints starts where the queue ends, so the solution joins it smoothly
         seed = self._joints.copy()
         tail = queue.tail()
-        if not _override(execution_mode) and tail is not None and tail.joint_indices == indices:
+        if not is_override(execution_mode) and tail is not None and tail.joint_indices == indices:
             seed[list(indices)] = tail.trajectory.final()
         return seed
 
@@ -1070,43 +1063,6 @@ class KinematicRobot:
 
 def _utime(time_s: float) -> int:
     return int(round(time_s * 1e6))
-
-
-def _override(execution_mode: int) -> bool:
-    if execution_mode not in (0, 1):
-        raise _Refused(f"unknown execution mode {execution_mode}; known: OVERRIDE (0), QUEUE (1)")
-    return bool(execution_mode == 0)
-
-
-def _side(side: int, what: str) -> str:
-    if side not in (0, 1):
-        raise _Refused(f"unknown {what} side {side}; known: LEFT (0), RIGHT (1)")
-    return SIDES[side]
-
-
-def _sized(values: Sequence[Any], count: int, what: str) -> list[Any]:
-    if count < 0 or len(values) != count:
-        raise MalformedMessageError(f"{what}: {len(values)} entries for a count of {count}")
-    return list(values)
-
-
-def _matrix(rows: Sequence[Sequence[float]], count: int, width: int, what: str) -> FloatArray:
-    rows = _sized(rows, count, what)
-    if any(len(row) != width for row in rows):
-        raise MalformedMessageError(f"{what}: every waypoint needs {width} values")
-    matrix = np.array(rows, dtype=float).reshape(count, width)
-    check_finite(what, *matrix.ravel())
-    return matrix
-
-
-def _waypoint_times(count: int, times_s: Sequence[float], what: str) -> tuple[float, ...]:
-    values = _sized(times_s, count, f"{what} waypoint times")
-    if count == 0:
-        raise _Refused(f"{what} trajectory has no waypoints")
-    check_finite(f"{what} waypoint times", *values)
-    if values[0] < 0.0 or any(b < a for a, b in zip(values, values[1:])):
-        raise _Refused(f"{what} waypoint times must be non-negative and non-decreasing")
-    return tuple(float(v) for v in values)
 
 
 def _check_pelvis_reach(offset: pin.SE3, standing: pin.SE3) -> None:

@@ -27,7 +27,7 @@ from lcmtypes import (
     so3_waypoint_t,
     vector3d_t,
 )
-from robot.kinematic.lcm_conversions import pose_message
+from robot.command_api.lcm_conversions import pose_message
 from robot.model.robot_description import SIDES, load_robot_description
 from robot.state.robot_frames import RobotFrames, from_state_message, mid_feet_z_up, yaw_of
 

@@ -29,28 +29,27 @@ from lcmtypes import (
     task_tracking_t,
     whole_body_trajectory_t,
 )
-from robot.control.wholebody.body_part_targets import BodyPartTargets, PoseTarget
-from robot.control.wholebody.command_checks import (
-    finite,
+from robot.command_api.command_checks import (
     is_override,
     matrix,
     side_name,
     sized,
     waypoint_times,
 )
-from robot.control.wholebody.controller_errors import CommandRejectedError
-from robot.kinematic.lcm_conversions import (
-    MalformedMessageError,
+from robot.command_api.lcm_conversions import (
+    check_finite,
     rotation_from_quaternion,
     se3_from_pose,
 )
-from robot.kinematic.trajectories import (
+from robot.command_api.trajectories import (
     MINIMUM_JERK_PEAK_SPEED_RATIO,
     JointTrajectory,
     PoseTrajectory,
     Segment,
     TrajectoryQueue,
 )
+from robot.control.wholebody.body_part_targets import BodyPartTargets, PoseTarget
+from robot.control.wholebody.controller_errors import CommandRejectedError
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import ROBOT_FRAME_NAMES, mid_feet_z_up
 
@@ -156,10 +155,7 @@ class BodyPartCommands:
         Raises:
             CommandRejectedError: the command is malformed or cannot be done; nothing changed.
         """
-        try:
-            getattr(self, f"_{kind}")(message, walking)
-        except MalformedMessageError as error:
-            raise CommandRejectedError(str(error)) from error
+        getattr(self, f"_{kind}")(message, walking)
 
     def _neck(self, message: neck_trajectory_t, walking: bool) -> None:
         times_s = waypoint_times(message.num_waypoints, message.time_s, "neck")
@@ -183,7 +179,7 @@ class BodyPartCommands:
         frame = self.frame(message.frame_name)
         control = se3_from_pose(message.control_frame, "control frame")
         weights = message.orientation_weights
-        finite("orientation weights", weights.x, weights.y, weights.z)
+        check_finite("orientation weights", weights.x, weights.y, weights.z)
         targets = [frame * se3_from_pose(w.pose, "hand pose waypoint") for w in waypoints]
         palm = self.poses[f"{side.title()}Palm"]
         for target in targets:
@@ -342,8 +338,8 @@ class BodyPartCommands:
             )
         positions = np.array(sized(message.positions, 6, "hand positions"), dtype=float)
         velocities = np.array(sized(message.velocities, 6, "hand velocities"), dtype=float)
-        finite("hand positions", *positions)
-        finite("hand velocities", *velocities)
+        check_finite("hand positions", *positions)
+        check_finite("hand velocities", *velocities)
         indices = list(self.description.joint_indices("left_hand"))
         lower, upper = self.lower[indices], self.upper[indices]
         start = self.joints[indices]
@@ -380,7 +376,7 @@ class BodyPartCommands:
             raise CommandRejectedError(
                 f"the {side} side carries {self.description.hand_type(side)}, not a gripper"
             )
-        finite("gripper aperture and force limit", message.aperture, message.force_limit)
+        check_finite("gripper aperture and force limit", message.aperture, message.force_limit)
         if message.aperture < 0.0 or message.force_limit < 0.0:
             raise CommandRejectedError("gripper aperture and force limit must not be negative")
         indices = list(self.description.joint_indices("right_gripper"))
@@ -463,7 +459,7 @@ class BodyPartCommands:
         joint_indices: tuple[int, ...] | None = None,
     ) -> None:
         indices = self.description.joint_indices(group) if joint_indices is None else joint_indices
-        finite(f"{group} positions", *positions.ravel())
+        check_finite(f"{group} positions", *positions.ravel())
         clamped = np.clip(positions, self.lower[list(indices)], self.upper[list(indices)])
         queue = self.joint_queues[group]
         override = is_override(message.execution_mode)

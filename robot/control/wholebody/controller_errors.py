@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 from behaviors.errors import StackError
+from robot.command_api.command_errors import CommandRejectedError
 
 
 class ControllerError(StackError):
     """Base of the whole-body controller's errors."""
 
 
-class CommandRejectedError(ControllerError, ValueError):
-    """A command the controller refuses whole; the message says what is wrong and the fix."""
-
-
 class QpFailedError(ControllerError):
     """The QP had no solution this tick."""
+
+
+__all__ = ["CommandRejectedError", "ControllerError", "QpFailedError"]

@@ -19,40 +19,28 @@ from lcmtypes import (
     task_status_t,
     task_tracking_t,
 )
-from robot.control.wholebody.body_part_commands import BodyPartCommands
-from robot.control.wholebody.command_checks import finite, is_override, side_name, sized
-from robot.control.wholebody.controller_errors import CommandRejectedError, QpFailedError
-from robot.control.wholebody.controller_parameters import ControllerParameters
-from robot.control.wholebody.robot_state import robot_state_from_message
-from robot.control.wholebody.safety_monitor import SafetyMonitor
-from robot.control.wholebody.walking_state_machine import Footstep, FootstepEvent
-from robot.control.wholebody.whole_body_controller import TickResult, WholeBodyController
-from robot.kinematic.lcm_conversions import (
-    MalformedMessageError,
+from robot.command_api.command_checks import is_override, side_name, sized
+from robot.command_api.lcm_conversions import (
+    check_finite,
     orientation_vector,
     pose_message,
     pose_vector,
     se3_from_pose,
     vector_message,
 )
+from robot.command_api.task_names import TASK_NAMES
+from robot.control.wholebody.body_part_commands import BodyPartCommands
+from robot.control.wholebody.controller_errors import CommandRejectedError, QpFailedError
+from robot.control.wholebody.controller_parameters import ControllerParameters
+from robot.control.wholebody.robot_state import robot_state_from_message
+from robot.control.wholebody.safety_monitor import SafetyMonitor
+from robot.control.wholebody.walking_state_machine import Footstep, FootstepEvent
+from robot.control.wholebody.whole_body_controller import TickResult, WholeBodyController
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import RobotFrames
 
 FloatArray = npt.NDArray[np.float64]
 
-TASK_NAMES = (
-    "neck",
-    "left_arm",
-    "right_arm",
-    "spine",
-    "pelvis",
-    "left_foot",
-    "right_foot",
-    "left_hand",
-    "right_gripper",
-    "footsteps",
-    "whole_body",
-)
 BODY_PART_CHANNELS = {
     channels.CONTROLLER_NECK_TRAJECTORY: "neck",
     channels.CONTROLLER_ARM_TRAJECTORY: "arm",
@@ -181,7 +169,7 @@ class ControllerSession:
                 self.commands.handle(
                     BODY_PART_CHANNELS[channel], message, self.controller.walking.walking
                 )
-        except (CommandRejectedError, MalformedMessageError) as error:
+        except CommandRejectedError as error:
             self.commands_rejected += 1
             self.last_rejection = f"{channel}: {error}"
             return CommandOutcome(False, str(error))
@@ -217,7 +205,7 @@ class ControllerSession:
             raise CommandRejectedError("footsteps are refused while a foot trajectory is active")
         override = is_override(message.execution_mode)
         steps = sized(message.footsteps, message.num_footsteps, "footsteps")
-        finite(
+        check_finite(
             "footstep list durations",
             message.swing_duration_s,
             message.swing_height_m,
@@ -236,7 +224,7 @@ class ControllerSession:
         for index, step in enumerate(steps):
             side = side_name(step.side, f"footstep {index}")
             pose = se3_from_pose(step.sole_pose, f"footstep {index} sole pose")
-            finite(f"footstep {index} timing", step.swing_duration_s, step.swing_height_m)
+            check_finite(f"footstep {index} timing", step.swing_duration_s, step.swing_height_m)
             swing_s = next(
                 (d for d in (step.swing_duration_s, message.swing_duration_s) if d > 0.0),
                 DEFAULT_SWING_DURATION_S,

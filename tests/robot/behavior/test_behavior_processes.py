@@ -29,8 +29,10 @@ def url() -> str:
     try:
         lcm.LCM(candidate)
     except RuntimeError as error:
-        pytest.skip(f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-                    "network namespace with a route for 239.0.0.0/8")
+        pytest.skip(
+            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
+            "network namespace with a route for 239.0.0.0/8"
+        )
     return candidate
 
 
@@ -79,12 +81,20 @@ def robot(url: str) -> Iterator[subprocess.Popen[str]]:
 def test_an_edit_through_one_client_is_shown_by_the_other(
     url: str, robot: subprocess.Popen[str]
 ) -> None:
-    watcher = start(url, "operator_ui.client.behavior_client_command", "--timeout", "20",
-                    "watch", "--duration", "8")
+    watcher = start(
+        url,
+        "operator_ui.client.behavior_client_command",
+        "--timeout",
+        "20",
+        "watch",
+        "--duration",
+        "8",
+    )
     try:
         time.sleep(3)
-        edit = client(url, "--timeout", "20", "set", "/Approach door/Head up",
-                      "pitchInDegrees", "20.0")
+        edit = client(
+            url, "--timeout", "20", "set", "/Approach door/Head up", "pitchInDegrees", "20.0"
+        )
         assert edit.returncode == 0, edit.stdout + edit.stderr
         assert "the robot shows it" in edit.stdout
     finally:
@@ -96,15 +106,17 @@ def test_a_restarted_client_sees_earlier_edits_and_the_robot_stays_up(
     url: str, robot: subprocess.Popen[str]
 ) -> None:
     assert client(url, "--timeout", "20", "set", "/", "concurrencyEnabled", "false").returncode == 0
-    moved = client(url, "--timeout", "20", "move", "/Identify door/Look at door",
-                   "/Approach door", "0")
+    moved = client(
+        url, "--timeout", "20", "move", "/Identify door/Look at door", "/Approach door", "0"
+    )
     assert moved.returncode == 0, moved.stdout + moved.stderr
     shown = client(url, "--timeout", "20", "show")
     assert shown.returncode == 0
     lines = shown.stdout.splitlines()
     assert lines[2].endswith("Look at door  [NeckAction]"), shown.stdout
-    assert any(line.startswith("execution:") and "concurrencyEnabled false" in line
-               for line in lines)
+    assert any(
+        line.startswith("execution:") and "concurrencyEnabled false" in line for line in lines
+    )
     assert robot.poll() is None
 
 

@@ -29,14 +29,8 @@ def node(kind: str, name: str, *children: NodeDefinition, **fields: object) -> N
 
 
 def assert_succeeded(session: DynamicSession) -> None:
-    executor = session.executor
-    assert executor is not None
-    failures = {
-        leaf.name: leaf.recent_log_messages[-1]["message"] if leaf.recent_log_messages else ""
-        for leaf in executor.leaves
-        if leaf.has_failed
-    }
-    assert session.succeeded, (failures, session.diagnostics())
+    assert session.executor is not None
+    assert session.succeeded, (session.failures(), session.diagnostics())
 
 
 def angle_deg(a: pin.SE3, b: pin.SE3) -> float:

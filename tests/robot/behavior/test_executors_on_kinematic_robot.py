@@ -50,14 +50,8 @@ def run(
 
 
 def assert_succeeded(session: KinematicSession) -> None:
-    executor = session.executor
-    assert executor is not None
-    failures = {
-        leaf.name: leaf.recent_log_messages[-1]["message"] if leaf.recent_log_messages else ""
-        for leaf in executor.leaves
-        if leaf.has_failed
-    }
-    assert session.succeeded, failures
+    assert session.executor is not None
+    assert session.succeeded, session.failures()
 
 
 def joints(session: KinematicSession, group: str) -> np.ndarray:

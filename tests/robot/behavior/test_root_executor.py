@@ -31,8 +31,9 @@ def condition(name: str, kind: str = "SUCCEED", **fields: object) -> NodeDefinit
 class Runner:
     """A tree, its execution fields and the root executor, ticked in robot time."""
 
-    def __init__(self, root: NodeDefinition, automatic: bool = True,
-                 concurrency: bool = True) -> None:
+    def __init__(
+        self, root: NodeDefinition, automatic: bool = True, concurrency: bool = True
+    ) -> None:
         self.stamper = ModificationStamper(writer_id=1)
         self.tree = BehaviorTree(root, ReplicaRole.ROBOT)
         self.control = ExecutionControl(self.stamper, ReplicaRole.ROBOT)
@@ -67,8 +68,15 @@ class Runner:
 
 
 def test_leaves_run_one_after_another_in_depth_first_order() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a"),
-                         node("ActionSequence", "inner", wait("b"), wait("c")), wait("d")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            wait("a"),
+            node("ActionSequence", "inner", wait("b"), wait("c")),
+            wait("d"),
+        )
+    )
     assert runner.tick() == {"a"}
     runner.run()
     assert runner.started() == ["a", "b", "c", "d"]
@@ -76,23 +84,26 @@ def test_leaves_run_one_after_another_in_depth_first_order() -> None:
 
 
 def test_a_leaf_that_waits_for_the_beginning_starts_with_the_previous_group() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.5), wait("b", 0.2, "Beginning"),
-                         wait("c")))
+    runner = Runner(
+        node("ActionSequence", "root", wait("a", 0.5), wait("b", 0.2, "Beginning"), wait("c"))
+    )
     assert runner.tick() == {"a", "b"}
     assert runner.executor.next_index == 2 and runner.leaf("c").is_next_for_execution
 
 
 def test_without_concurrency_everything_is_strictly_sequential() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a"), wait("b", after="Beginning")),
-                    concurrency=False)
+    runner = Runner(
+        node("ActionSequence", "root", wait("a"), wait("b", after="Beginning")), concurrency=False
+    )
     assert runner.tick() == {"a"}
     runner.run()
     assert runner.started() == ["a", "b"]
 
 
 def test_naming_an_earlier_leaf_waits_for_it_and_not_for_the_previous() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.15), wait("b", 1.0),
-                         wait("c", 0.1, after="a")))
+    runner = Runner(
+        node("ActionSequence", "root", wait("a", 0.15), wait("b", 1.0), wait("c", 0.1, after="a"))
+    )
     runner.tick()
     assert runner.executing() == {"a"}
     runner.tick(3)  # a done after 0.15 s: b starts, and c (which waits only for a) with it
@@ -100,17 +111,28 @@ def test_naming_an_earlier_leaf_waits_for_it_and_not_for_the_previous() -> None:
 
 
 def test_naming_the_enclosing_sequence_means_the_leaf_before_it() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.3),
-                         node("ActionSequence", "group", wait("b", 0.1, after="group"),
-                              wait("c", 0.1, after="group"))))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            wait("a", 0.3),
+            node(
+                "ActionSequence",
+                "group",
+                wait("b", 0.1, after="group"),
+                wait("c", 0.1, after="group"),
+            ),
+        )
+    )
     runner.tick(5)
     assert runner.started() == ["a", "b", "c"]
     assert any(running == {"b", "c"} for running in runner.history)
 
 
 def test_a_failure_stops_automatic_execution_on_the_failed_leaf() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.1), condition("check", "FAIL"),
-                         wait("b")))
+    runner = Runner(
+        node("ActionSequence", "root", wait("a", 0.1), condition("check", "FAIL"), wait("b"))
+    )
     runner.run()
     assert runner.control.automatic_execution is False
     assert runner.executor.next_index == 1
@@ -130,18 +152,28 @@ def test_failure_reset_clears_failures_and_a_fixed_leaf_can_be_retried() -> None
 
 
 def test_fallback_skips_the_catch_when_the_try_succeeds() -> None:
-    runner = Runner(node("ActionSequence", "root",
-                         node("FallbackNode", "fb", condition("try"), wait("catch")),
-                         wait("after")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("FallbackNode", "fb", condition("try"), wait("catch")),
+            wait("after"),
+        )
+    )
     runner.run()
     assert runner.started() == ["try", "after"]
     assert runner.tree.find("/fb").phase == "SUCCEEDED"
 
 
 def test_fallback_jumps_to_catch_when_try_fails() -> None:
-    runner = Runner(node("ActionSequence", "root",
-                         node("FallbackNode", "fb", condition("try", "FAIL"), wait("catch")),
-                         wait("after")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("FallbackNode", "fb", condition("try", "FAIL"), wait("catch")),
+            wait("after"),
+        )
+    )
     runner.run()
     assert runner.started() == ["try", "catch", "after"]
     assert runner.control.automatic_execution is True and runner.executor.finished
@@ -157,31 +189,51 @@ def test_nested_fallbacks_catch_at_the_innermost_level() -> None:
 
 
 def test_a_failing_catch_stops_execution() -> None:
-    runner = Runner(node("ActionSequence", "root",
-                         node("FallbackNode", "fb", condition("try", "FAIL"),
-                              condition("catch", "FAIL")), wait("after")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("FallbackNode", "fb", condition("try", "FAIL"), condition("catch", "FAIL")),
+            wait("after"),
+        )
+    )
     runner.run()
     assert runner.control.automatic_execution is False
     assert runner.executor.next_index == 1
 
 
 def test_goto_continues_at_a_leaf() -> None:
-    runner = Runner(node("ActionSequence", "root", node("GotoNode", "jump", node_to_goto="c"),
-                         wait("b"), wait("c")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("GotoNode", "jump", node_to_goto="c"),
+            wait("b"),
+            wait("c"),
+        )
+    )
     runner.run()
     assert runner.started() == ["jump", "c"]
 
 
 def test_goto_to_a_sequence_continues_at_its_first_leaf() -> None:
-    runner = Runner(node("ActionSequence", "root", node("GotoNode", "jump", node_to_goto="late"),
-                         wait("b"), node("ActionSequence", "late", wait("c"), wait("d"))))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("GotoNode", "jump", node_to_goto="late"),
+            wait("b"),
+            node("ActionSequence", "late", wait("c"), wait("d")),
+        )
+    )
     runner.run()
     assert runner.started() == ["jump", "c", "d"]
 
 
 def test_goto_to_a_missing_node_fails() -> None:
-    runner = Runner(node("ActionSequence", "root", node("GotoNode", "jump", node_to_goto="nope"),
-                         wait("b")))
+    runner = Runner(
+        node("ActionSequence", "root", node("GotoNode", "jump", node_to_goto="nope"), wait("b"))
+    )
     runner.tick()
     goto = runner.leaf("jump")
     assert goto.has_failed and runner.control.automatic_execution is False
@@ -189,21 +241,31 @@ def test_goto_to_a_missing_node_fails() -> None:
 
 
 def test_a_counter_loop_runs_a_bounded_number_of_times() -> None:
-    runner = Runner(node("ActionSequence", "root",
-                         node("CheckpointNode", "top"), wait("work", 0.1),
-                         node("FallbackNode", "again",
-                              condition("more", "COUNTER", counter_limit=2),
-                              node("GotoNode", "stop", node_to_goto="done")),
-                         node("GotoNode", "loop", node_to_goto="top"),
-                         node("CheckpointNode", "done")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("CheckpointNode", "top"),
+            wait("work", 0.1),
+            node(
+                "FallbackNode",
+                "again",
+                condition("more", "COUNTER", counter_limit=2),
+                node("GotoNode", "stop", node_to_goto="done"),
+            ),
+            node("GotoNode", "loop", node_to_goto="top"),
+            node("CheckpointNode", "done"),
+        )
+    )
     runner.run()
     assert [name for name in runner.started() if name == "work"] == ["work"] * 3
     assert runner.executor.finished and runner.control.automatic_execution
 
 
 def test_manual_steps_start_one_leaf_each() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.1), wait("b", 0.1, "Beginning")),
-                    automatic=False)
+    runner = Runner(
+        node("ActionSequence", "root", wait("a", 0.1), wait("b", 0.1, "Beginning")), automatic=False
+    )
     assert runner.tick(3) == set()
     runner.control.manual_step.request()
     assert runner.tick() == {"a"}
@@ -254,9 +316,13 @@ def test_a_replay_without_a_file_fails_that_node_only() -> None:
 
 
 def test_an_unknown_frame_fails_the_condition_with_the_name_in_its_log() -> None:
-    runner = Runner(node("ActionSequence", "root",
-                         condition("near", "PROXIMITY", frame_name_a="Chest",
-                                   frame_name_b="door_panel")))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            condition("near", "PROXIMITY", frame_name_a="Chest", frame_name_b="door_panel"),
+        )
+    )
     runner.tick()
     message = runner.leaf("near").recent_log_messages[-1]["message"]
     assert "unknown frame 'Chest'" in message
@@ -270,8 +336,9 @@ def test_a_waiting_leaf_times_out_only_past_its_limit() -> None:
 
 
 def test_a_failing_inner_catch_is_caught_by_the_outer_fallback() -> None:
-    inner = node("FallbackNode", "inner", condition("inner try", "FAIL"),
-                 condition("inner catch", "FAIL"))
+    inner = node(
+        "FallbackNode", "inner", condition("inner try", "FAIL"), condition("inner catch", "FAIL")
+    )
     outer = node("FallbackNode", "outer", inner, wait("outer catch"))
     runner = Runner(node("ActionSequence", "root", outer, wait("after")))
     runner.run()
@@ -279,8 +346,15 @@ def test_a_failing_inner_catch_is_caught_by_the_outer_fallback() -> None:
 
 
 def test_leaves_under_an_inactive_node_are_skipped() -> None:
-    runner = Runner(node("ActionSequence", "root", wait("a", 0.1),
-                         node("ActionSequence", "branch", wait("b"), wait("c")), wait("d", 0.1)))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            wait("a", 0.1),
+            node("ActionSequence", "branch", wait("b"), wait("c")),
+            wait("d", 0.1),
+        )
+    )
     runner.tree.find("/branch").is_active = False
     runner.run()
     assert runner.started() == ["a", "d"] and runner.executor.finished

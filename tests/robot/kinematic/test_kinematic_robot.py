@@ -28,8 +28,8 @@ from lcmtypes import (
     vector3d_t,
     whole_body_trajectory_t,
 )
+from robot.command_api.lcm_conversions import pose_message
 from robot.kinematic import TASK_NAMES, KinematicRobot
-from robot.kinematic.lcm_conversions import pose_message
 from robot.model import load_robot_description
 from robot.model.robot_description import RobotDescription
 

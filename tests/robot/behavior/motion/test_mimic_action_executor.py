@@ -26,8 +26,12 @@ def recorded(tmp_path: Path) -> Path:
     recorder = MimicRecorder()
     mid_feet = planar(5.0, 5.0, 90.0)  # where the robot stood while recording
     for step in range(5):
-        recorder.add(step * 0.5, {"neck_yaw": 0.1 * step, "left_elbow": 0.2},
-                     mid_feet * planar(0.0, 0.0, z=0.9 - 0.02 * step), mid_feet)
+        recorder.add(
+            step * 0.5,
+            {"neck_yaw": 0.1 * step, "left_elbow": 0.2},
+            mid_feet * planar(0.0, 0.0, z=0.9 - 0.02 * step),
+            mid_feet,
+        )
     path = tmp_path / "nod.json"
     recorder.recording().save(path)
     return path
@@ -37,8 +41,9 @@ def test_a_recording_round_trips_through_its_file(tmp_path: Path) -> None:
     recording = MimicRecording.load(recorded(tmp_path))
     assert recording.joint_names == ("neck_yaw", "left_elbow")
     assert recording.times_s == (0.0, 0.5, 1.0, 1.5, 2.0)
-    np.testing.assert_allclose(recording.pelvis_in_mid_feet[-1].translation, [0, 0, 0.82],
-                               atol=1e-6)
+    np.testing.assert_allclose(
+        recording.pelvis_in_mid_feet[-1].translation, [0, 0, 0.82], atol=1e-6
+    )
 
 
 def test_a_bad_recording_file_is_refused_with_its_name(tmp_path: Path) -> None:
@@ -55,7 +60,7 @@ def test_replay_is_aligned_to_the_current_stance_and_sped_up(tmp_path: Path) -> 
     definition = MimicActionDefinition(mode="REPLAY", trajectory_file=str(path), playback_speed=2.0)
     executor = MimicActionExecutor(MimicActionState(definition, 1))
     executor.start(context)
-    (channel, message), = context.outbox
+    ((channel, message),) = context.outbox
     assert channel == channels.CONTROLLER_WHOLE_BODY_TRAJECTORY
     assert message.time_s == [0.0, 0.25, 0.5, 0.75, 1.0]
     last = message.pelvis_poses[-1].position
@@ -72,7 +77,7 @@ def test_exit_sends_an_empty_trajectory_and_completes(tmp_path: Path) -> None:
     context = ExecutionContext()
     executor = MimicActionExecutor(MimicActionState(MimicActionDefinition(mode="EXIT"), 1))
     executor.start(context)
-    (channel, message), = context.outbox
+    ((channel, message),) = context.outbox
     assert channel == channels.CONTROLLER_WHOLE_BODY_TRAJECTORY and message.num_waypoints == 0
     assert executor.step(context) is ActionOutcome.SUCCEEDED
 

@@ -20,12 +20,12 @@ from lcmtypes import (
     se3_waypoint_t,
     vector3d_t,
 )
+from robot.command_api.lcm_conversions import pose_message
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.controller_session import ControllerSession
 from robot.control.wholebody.momentum_qp import QpProblem
 from robot.control.wholebody.qp_solvers import QpSolver
 from robot.estimation.state_estimator import StateEstimator
-from robot.kinematic.lcm_conversions import pose_message
 from robot.model.robot_description import RobotDescription
 from robot.scenario.controller_scenarios import footstep_message, plan_footsteps
 from robot.sim.simulation import Simulation

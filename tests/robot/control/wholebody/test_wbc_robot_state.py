@@ -9,10 +9,10 @@ import pinocchio as pin
 import pytest
 
 from lcmtypes import robot_state_estimate_t, twist3d_t
+from robot.command_api.lcm_conversions import pose_message, vector_message
 from robot.control.wholebody.controller_errors import ControllerError
 from robot.control.wholebody.robot_state import robot_state_from_message
 from robot.control.wholebody.whole_body_model import WholeBodyModel
-from robot.kinematic.lcm_conversions import pose_message, vector_message
 from robot.model.robot_description import RobotDescription
 
 _YAW_RAD = 0.6

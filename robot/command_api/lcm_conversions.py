@@ -9,12 +9,9 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from lcmtypes import pose3d_t, quaternion_t, vector3d_t
+from robot.command_api.command_errors import MalformedMessageError
 
 FloatArray = npt.NDArray[np.float64]
-
-
-class MalformedMessageError(ValueError):
-    """A command field is not finite, not a unit quaternion, or has the wrong size."""
 
 
 def check_finite(what: str, *values: float) -> None:

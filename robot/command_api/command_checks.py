@@ -8,7 +8,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from robot.control.wholebody.controller_errors import CommandRejectedError
+from robot.command_api.command_errors import CommandRejectedError, MalformedMessageError
+from robot.command_api.lcm_conversions import check_finite
 from robot.model.robot_description import SIDES
 
 FloatArray = npt.NDArray[np.float64]
@@ -17,23 +18,17 @@ FloatArray = npt.NDArray[np.float64]
 def sized(values: Sequence[Any], count: int, what: str) -> list[Any]:
     """The values, if there are exactly ``count`` of them."""
     if count < 0 or len(values) != count:
-        raise CommandRejectedError(f"{what}: {len(values)} entries for a count of {count}")
+        raise MalformedMessageError(f"{what}: {len(values)} entries for a count of {count}")
     return list(values)
-
-
-def finite(what: str, *values: float) -> None:
-    """Refuses NaN and infinities, naming the field."""
-    if not all(np.isfinite(values)):
-        raise CommandRejectedError(f"{what} must be finite numbers, got {list(values)}")
 
 
 def matrix(rows: Sequence[Sequence[float]], count: int, width: int, what: str) -> FloatArray:
     """``count`` rows of ``width`` finite values."""
     rows = sized(rows, count, what)
     if any(len(row) != width for row in rows):
-        raise CommandRejectedError(f"{what}: every waypoint needs {width} values")
+        raise MalformedMessageError(f"{what}: every waypoint needs {width} values")
     values = np.array(rows, dtype=float).reshape(count, width)
-    finite(what, *values.ravel())
+    check_finite(what, *values.ravel())
     return values
 
 
@@ -42,7 +37,7 @@ def waypoint_times(count: int, times_s: Sequence[float], what: str) -> tuple[flo
     values = sized(times_s, count, f"{what} waypoint times")
     if count == 0:
         raise CommandRejectedError(f"{what} trajectory has no waypoints")
-    finite(f"{what} waypoint times", *values)
+    check_finite(f"{what} waypoint times", *values)
     if values[0] < 0.0 or any(b < a for a, b in zip(values, values[1:])):
         raise CommandRejectedError(f"{what} waypoint times must be non-negative and non-decreasing")
     return tuple(float(v) for v in values)
