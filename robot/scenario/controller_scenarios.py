@@ -25,7 +25,6 @@ from lcmtypes import (
     pelvis_trajectory_t,
     se3_waypoint_t,
     so3_waypoint_t,
-    vector3d_t,
 )
 from robot.command_api.lcm_conversions import pose_message
 from robot.model.robot_description import SIDES, load_robot_description
@@ -159,10 +158,8 @@ def hand_reach_commands(params: Mapping[str, float], estimate: Any) -> ScenarioC
     message.execution_mode = hand_pose_trajectory_t.OVERRIDE
     message.frame_name = frame_name
     message.control_frame = pose_message(pin.SE3.Identity())
-    message.position_weights = vector3d_t()
-    weights = vector3d_t()
-    weights.x = weights.y = weights.z = 1.0
-    message.orientation_weights = weights
+    for weights in (message.position_weights, message.orientation_weights):
+        weights.x = weights.y = weights.z = -1.0  # the controller's defaults
     waypoint = se3_waypoint_t()
     waypoint.time_s = params["motion_duration_s"]
     waypoint.pose = pose_message(frame.actInv(target))

@@ -48,7 +48,11 @@ from robot.command_api.trajectories import (
     Segment,
     TrajectoryQueue,
 )
-from robot.control.wholebody.body_part_targets import BodyPartTargets, PoseTarget
+from robot.control.wholebody.body_part_targets import (
+    BodyPartTargets,
+    PalmAxisWeights,
+    PoseTarget,
+)
 from robot.control.wholebody.controller_errors import CommandRejectedError
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import ROBOT_FRAME_NAMES, mid_feet_z_up
@@ -100,6 +104,7 @@ class BodyPartCommands:
             side: TrajectoryQueue() for side in SIDES
         }
         self.palm_control_frames: dict[str, pin.SE3] = {}
+        self.palm_axis_weights: dict[str, PalmAxisWeights] = {}
         self.palm_holds_in_chest: dict[str, pin.SE3] = {}
         self.chest_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
         # a spine joint command keeps the spine in joint space until a chest orientation
@@ -178,8 +183,16 @@ class BodyPartCommands:
         times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "hand pose")
         frame = self.frame(message.frame_name)
         control = se3_from_pose(message.control_frame, "control frame")
-        weights = message.orientation_weights
-        check_finite("orientation weights", weights.x, weights.y, weights.z)
+        axis_weights = []
+        for name, weights in (
+            ("position", message.position_weights),
+            ("orientation", message.orientation_weights),
+        ):
+            check_finite(f"{name} weights", weights.x, weights.y, weights.z)
+            # per axis of the trajectory frame: < 0 the default, 0 free, > 0 that multiple
+            axis_weights.append(
+                np.array([1.0 if w < 0.0 else w for w in (weights.x, weights.y, weights.z)])
+            )
         targets = [frame * se3_from_pose(w.pose, "hand pose waypoint") for w in waypoints]
         palm = self.poses[f"{side.title()}Palm"]
         for target in targets:
@@ -201,6 +214,7 @@ class BodyPartCommands:
         )
         queue.override(segment) if override else queue.queue(segment)
         self.palm_control_frames[side] = control
+        self.palm_axis_weights[side] = PalmAxisWeights(frame.rotation.copy(), *axis_weights)
         self.palm_holds_in_chest.pop(side, None)
 
     def _chest(self, message: chest_trajectory_t, walking: bool) -> None:
@@ -545,6 +559,7 @@ class BodyPartCommands:
             velocities,
             palms,
             dict(self.palm_control_frames),
+            dict(self.palm_axis_weights),
             chest_orientation,
             pin.SE3(self.pelvis_offset),
             lifted_side,

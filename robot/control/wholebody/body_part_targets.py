@@ -19,6 +19,20 @@ class PoseTarget(NamedTuple):
     velocity: FloatArray
 
 
+class PalmAxisWeights(NamedTuple):
+    """How much each axis of a hand pose counts, in the trajectory frame's axes.
+
+    Attributes:
+        frame_rotation: the trajectory frame's axes in world.
+        position: per axis, a multiple of the controller's default; 0 leaves it free.
+        orientation: per axis, the same for the rotation.
+    """
+
+    frame_rotation: FloatArray
+    position: FloatArray
+    orientation: FloatArray
+
+
 class BodyPartTargets(NamedTuple):
     """The desired posture of everything but balance and walking.
 
@@ -27,6 +41,7 @@ class BodyPartTargets(NamedTuple):
         joint_velocities: every joint [rad/s, m/s].
         palms: side to the palm's target, only for sides under a hand pose command.
         palm_control_frames: side to the controlled frame in the palm frame.
+        palm_axis_weights: side to the per-axis weights of its hand pose command.
         chest_orientation: the chest's desired rotation in world, or None to keep it upright
             over the pelvis's heading.
         spine_in_joint_space: the spine follows joint targets (a spine joint command or a
@@ -41,6 +56,7 @@ class BodyPartTargets(NamedTuple):
     joint_velocities: FloatArray
     palms: dict[str, PoseTarget]
     palm_control_frames: dict[str, pin.SE3]
+    palm_axis_weights: dict[str, PalmAxisWeights]
     chest_orientation: FloatArray | None
     pelvis_offset: pin.SE3
     lifted_foot: str | None = None
@@ -52,4 +68,6 @@ class BodyPartTargets(NamedTuple):
 def standing_targets(standing_posture: FloatArray) -> BodyPartTargets:
     """Targets holding the standing posture, nothing commanded."""
     posture = np.array(standing_posture, dtype=float)
-    return BodyPartTargets(posture, np.zeros_like(posture), {}, {}, None, pin.SE3.Identity())
+    return BodyPartTargets(
+        posture, np.zeros_like(posture), {}, {}, {}, None, pin.SE3.Identity()
+    )

@@ -436,9 +436,19 @@ class WholeBodyController:
             )
             jacobian = model.jacobian(frame).copy()
             jacobian[:3] -= pin.skew(offset) @ jacobian[3:]
-            tasks.append(
-                MotionTask(frame, jacobian, acceleration, model.drift(frame), palm_weights)
-            )
+            drift = model.drift(frame)
+            weights = palm_weights
+            axes = targets.palm_axis_weights.get(side)
+            if axes is not None:
+                # rows along the trajectory frame's axes, each with its own weight
+                rotation = axes.frame_rotation.T
+                jacobian = np.vstack([rotation @ jacobian[:3], rotation @ jacobian[3:]])
+                acceleration = np.concatenate(
+                    [rotation @ acceleration[:3], rotation @ acceleration[3:]]
+                )
+                drift = np.concatenate([rotation @ drift[:3], rotation @ drift[3:]])
+                weights = palm_weights * np.concatenate([axes.position, axes.orientation])
+            tasks.append(MotionTask(frame, jacobian, acceleration, drift, weights))
         return tasks
 
     def _heading(self, walking: WalkingTargets, soles: dict[str, pin.SE3]) -> FloatArray:

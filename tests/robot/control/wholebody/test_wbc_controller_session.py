@@ -18,7 +18,6 @@ from lcmtypes import (
     hand_pose_trajectory_t,
     neck_trajectory_t,
     se3_waypoint_t,
-    vector3d_t,
 )
 from robot.command_api.lcm_conversions import pose_message
 from robot.control.wholebody.controller_errors import QpFailedError
@@ -63,17 +62,18 @@ def loop(description: RobotDescription) -> Loop:
     return Loop(description)
 
 
-def _hand_pose(loop: Loop, target: pin.SE3, frame_name: str = "world") -> hand_pose_trajectory_t:
+def _hand_pose(
+    loop: Loop, target: pin.SE3, frame_name: str = "world", orientation_weight: float = -1.0
+) -> hand_pose_trajectory_t:
     message = hand_pose_trajectory_t()
     message.command_id = 11
     message.side = hand_pose_trajectory_t.LEFT
     message.execution_mode = hand_pose_trajectory_t.OVERRIDE
     message.frame_name = frame_name
     message.control_frame = pose_message(pin.SE3.Identity())
-    message.position_weights = vector3d_t()
-    weights = vector3d_t()
-    weights.x = weights.y = weights.z = 1.0
-    message.orientation_weights = weights
+    message.position_weights.x = message.position_weights.y = message.position_weights.z = -1.0
+    weights = message.orientation_weights
+    weights.x = weights.y = weights.z = orientation_weight
     waypoint = se3_waypoint_t()
     waypoint.time_s = 1.0
     waypoint.pose = pose_message(target)
@@ -110,6 +110,21 @@ def test_a_hand_pose_is_reached_in_task_space_while_balancing(loop: Loop) -> Non
     assert math.degrees(np.linalg.norm(pin.log3(rotation.T @ target.rotation))) < 3.0
     tracking = {t.task_name: t for t in loop.task_status.tasks}["left_arm"]
     assert tracking.command_id == 11 and tracking.linear_error < 0.02
+
+
+def test_zero_orientation_weights_leave_the_palm_orientation_free(loop: Loop) -> None:
+    loop.advance(0.1)
+    palm = loop.session._poses["LeftPalm"]
+    # an orientation the wrist cannot take: free, it must not pull the position off
+    turned = palm.rotation @ pin.utils.rpyToMatrix(0.0, 2.5, 0.0)
+    target = pin.SE3(turned, palm.translation + np.array([0.1, 0.0, 0.1]))
+    message = _hand_pose(loop, target, orientation_weight=0.0)
+    assert loop.session.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, message).accepted
+    loop.advance(2.5)
+    truth = loop.sim.data.body("left_palm")
+    assert np.linalg.norm(truth.xpos - target.translation) < 0.01
+    rotation = truth.xmat.reshape(3, 3)
+    assert math.degrees(np.linalg.norm(pin.log3(rotation.T @ turned))) > 30.0
 
 
 def test_nan_and_unknown_frames_are_refused_and_the_rest_keeps_working(loop: Loop) -> None:
