@@ -68,6 +68,4 @@ class BodyPartTargets(NamedTuple):
 def standing_targets(standing_posture: FloatArray) -> BodyPartTargets:
     """Targets holding the standing posture, nothing commanded."""
     posture = np.array(standing_posture, dtype=float)
-    return BodyPartTargets(
-        posture, np.zeros_like(posture), {}, {}, {}, None, pin.SE3.Identity()
-    )
+    return BodyPartTargets(posture, np.zeros_like(posture), {}, {}, {}, None, pin.SE3.Identity())

@@ -45,6 +45,8 @@ class ControllerParameters:
         rho_min_n: the least force along each friction-cone basis vector [N].
         friction_coefficient: the friction assumed at the soles, margin included [-].
         joint_acceleration_limit: |qdd| of every joint [rad/s^2].
+        joint_limit_horizon_s: joint accelerations are bounded so that each joint could stop
+            at its position limits within this time [s].
         hand_kp_nm_per_rad: position gain of the finger and gripper motors (PD in the drive).
         hand_kd_nm_s_per_rad: their velocity gain.
     """
@@ -81,5 +83,6 @@ class ControllerParameters:
     rho_min_n: float = 2.0
     friction_coefficient: float = 0.6
     joint_acceleration_limit: float = 300.0
+    joint_limit_horizon_s: float = 0.1
     hand_kp_nm_per_rad: float = 100.0
     hand_kd_nm_s_per_rad: float = 5.0

@@ -122,7 +122,6 @@ class WholeBodyController:
         self.model = WholeBodyModel(description)
         self.solver = make_solver(solver) if isinstance(solver, str) else solver
         self._clock = clock
-        nj = len(description.joint_names)
         self._standing = np.array(description.standing_posture, dtype=float)
         q0 = np.concatenate(
             [[0.0, 0.0, description.standing_pelvis_height_m, 0.0, 0.0, 0.0, 1.0], self._standing]
@@ -156,9 +155,8 @@ class WholeBodyController:
             for group, indices in self._joint_groups.items()
         }
         self._velocity_indices = {group: 6 + i for group, i in self._joint_groups.items()}
-        limit = self.parameters.joint_acceleration_limit
-        self._qdd_lower = np.full(nj, -limit)
-        self._qdd_upper = np.full(nj, limit)
+        self._position_lower = np.asarray(description.position_lower, dtype=float)
+        self._position_upper = np.asarray(description.position_upper, dtype=float)
         self._last_time_s: float | None = None
         self.icp_error_m = 0.0
 
@@ -204,6 +202,7 @@ class WholeBodyController:
         momentum = self._momentum_objective(balance, soles, support, targets)
         motion_tasks = self._motion_tasks(walking, soles, support, targets, lifted)
         joint_tasks = self._joint_tasks(state, targets)
+        lower, upper = self._acceleration_bounds(state)
         problem = build_qp(
             mass_matrix=model.mass_matrix,
             nonlinear_effects=model.nonlinear_effects,
@@ -215,8 +214,8 @@ class WholeBodyController:
             joint_tasks=joint_tasks,
             regularization=Regularization(p.joint_acceleration_weight, p.rho_weight),
             rho_min=p.rho_min_n,
-            joint_acceleration_lower=self._qdd_lower,
-            joint_acceleration_upper=self._qdd_upper,
+            joint_acceleration_lower=lower,
+            joint_acceleration_upper=upper,
         )
         assembly_s = self._clock()
         solution = self.solver.solve(problem)
@@ -233,6 +232,19 @@ class WholeBodyController:
             end_s - start_s,
         )
         return TickResult(torques, solution[: model.nv], walking, balance, support_hull, timing)
+
+    def _acceleration_bounds(self, state: RobotState) -> tuple[FloatArray, FloatArray]:
+        # the limit, and no faster than stops each joint at its position limits within the
+        # horizon; a joint already past a limit may only come back
+        p = self.parameters
+        horizon_s = p.joint_limit_horizon_s
+        q, v = state.q[7:], state.v[6:]
+        upper = 2.0 * (self._position_upper - q - v * horizon_s) / horizon_s**2
+        lower = 2.0 * (self._position_lower - q - v * horizon_s) / horizon_s**2
+        limit = p.joint_acceleration_limit
+        upper = np.clip(upper, -limit, limit)
+        lower = np.clip(lower, -limit, limit)
+        return np.minimum(lower, upper), np.maximum(lower, upper)
 
     def _hand_torques(self, state: RobotState, targets: BodyPartTargets) -> FloatArray:
         # light fingers are driven by joint PD rather than through the QP
