@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import numpy.typing as npt
 
@@ -17,15 +19,17 @@ def friction_basis(rotation_in_world: FloatArray, friction_coefficient: float) -
         rotation_in_world: the sole's orientation; its z axis is the contact normal.
         friction_coefficient: Coulomb friction, already reduced by any safety margin [-].
     """
-    normal = rotation_in_world[:, 2]
-    tangents = (
-        rotation_in_world[:, 0],
-        -rotation_in_world[:, 0],
-        rotation_in_world[:, 1],
-        -rotation_in_world[:, 1],
-    )
-    basis = np.column_stack([normal + friction_coefficient * t for t in tangents])
-    return np.asarray(basis / np.linalg.norm(basis, axis=0), dtype=float)
+    return np.asarray(rotation_in_world @ _local_basis(friction_coefficient), dtype=float)
+
+
+@functools.lru_cache(maxsize=8)
+def _local_basis(friction_coefficient: float) -> FloatArray:
+    # in the sole frame: the normal z tilted towards +x, -x, +y and -y
+    mu = friction_coefficient
+    basis = np.array([[mu, -mu, 0.0, 0.0], [0.0, 0.0, mu, -mu], [1.0, 1.0, 1.0, 1.0]])
+    basis /= np.linalg.norm(basis, axis=0)
+    basis.setflags(write=False)
+    return basis
 
 
 def contact_force_map(jacobian: FloatArray, basis: FloatArray) -> FloatArray:

@@ -112,9 +112,10 @@ def build_qp(
     gradient[:nv] = -(weighted.T @ target)
     diagonal = np.full(n, regularization.rho)
     diagonal[:nv] = regularization.joint_acceleration
+    # each joint task selects distinct joints, so plain fancy indexing adds correctly
     for task in joint_tasks:
-        np.add.at(diagonal, task.indices, task.weights)
-        np.add.at(gradient, task.indices, -task.weights * task.desired_acceleration)
+        diagonal[task.indices] += task.weights
+        gradient[task.indices] -= task.weights * task.desired_acceleration
     hessian[np.diag_indices(n)] += diagonal
     # floating-base rows of M qdd + h = J_c^T B rho
     equality_matrix = np.hstack([mass_matrix[:6], -contact_force_map[:6]])

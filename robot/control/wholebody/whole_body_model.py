@@ -48,6 +48,7 @@ class WholeBodyModel:
         self.nv = int(self.model.nv)
         self.total_mass_kg = float(pin.computeTotalMass(self.model))
         self._zero_v = np.zeros(self.nv)
+        self._lower_triangle = np.tril_indices(self.nv, -1)
         self.frame_ids = {name: self._frame_id(mjcf) for name, mjcf in TASK_FRAMES.items()}
         self.contact_frame_ids = {
             side: [self._frame_id(site) for site in description.sole_contact_sites[side]]
@@ -76,8 +77,10 @@ class WholeBodyModel:
         self.q, self.v = q, v
         self._memo = {}
         pin.computeAllTerms(model, data, q, v)
-        upper = data.M
-        self.mass_matrix = np.triu(upper) + np.triu(upper, 1).T
+        # crba fills the upper triangle only
+        mass = np.array(data.M)
+        mass[self._lower_triangle] = mass.T[self._lower_triangle]
+        self.mass_matrix = mass
         self.nonlinear_effects = np.array(data.nle)
         self.centroidal_matrix = np.array(data.Ag)
         # second-order kinematics with zero acceleration: the drift terms J-dot v
