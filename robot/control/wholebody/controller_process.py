@@ -144,7 +144,9 @@ class ControllerProcess:
 def main(argv: list[str] | None = None) -> int:
     """Run bin/controller."""
     parser = argparse.ArgumentParser(prog=PROCESS_NAME, description=__doc__.split(": ", 1)[1])
-    parser.add_argument("--solver", choices=sorted(SOLVERS), default="quadprog")
+    parser.add_argument(
+        "--solver", choices=sorted(SOLVERS), default="quadprog", help="QP solver (default quadprog)"
+    )
     parser.add_argument(
         "--state-timeout",
         type=float,
