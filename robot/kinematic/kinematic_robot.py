@@ -39,6 +39,15 @@ from robot.command_api.command_checks import (
     waypoint_times,
 )
 from robot.command_api.command_errors import CommandRejectedError
+from robot.command_api.command_parsing import (
+    check_footstep_list,
+    check_step_reach,
+    footstep_request,
+    gripper_slides,
+    hand_command,
+    trajectory_frame,
+    whole_body_command,
+)
 from robot.command_api.lcm_conversions import (
     check_finite,
     orientation_vector,
@@ -59,7 +68,7 @@ from robot.command_api.trajectories import (
 )
 from robot.kinematic.frame_ik import ORIENTATION, POSE, POSITION, solve_frame_ik
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import ROBOT_FRAME_NAMES, RobotFrames, mid_feet_z_up
+from robot.state.robot_frames import RobotFrames, mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -71,14 +80,9 @@ PALM_FRAMES = {"LEFT": "left_palm", "RIGHT": "right_palm"}
 # what counts as reached, the same tolerances the behaviors' palm-pose checks use
 IK_POSITION_TOLERANCE_M = 0.01
 IK_ANGLE_TOLERANCE_RAD = math.radians(3.0)
-# the finger pads touch at zero slide: each finger's inner face is 1 cm from the palm's mid-plane
-GRIPPER_CLOSED_APERTURE_M = 0.02
 GRIPPER_APERTURE_SPEED_M_PER_S = 0.1
 HAND_DEFAULT_SPEED_RAD_PER_S = 2.0
 DEFAULT_SWING_HEIGHT_M = 0.1
-# how far a planned step may be from the other foot; beyond it the legs cannot reach both
-MAX_STEP_DISTANCE_M = 0.6
-MAX_STEP_HEIGHT_M = 0.3
 # the pelvis box, relative to the standing pelvis in the mid-feet frame, the legs can follow
 PELVIS_REACH_LOWER_M = np.array([-0.15, -0.12, -0.30])
 PELVIS_REACH_UPPER_M = np.array([0.15, 0.12, 0.02])
@@ -397,19 +401,12 @@ class KinematicRobot:
         )
 
     def _hand(self, message: dexterous_hand_command_t) -> None:
-        side = side_name(message.side, "dexterous hand")
-        if self.description.hand_type(side) != "ABILITY_HAND":
-            raise _Refused(
-                f"the {side} side carries {self.description.hand_type(side)}, not a dexterous hand"
-            )
-        positions = sized(message.positions, 6, "hand positions")
-        velocities = np.array(sized(message.velocities, 6, "hand velocities"), dtype=float)
-        check_finite("hand positions", *positions)
-        check_finite("hand velocities", *velocities)
+        command = hand_command(message, self.description)
+        velocities = command.velocities
         indices = self.description.joint_indices("left_hand")
         queue = self._joint_queues["left_hand"]
         start = self._joints[list(indices)]
-        if message.mode == dexterous_hand_command_t.MODE_VELOCITY:
+        if command.mode == dexterous_hand_command_t.MODE_VELOCITY:
             run = JointVelocityRun(
                 self._now_s,
                 start,
@@ -422,11 +419,7 @@ class KinematicRobot:
             )
             self._failures.pop("left_hand", None)
             return
-        if message.mode != dexterous_hand_command_t.MODE_POSITION:
-            raise _Refused(f"unknown hand mode {message.mode}; known: MODE_POSITION, MODE_VELOCITY")
-        target = np.clip(
-            np.array(positions, dtype=float), self._lower[list(indices)], self._upper[list(indices)]
-        )
+        target = np.clip(command.positions, self._lower[list(indices)], self._upper[list(indices)])
         speeds = np.where(
             np.abs(velocities) > 0.0, np.abs(velocities), HAND_DEFAULT_SPEED_RAD_PER_S
         )
@@ -440,19 +433,8 @@ class KinematicRobot:
         self._failures.pop("left_hand", None)
 
     def _gripper(self, message: gripper_command_t) -> None:
-        side = side_name(message.side, "gripper")
-        if self.description.hand_type(side) != "EZ_GRIPPER":
-            raise _Refused(
-                f"the {side} side carries {self.description.hand_type(side)}, not a gripper"
-            )
-        check_finite("gripper aperture", message.aperture)
-        check_finite("gripper force limit", message.force_limit)
-        if message.aperture < 0.0 or message.force_limit < 0.0:
-            raise _Refused("gripper aperture and force limit must not be negative")
+        target = gripper_slides(message, self.description)
         indices = self.description.joint_indices("right_gripper")
-        lower, upper = self._lower[list(indices)], self._upper[list(indices)]
-        slide_m = 0.5 * (message.aperture - GRIPPER_CLOSED_APERTURE_M)
-        target = np.clip(np.full(len(indices), slide_m), lower, upper)
         start = self._joints[list(indices)]
         duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
             2.0 * np.max(np.abs(target - start)) / GRIPPER_APERTURE_SPEED_M_PER_S
@@ -507,7 +489,7 @@ class KinematicRobot:
         frame = self._trajectory_frame(message.frame_name)
         poses = [frame * se3_from_pose(w.pose, "foot waypoint") for w in waypoints]
         for pose in poses:
-            _check_step(pose, self._soles[other], f"{side} foot waypoint")
+            check_step_reach(pose, self._soles[other], f"{side} foot waypoint")
         queue = self._foot_queues[side]
         override = is_override(message.execution_mode)
         self._play_pose(
@@ -525,62 +507,40 @@ class KinematicRobot:
     def _whole_body(self, message: whole_body_trajectory_t) -> None:
         if self._walking():
             raise _Refused("whole-body trajectories are refused while walking")
-        names = sized(message.joint_names, message.num_joints, "whole-body joint names")
-        for name in names:
-            if name not in self.description.joint_names:
-                raise _Refused(f"unknown joint {name!r} in the whole-body trajectory")
-        override = is_override(message.execution_mode)
-        if message.num_waypoints == 0:
-            if not override:
-                raise _Refused("a QUEUE whole-body trajectory needs waypoints")
+        command = whole_body_command(message, self.description)
+        if command.stop:
             self._joint_queues["whole_body"].clear()
             self._pelvis_queue.clear()
             return
-        times_s = waypoint_times(message.num_waypoints, message.time_s, "whole-body")
-        positions = matrix(message.positions, message.num_waypoints, len(names), "whole-body")
-        if message.num_pelvis_poses not in (0, message.num_waypoints):
-            raise _Refused("whole-body num_pelvis_poses must be 0 or num_waypoints")
-        pelvis_poses = sized(message.pelvis_poses, message.num_pelvis_poses, "pelvis poses")
         offsets = []
-        if pelvis_poses:
+        if command.pelvis_poses:
             frame = self._trajectory_frame(message.frame_name)
             reference = self._reference()
-            for pose in pelvis_poses:
-                offset = reference.actInv(frame * se3_from_pose(pose, "whole-body pelvis pose"))
+            for pose in command.pelvis_poses:
+                offset = reference.actInv(frame * pose)
                 _check_pelvis_reach(offset, self._standing_pelvis_offset)
                 offsets.append(offset)
         # the legs keep the feet where they are, so the recording's leg joints are not replayed
-        legs = set(
-            self.description.joint_group("left_leg") + self.description.joint_group("right_leg")
-        )
-        columns = [i for i, name in enumerate(names) if name not in legs]
-        indices = tuple(self.description.joint_index(names[i]) for i in columns)
         self._play_joints(
-            "whole_body", message, times_s, positions[:, columns], joint_indices=indices
+            "whole_body",
+            message,
+            command.times_s,
+            command.positions,
+            joint_indices=command.joint_indices,
         )
         if offsets:
             self._play_pose(
                 self._pelvis_queue,
                 message.command_id,
-                override,
-                times_s,
+                command.override,
+                command.times_s,
                 offsets,
                 task_tracking_t.KIND_POSE,
                 "pelvis",
             )
 
     def _footstep_list(self, message: footstep_list_t) -> None:
-        override = is_override(message.execution_mode)
-        footsteps = sized(message.footsteps, message.num_footsteps, "footsteps")
-        check_finite(
-            "footstep list durations",
-            message.swing_duration_s,
-            message.swing_height_m,
-            message.transfer_duration_s,
-            message.final_transfer_duration_s,
-        )
-        if message.transfer_duration_s < 0.0 or message.final_transfer_duration_s < 0.0:
-            raise _Refused("transfer durations must not be negative")
+        override = check_footstep_list(message)
         if not all(self._loaded.values()) or any(q.segments for q in self._foot_queues.values()):
             raise _Refused("footsteps are refused while a foot is lifted by a foot trajectory")
         queued = [] if override else list(self._footsteps)
@@ -590,24 +550,16 @@ class KinematicRobot:
         for step in queued:
             stance[SIDES[step.side]] = step.sole_pose
         planned = []
-        for index, footstep in enumerate(footsteps):
-            side = side_name(footstep.side, f"footstep {index}")
-            pose = se3_from_pose(footstep.sole_pose, f"footstep {index} sole pose")
-            check_finite(
-                f"footstep {index} timing", footstep.swing_duration_s, footstep.swing_height_m
-            )
-            swing_s = (
-                footstep.swing_duration_s
-                if footstep.swing_duration_s > 0
-                else message.swing_duration_s
-            )
+        for index, footstep in enumerate(message.footsteps):
+            side, pose, swing_duration_s, swing_height_m = footstep_request(footstep, index)
+            swing_s = swing_duration_s if swing_duration_s > 0 else message.swing_duration_s
             if swing_s <= 0.0:
                 raise _Refused(f"footstep {index} has no positive swing duration")
             height_m = next(
-                (h for h in (footstep.swing_height_m, message.swing_height_m) if h > 0.0),
+                (h for h in (swing_height_m, message.swing_height_m) if h > 0.0),
                 DEFAULT_SWING_HEIGHT_M,
             )
-            _check_step(pose, stance[SIDES[1 - SIDES.index(side)]], f"footstep {index}")
+            check_step_reach(pose, stance[SIDES[1 - SIDES.index(side)]], f"footstep {index}")
             stance[side] = pose
             planned.append(
                 _PlannedFootstep(
@@ -732,15 +684,7 @@ class KinematicRobot:
         return seed
 
     def _trajectory_frame(self, frame_name: str) -> pin.SE3:
-        key = frame_name.replace("_", "").lower()
-        aliases = {name.lower(): name for name in ROBOT_FRAME_NAMES}
-        aliases["midfeet"] = "MidFeetZUp"
-        if key == "world":
-            return pin.SE3.Identity()
-        if key not in aliases:
-            known = ", ".join(["world", *ROBOT_FRAME_NAMES])
-            raise _Refused(f"unknown trajectory frame {frame_name!r}; known: {known}")
-        return pin.SE3(self._poses[aliases[key]])
+        return trajectory_frame(frame_name, self._poses)
 
     def _reference(self) -> pin.SE3:
         return mid_feet_z_up(self._soles["LEFT"], self._soles["RIGHT"])
@@ -1076,13 +1020,3 @@ def _check_pelvis_reach(offset: pin.SE3, standing: pin.SE3) -> None:
     yaw_rad = abs(math.atan2(offset.rotation[1, 0], offset.rotation[0, 0]))
     if tilt_rad > PELVIS_MAX_TILT_RAD or yaw_rad > PELVIS_MAX_TILT_RAD:
         raise _Refused(f"pelvis waypoint turns more than {PELVIS_MAX_TILT_RAD} rad from the feet")
-
-
-def _check_step(pose: pin.SE3, other_sole: pin.SE3, what: str) -> None:
-    horizontal_m = float(np.linalg.norm(pose.translation[:2] - other_sole.translation[:2]))
-    rise_m = abs(float(pose.translation[2] - other_sole.translation[2]))
-    if horizontal_m > MAX_STEP_DISTANCE_M or rise_m > MAX_STEP_HEIGHT_M:
-        raise _Refused(
-            f"{what} is out of reach of the other foot ({horizontal_m:.2f} m across, "
-            f"{rise_m:.2f} m up; limits {MAX_STEP_DISTANCE_M} m, {MAX_STEP_HEIGHT_M} m)"
-        )

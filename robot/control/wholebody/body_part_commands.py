@@ -36,6 +36,12 @@ from robot.command_api.command_checks import (
     sized,
     waypoint_times,
 )
+from robot.command_api.command_parsing import (
+    gripper_slides,
+    hand_command,
+    trajectory_frame,
+    whole_body_command,
+)
 from robot.command_api.lcm_conversions import (
     check_finite,
     rotation_from_quaternion,
@@ -55,13 +61,11 @@ from robot.control.wholebody.body_part_targets import (
 )
 from robot.control.wholebody.controller_errors import CommandRejectedError
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import ROBOT_FRAME_NAMES, mid_feet_z_up
+from robot.state.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
 JOINT_GROUPS = ("neck", "left_arm", "right_arm", "spine", "left_hand", "right_gripper")
-# the finger pads touch at zero slide: each finger's inner face is 1 cm from the palm's mid-plane
-GRIPPER_CLOSED_APERTURE_M = 0.02
 GRIPPER_APERTURE_SPEED_M_PER_S = 0.1
 HAND_DEFAULT_SPEED_RAD_PER_S = 2.0
 # before a foot lifts, the weight moves onto the other foot for this long [s]
@@ -133,18 +137,17 @@ class BodyPartCommands:
 
     def frame(self, frame_name: str) -> pin.SE3:
         """The world pose of a trajectory frame: ``world`` or a robot frame, any spelling."""
-        key = frame_name.replace("_", "").lower()
-        if key == "world":
-            return pin.SE3.Identity()
-        aliases = {name.lower(): name for name in ROBOT_FRAME_NAMES}
-        aliases["midfeet"] = "MidFeetZUp"
-        if key not in aliases:
-            known = ", ".join(["world", *ROBOT_FRAME_NAMES])
-            raise CommandRejectedError(f"unknown trajectory frame {frame_name!r}; known: {known}")
-        return pin.SE3(self.poses[aliases[key]])
+        return trajectory_frame(frame_name, self.poses)
 
     def _mid_feet(self) -> pin.SE3:
         return mid_feet_z_up(self.poses["LeftSole"], self.poses["RightSole"])
+
+    def _pelvis_offset_of(self, mid: pin.SE3, pelvis_in_world: pin.SE3) -> pin.SE3:
+        # the pelvis relative to its standing pose over the mid-feet frame
+        in_mid = mid.actInv(pelvis_in_world)
+        return pin.SE3(
+            in_mid.rotation, in_mid.translation - self.standing_pelvis_in_mid_feet.translation
+        )
 
     # ---------------------------------------------------------------------------- commands
 
@@ -276,11 +279,7 @@ class BodyPartCommands:
         offsets = []
         for waypoint in waypoints:
             in_world = frame * se3_from_pose(waypoint.pose, "pelvis waypoint")
-            in_mid = mid.actInv(in_world)
-            offset = pin.SE3(
-                in_mid.rotation,
-                in_mid.translation - self.standing_pelvis_in_mid_feet.translation,
-            )
+            offset = self._pelvis_offset_of(mid, in_world)
             if message.mode == pelvis_trajectory_t.MODE_HEIGHT:
                 offset = pin.SE3(previous.rotation, previous.translation.copy())
                 offset.translation[2] = (
@@ -345,34 +344,23 @@ class BodyPartCommands:
         self.lifted = lifted
 
     def _hand(self, message: dexterous_hand_command_t, walking: bool) -> None:
-        side = side_name(message.side, "dexterous hand")
-        if self.description.hand_type(side) != "ABILITY_HAND":
-            raise CommandRejectedError(
-                f"the {side} side carries {self.description.hand_type(side)}, not a dexterous hand"
-            )
-        positions = np.array(sized(message.positions, 6, "hand positions"), dtype=float)
-        velocities = np.array(sized(message.velocities, 6, "hand velocities"), dtype=float)
-        check_finite("hand positions", *positions)
-        check_finite("hand velocities", *velocities)
+        command = hand_command(message, self.description)
+        velocities = command.velocities
         indices = list(self.description.joint_indices("left_hand"))
         lower, upper = self.lower[indices], self.upper[indices]
         start = self.joints[indices]
-        if message.mode == dexterous_hand_command_t.MODE_VELOCITY:
+        if command.mode == dexterous_hand_command_t.MODE_VELOCITY:
             # run each joint at its velocity to its limit
             target = np.where(velocities > 0.0, upper, np.where(velocities < 0.0, lower, start))
             speeds = np.where(np.abs(velocities) > 0.0, np.abs(velocities), 1.0)
             duration_s = float(np.max(np.abs(target - start) / speeds))
-        elif message.mode == dexterous_hand_command_t.MODE_POSITION:
-            target = np.clip(positions, lower, upper)
+        else:
+            target = np.clip(command.positions, lower, upper)
             speeds = np.where(
                 np.abs(velocities) > 0.0, np.abs(velocities), HAND_DEFAULT_SPEED_RAD_PER_S
             )
             duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
                 np.max(np.abs(target - start) / speeds)
-            )
-        else:
-            raise CommandRejectedError(
-                f"unknown hand mode {message.mode}; known: MODE_POSITION, MODE_VELOCITY"
             )
         trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
         self.joint_queues["left_hand"].override(
@@ -385,17 +373,8 @@ class BodyPartCommands:
         )
 
     def _gripper(self, message: gripper_command_t, walking: bool) -> None:
-        side = side_name(message.side, "gripper")
-        if self.description.hand_type(side) != "EZ_GRIPPER":
-            raise CommandRejectedError(
-                f"the {side} side carries {self.description.hand_type(side)}, not a gripper"
-            )
-        check_finite("gripper aperture and force limit", message.aperture, message.force_limit)
-        if message.aperture < 0.0 or message.force_limit < 0.0:
-            raise CommandRejectedError("gripper aperture and force limit must not be negative")
+        target = gripper_slides(message, self.description)
         indices = list(self.description.joint_indices("right_gripper"))
-        slide_m = 0.5 * (message.aperture - GRIPPER_CLOSED_APERTURE_M)
-        target = np.clip(np.full(len(indices), slide_m), self.lower[indices], self.upper[indices])
         start = self.joints[indices]
         duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
             2.0 * np.max(np.abs(target - start)) / GRIPPER_APERTURE_SPEED_M_PER_S
@@ -414,52 +393,36 @@ class BodyPartCommands:
     def _whole_body(self, message: whole_body_trajectory_t, walking: bool) -> None:
         if walking:
             raise CommandRejectedError("whole-body trajectories are refused while walking")
-        names = sized(message.joint_names, message.num_joints, "whole-body joint names")
-        for name in names:
-            if name not in self.description.joint_names:
-                raise CommandRejectedError(f"unknown joint {name!r} in the whole-body trajectory")
-        override = is_override(message.execution_mode)
-        if message.num_waypoints == 0:
-            if not override:
-                raise CommandRejectedError("a QUEUE whole-body trajectory needs waypoints")
+        command = whole_body_command(message, self.description)
+        if command.stop:
             self.joint_queues["whole_body"].clear()
             self.pelvis_queue.clear()
             return
-        times_s = waypoint_times(message.num_waypoints, message.time_s, "whole-body")
-        positions = matrix(message.positions, message.num_waypoints, len(names), "whole-body")
-        if message.num_pelvis_poses not in (0, message.num_waypoints):
-            raise CommandRejectedError("whole-body num_pelvis_poses must be 0 or num_waypoints")
-        pelvis_poses = sized(message.pelvis_poses, message.num_pelvis_poses, "pelvis poses")
         offsets = []
-        if pelvis_poses:
+        if command.pelvis_poses:
             frame = self.frame(message.frame_name)
             mid = self._mid_feet()
-            for pose in pelvis_poses:
-                in_mid = mid.actInv(frame * se3_from_pose(pose, "whole-body pelvis pose"))
-                offset = pin.SE3(
-                    in_mid.rotation,
-                    in_mid.translation - self.standing_pelvis_in_mid_feet.translation,
-                )
+            for pose in command.pelvis_poses:
+                offset = self._pelvis_offset_of(mid, frame * pose)
                 _check_pelvis_offset(offset)
                 offsets.append(offset)
-        # balance keeps the feet where they are, so the recording's leg joints are not replayed
-        legs = set(
-            self.description.joint_group("left_leg") + self.description.joint_group("right_leg")
-        )
-        columns = [i for i, name in enumerate(names) if name not in legs]
-        indices = tuple(self.description.joint_index(names[i]) for i in columns)
-        if set(self.description.joint_group("spine")) & {names[i] for i in columns}:
+        if set(self.description.joint_indices("spine")) & set(command.joint_indices):
             self.chest_queue.clear()
             self.chest_queue.last = None
             self.spine_in_joint_space = True
+        # balance keeps the feet where they are, so the recording's leg joints are not replayed
         self._play_joints(
-            "whole_body", message, times_s, positions[:, columns], joint_indices=indices
+            "whole_body",
+            message,
+            command.times_s,
+            command.positions,
+            joint_indices=command.joint_indices,
         )
         if offsets:
             start = pin.SE3(self.pelvis_offset)
             segment: Segment[pin.SE3] = Segment(
                 message.command_id,
-                PoseTrajectory(self.now_s, start, times_s, tuple(offsets)),
+                PoseTrajectory(self.now_s, start, command.times_s, tuple(offsets)),
                 task_tracking_t.KIND_POSE,
             )
             self.pelvis_queue.override(segment)

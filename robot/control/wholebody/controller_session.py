@@ -19,13 +19,15 @@ from lcmtypes import (
     task_status_t,
     task_tracking_t,
 )
-from robot.command_api.command_checks import is_override, side_name, sized
+from robot.command_api.command_parsing import (
+    check_footstep_list,
+    check_step_reach,
+    footstep_request,
+)
 from robot.command_api.lcm_conversions import (
-    check_finite,
     orientation_vector,
     pose_message,
     pose_vector,
-    se3_from_pose,
     vector_message,
 )
 from robot.command_api.task_names import TASK_NAMES
@@ -62,8 +64,6 @@ TASK_STATUS_EVERY_TICKS = 10
 DEFAULT_SWING_HEIGHT_M = 0.08
 DEFAULT_SWING_DURATION_S = 0.7
 DEFAULT_TRANSFER_DURATION_S = 0.25
-MAX_STEP_DISTANCE_M = 0.6
-MAX_STEP_HEIGHT_M = 0.3
 # joint damping of the safe mode [N m s/rad]: stiff enough to slow a fall, soft enough to be safe
 DAMPING_LEG_SPINE_NM_S_PER_RAD = 30.0
 DAMPING_OTHER_NM_S_PER_RAD = 2.0
@@ -203,17 +203,7 @@ class ControllerSession:
     def _footsteps(self, message: footstep_list_t) -> None:
         if self.commands.lifted is not None:
             raise CommandRejectedError("footsteps are refused while a foot trajectory is active")
-        override = is_override(message.execution_mode)
-        steps = sized(message.footsteps, message.num_footsteps, "footsteps")
-        check_finite(
-            "footstep list durations",
-            message.swing_duration_s,
-            message.swing_height_m,
-            message.transfer_duration_s,
-            message.final_transfer_duration_s,
-        )
-        if message.transfer_duration_s < 0.0 or message.final_transfer_duration_s < 0.0:
-            raise CommandRejectedError("transfer durations must not be negative")
+        override = check_footstep_list(message)
         walking = self.controller.walking
         stance = {side: pin.SE3(self._poses[f"{side.title()}Sole"]) for side in SIDES}
         if walking.swing_footstep is not None:
@@ -221,27 +211,17 @@ class ControllerSession:
         for queued in [] if override else walking.queue:
             stance[queued.side] = queued.sole_pose
         planned = []
-        for index, step in enumerate(steps):
-            side = side_name(step.side, f"footstep {index}")
-            pose = se3_from_pose(step.sole_pose, f"footstep {index} sole pose")
-            check_finite(f"footstep {index} timing", step.swing_duration_s, step.swing_height_m)
+        for index, step in enumerate(message.footsteps):
+            side, pose, swing_duration_s, swing_height_m = footstep_request(step, index)
             swing_s = next(
-                (d for d in (step.swing_duration_s, message.swing_duration_s) if d > 0.0),
+                (d for d in (swing_duration_s, message.swing_duration_s) if d > 0.0),
                 DEFAULT_SWING_DURATION_S,
             )
             height_m = next(
-                (h for h in (step.swing_height_m, message.swing_height_m) if h > 0.0),
+                (h for h in (swing_height_m, message.swing_height_m) if h > 0.0),
                 DEFAULT_SWING_HEIGHT_M,
             )
-            other = stance[SIDES[1 - SIDES.index(side)]]
-            across_m = float(np.linalg.norm(pose.translation[:2] - other.translation[:2]))
-            rise_m = abs(float(pose.translation[2] - other.translation[2]))
-            if across_m > MAX_STEP_DISTANCE_M or rise_m > MAX_STEP_HEIGHT_M:
-                raise CommandRejectedError(
-                    f"footstep {index} is out of reach of the other foot ({across_m:.2f} m "
-                    f"across, {rise_m:.2f} m up; limits {MAX_STEP_DISTANCE_M} m, "
-                    f"{MAX_STEP_HEIGHT_M} m)"
-                )
+            check_step_reach(pose, stance[SIDES[1 - SIDES.index(side)]], f"footstep {index}")
             stance[side] = pose
             planned.append(
                 Footstep(
