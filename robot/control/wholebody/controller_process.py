@@ -12,7 +12,7 @@ from typing import Any
 
 import lcmtypes
 from behaviors.errors import StackError
-from lcmtypes import channels, controller_mode_t, robot_state_estimate_t
+from lcmtypes import channels, robot_state_estimate_t
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from robot.control.wholebody.controller_session import COMMAND_CHANNELS, ControllerSession
 from robot.control.wholebody.qp_solvers import SOLVERS
@@ -66,7 +66,6 @@ class ControllerProcess:
         self.stopped = False
         self._monotonic = monotonic
         self._last_state_s: float | None = None
-        self._last_utime = 0
         self._silent = False
         lc.subscribe(channels.ROBOT_STATE, self._on_state)
         for channel in COMMAND_CHANNELS:
@@ -85,7 +84,6 @@ class ControllerProcess:
             self._bad(channel, error)
             return
         self._last_state_s = self._monotonic()
-        self._last_utime = output.joint_command.utime
         self._silent = False
         self.lc.publish(channels.JOINT_COMMAND, output.joint_command.encode())
         self.lc.publish(channels.CONTROLLER_STATUS, output.status.encode())
@@ -117,11 +115,8 @@ class ControllerProcess:
         if silent_s < self.state_timeout_s:
             return
         self._silent = True
-        self.session.mode = controller_mode_t.DAMPING
-        self.session.mode_reason = f"stale state: no ROBOT_STATE for {silent_s:.2f} s"
+        command = self.session.state_lost(silent_s)
         LOG.warning(self.session.mode_reason)
-        period_us = max(int(round(self.session._period_s * 1e6)), 1)
-        command = self.session.damping_command(self._last_utime + period_us)
         self.lc.publish(channels.JOINT_COMMAND, command.encode())
 
     def stop(self) -> None:

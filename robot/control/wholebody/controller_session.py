@@ -36,7 +36,11 @@ from robot.control.wholebody.controller_errors import CommandRejectedError, QpFa
 from robot.control.wholebody.controller_parameters import ControllerParameters
 from robot.control.wholebody.robot_state import robot_state_from_message
 from robot.control.wholebody.safety_monitor import SafetyMonitor
-from robot.control.wholebody.walking_state_machine import Footstep, FootstepEvent
+from robot.control.wholebody.walking_state_machine import (
+    Footstep,
+    FootstepEvent,
+    WalkingStateMachine,
+)
 from robot.control.wholebody.whole_body_controller import TickResult, WholeBodyController
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import RobotFrames
@@ -181,16 +185,17 @@ class ControllerSession:
             raise CommandRejectedError(
                 f"unknown controller mode {message.mode}; known: WALKING, DAMPING, STOP"
             )
-        if message.mode == controller_mode_t.WALKING and self.mode != controller_mode_t.WALKING:
-            if self._last_result is None or not self._upright():
+        reason = f"requested: {message.reason}" if message.reason else "requested"
+        if message.mode == controller_mode_t.WALKING:
+            if self.mode != controller_mode_t.WALKING and (
+                self._last_result is None or not self._upright()
+            ):
                 raise CommandRejectedError("WALKING needs the robot standing upright on both feet")
-            self.commands.clear()
-            self.controller.walking.stop()
-        elif message.mode != controller_mode_t.WALKING:
-            self.commands.clear()
-            self.controller.walking.stop()
-        self.mode = message.mode
-        self.mode_reason = f"requested: {message.reason}" if message.reason else "requested"
+            if self.mode != controller_mode_t.WALKING:
+                self._reset_motion()
+            self.mode, self.mode_reason = message.mode, reason
+        else:
+            self._enter(message.mode, reason)
 
     def _upright(self) -> bool:
         pelvis = self._poses.get("Pelvis")
@@ -293,12 +298,27 @@ class ControllerSession:
             [_footstep_message(event) for event in events],
         )
 
-    def _damp(self, reason: str) -> None:
-        self.mode = controller_mode_t.DAMPING
-        self.mode_reason = reason
+    def _reset_motion(self) -> None:
+        # every trajectory stops where it is and walking starts over from standing
         self.commands.clear()
-        self.controller.walking.stop()
-        self.controller.walking = type(self.controller.walking)(self.controller.omega_per_s)
+        self.controller.walking = WalkingStateMachine(self.controller.omega_per_s)
+
+    def _enter(self, mode: int, reason: str) -> None:
+        self._reset_motion()
+        self.mode, self.mode_reason = mode, reason
+
+    def _damp(self, reason: str) -> None:
+        self._enter(controller_mode_t.DAMPING, reason)
+
+    def state_lost(self, silent_s: float) -> joint_command_t:
+        """DAMPING because ROBOT_STATE went silent; the damping command for the next tick.
+
+        Args:
+            silent_s: how long no state has come [s].
+        """
+        self._damp(f"stale state: no ROBOT_STATE for {silent_s:.2f} s")
+        period_us = max(int(round(self._period_s * 1e6)), 1)
+        return self.damping_command((self._last_utime or 0) + period_us)
 
     @property
     def controller_result(self) -> TickResult | None:

@@ -254,3 +254,21 @@ def test_hand_and_gripper_reach_their_targets_within_the_force_limit(loop: Loop)
     assert joints["right_gripper_left_finger"] == pytest.approx(0.02, abs=0.003)
     torques = dict(zip(loop.output.joint_command.joint_names, loop.output.joint_command.torque))
     assert abs(torques["right_gripper_left_finger"]) <= 20.0
+
+
+def test_leaving_walking_mode_drops_the_walk_so_walking_again_starts_standing(
+    loop: Loop,
+) -> None:
+    loop.advance(0.2)
+    planned = plan_footsteps(loop.state, 2, 0.2, 0.0, 0.0, "LEFT")
+    assert loop.session.command(
+        channels.CONTROLLER_FOOTSTEPS, footstep_message(planned, 0.7, 0.25)
+    ).accepted
+    loop.advance(0.6)  # past the first transfer, into the swing
+    assert loop.session.controller.walking.swing_footstep is not None
+    request = controller_mode_t()
+    request.mode = controller_mode_t.DAMPING
+    assert loop.session.command(channels.CONTROLLER_MODE, request).accepted
+    walking = loop.session.controller.walking
+    assert not walking.walking and walking.swing_footstep is None
+    assert loop.session.mode_reason == "requested"
