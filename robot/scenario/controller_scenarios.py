@@ -7,6 +7,7 @@ ROBOT_STATE and sends them; at the end it compares the commanded targets with gr
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from typing import Any, NamedTuple
@@ -20,26 +21,22 @@ from lcmtypes import (
     chest_trajectory_t,
     footstep_list_t,
     footstep_t,
-    hand_pose_trajectory_t,
     neck_trajectory_t,
     pelvis_trajectory_t,
     se3_waypoint_t,
     so3_waypoint_t,
 )
+from robot.behavior.motion.trajectory_tracking import hand_pose_message, pose_waypoint
 from robot.command_api.lcm_conversions import pose_message
 from robot.model.robot_description import SIDES, load_robot_description
 from robot.state.robot_frames import RobotFrames, from_state_message, mid_feet_z_up, yaw_of
 
 FloatArray = npt.NDArray[np.float64]
 
-_FRAMES: RobotFrames | None = None
 
-
+@functools.cache
 def _frames() -> RobotFrames:
-    global _FRAMES
-    if _FRAMES is None:
-        _FRAMES = RobotFrames(load_robot_description())
-    return _FRAMES
+    return RobotFrames(load_robot_description())
 
 
 class ScenarioCommands(NamedTuple):
@@ -152,19 +149,11 @@ def hand_reach_commands(params: Mapping[str, float], estimate: Any) -> ScenarioC
     palm = poses["LeftPalm"]
     offset = np.array([params["target_dx_m"], params["target_dy_m"], params["target_dz_m"]])
     target = pin.SE3(palm.rotation, palm.translation + frame.rotation @ offset)
-    message = hand_pose_trajectory_t()
+    message = hand_pose_message(
+        "LEFT", [pose_waypoint(params["motion_duration_s"], frame.actInv(target))]
+    )
     message.command_id = 2
-    message.side = hand_pose_trajectory_t.LEFT
-    message.execution_mode = hand_pose_trajectory_t.OVERRIDE
     message.frame_name = frame_name
-    message.control_frame = pose_message(pin.SE3.Identity())
-    for weights in (message.position_weights, message.orientation_weights):
-        weights.x = weights.y = weights.z = -1.0  # the controller's defaults
-    waypoint = se3_waypoint_t()
-    waypoint.time_s = params["motion_duration_s"]
-    waypoint.pose = pose_message(frame.actInv(target))
-    message.waypoints = [waypoint]
-    message.num_waypoints = 1
     return ScenarioCommands(
         [(channels.CONTROLLER_HAND_POSE_TRAJECTORY, message)],
         {

@@ -19,6 +19,7 @@ from lcmtypes import (
     neck_trajectory_t,
     se3_waypoint_t,
 )
+from robot.behavior.motion.trajectory_tracking import hand_pose_message, pose_waypoint
 from robot.command_api.lcm_conversions import pose_message
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.controller_session import ControllerSession
@@ -65,20 +66,11 @@ def loop(description: RobotDescription) -> Loop:
 def _hand_pose(
     loop: Loop, target: pin.SE3, frame_name: str = "world", orientation_weight: float = -1.0
 ) -> hand_pose_trajectory_t:
-    message = hand_pose_trajectory_t()
+    message = hand_pose_message("LEFT", [pose_waypoint(1.0, target)])
     message.command_id = 11
-    message.side = hand_pose_trajectory_t.LEFT
-    message.execution_mode = hand_pose_trajectory_t.OVERRIDE
     message.frame_name = frame_name
-    message.control_frame = pose_message(pin.SE3.Identity())
-    message.position_weights.x = message.position_weights.y = message.position_weights.z = -1.0
     weights = message.orientation_weights
     weights.x = weights.y = weights.z = orientation_weight
-    waypoint = se3_waypoint_t()
-    waypoint.time_s = 1.0
-    waypoint.pose = pose_message(target)
-    message.waypoints = [waypoint]
-    message.num_waypoints = 1
     return message
 
 
