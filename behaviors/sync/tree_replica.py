@@ -25,6 +25,9 @@ from behaviors.tree.execution_control import ExecutionControl
 PEER_TIMEOUT_S = 1.0
 ALL_HEADERS_EVERY = 30
 """Publications between two that carry every node's header (1 s at 30 Hz)."""
+KEYFRAME_TICKS = 90
+"""Robot publications over which every node goes once in full (3 s at 30 Hz): a rolling
+keyframe, so a late joiner, a replayed log or a lost request converges from the stream alone."""
 TOMBSTONE_BROADCAST_S = 3.0
 """How long a deletion goes out with every publication (later: when a peer shows the node)."""
 
@@ -455,7 +458,10 @@ class TreeReplica:
         A node goes in full when its definition changed since it was last sent in full, when a
         peer asked for it, or (robot) when its status changed. Every node's header goes out once
         a second and when a peer joins; in between only the headers that changed (a lost one is
-        made good by the next complete set, whose hashes show what a peer is missing).
+        made good by the next complete set, whose hashes show what a peer is missing). The robot
+        also sends a rolling keyframe: the nodes whose id falls in this publication's slot of
+        ``KEYFRAME_TICKS`` go in full, so every node does once per period without being asked
+        (nobody answers a request in a replayed log).
 
         Args:
             utime: the sender's clock [us].
@@ -463,6 +469,9 @@ class TreeReplica:
         """
         headers, payloads = [], {}
         all_headers = everything or self._peer_joined or self.update_number % ALL_HEADERS_EVERY == 0
+        keyframe_slot = (
+            self.update_number % KEYFRAME_TICKS if self.role is ReplicaRole.ROBOT else None
+        )
         for state in self.tree or ():
             node_id = state.id
             status_changed = False
@@ -484,6 +493,7 @@ class TreeReplica:
                 or node_id in self._send_full
                 or status_changed
                 or self._sent_hash.get(node_id) != digest
+                or node_id % KEYFRAME_TICKS == keyframe_slot
             ):
                 payloads[node_id] = NodePayload(state.definition, state.values())
                 self._sent_hash[node_id] = digest

@@ -14,7 +14,7 @@ from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
 from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.sync import tree_message_codec as codec
-from behaviors.sync.tree_replica import TreeReplica
+from behaviors.sync.tree_replica import ALL_HEADERS_EVERY, KEYFRAME_TICKS, TreeReplica
 from behaviors.sync.tree_snapshot import TreeSnapshot
 from lcmtypes import behavior_tree_t
 
@@ -529,7 +529,15 @@ def test_second_robot_is_rejected_by_the_robot() -> None:
     assert the_robot.tree.root.name == "root"
 
 
-def test_idle_publications_carry_no_payloads_after_the_first_exchange() -> None:
+def keyframe_slot(the_robot: TreeReplica, snapshot: TreeSnapshot) -> set[int]:
+    """The robot's nodes that a publication carries in full as its part of the rolling keyframe."""
+    if snapshot.sender_role is not ReplicaRole.ROBOT:
+        return set()
+    slot = snapshot.update_number % KEYFRAME_TICKS
+    return {state.id for state in the_robot.tree if state.id % KEYFRAME_TICKS == slot}
+
+
+def test_idle_publications_carry_only_the_robots_keyframe_slot() -> None:
     the_robot, a, b = robot(), operator(OPERATOR_A_ID), operator(OPERATOR_B_ID)
     the_robot.replace_root(door_tree())
     cluster = Cluster(the_robot, a, b)
@@ -543,9 +551,56 @@ def test_idle_publications_carry_no_payloads_after_the_first_exchange() -> None:
         cluster.now_s += TICK_S
         snapshots += [cluster.tick(replica) for replica in cluster.replicas]
 
-    assert all(snapshot.payloads == {} for snapshot in snapshots)
+    for snapshot in snapshots:
+        if snapshot.sender_role is ReplicaRole.OPERATOR:
+            assert snapshot.payloads == {}
+        else:
+            assert set(snapshot.payloads) == keyframe_slot(the_robot, snapshot)
     assert max(len(data) for data in cluster.sent) < full_size / 5
     assert_converged(the_robot, a, b)
+
+
+def test_keyframe_sends_every_robot_node_once_per_period() -> None:
+    the_robot, a = robot(), operator()
+    the_robot.replace_root(door_tree())
+    cluster = Cluster(the_robot, a)
+    cluster.round(3)
+
+    sent: list[int] = []
+    for _ in range(KEYFRAME_TICKS):
+        cluster.now_s += TICK_S
+        sent += cluster.tick(the_robot).payloads
+
+    assert sorted(sent) == sorted(state.id for state in the_robot.tree)
+
+
+def test_listener_that_never_publishes_converges_from_the_robots_stream_alone() -> None:
+    """A replayed log: nobody answers a request, yet names, fields and status all arrive."""
+    the_robot = robot()
+    the_robot.replace_root(door_tree())
+    the_robot.set_execution("automaticExecution", True)
+    leaf = the_robot.tree.leaves()[5]
+    assert isinstance(leaf, ActionNodeState)
+    leaf.is_executing = True
+    cluster = Cluster(the_robot)
+    cluster.round(40)
+    listener = operator()  # receives, but its publications reach nobody (kept out of the cluster)
+    ticks = 0
+    while ticks <= KEYFRAME_TICKS + ALL_HEADERS_EVERY and (
+        listener.tree is None or listener.waiting_for_data or content(listener) != content(the_robot)
+    ):
+        cluster.now_s += TICK_S
+        listener.receive(wire(cluster.tick(the_robot)))
+        listener.now_s = cluster.now_s
+        listener.apply_received(cluster.now_s)
+        listener.publish(round(cluster.now_s * 1e6))
+        ticks += 1
+
+    assert ticks <= KEYFRAME_TICKS + ALL_HEADERS_EVERY, "still missing data after a period"
+    assert_converged(the_robot, listener)
+    assert all(state.name for state in listener.tree)
+    assert listener.control.automatic_execution is True
+    assert listener.node(leaf.id).is_executing is True
 
 
 def test_one_edit_sends_one_payload() -> None:
@@ -558,7 +613,10 @@ def test_one_edit_sends_one_payload() -> None:
     a.set_field(node_id, "notes", "one edit")
     sent = [cluster.tick(a), cluster.tick(the_robot), cluster.tick(a), cluster.tick(the_robot)]
 
-    assert [sorted(snapshot.payloads) for snapshot in sent] == [[node_id], [], [], []]
+    beyond_keyframe = [
+        sorted(set(snapshot.payloads) - keyframe_slot(the_robot, snapshot)) for snapshot in sent
+    ]
+    assert beyond_keyframe == [[node_id], [], [], []]
     assert the_robot.node(node_id).definition.notes == "one edit"
 
 
