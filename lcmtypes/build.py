@@ -38,6 +38,9 @@ class LcmTools(NamedTuple):
     lcm_gen: Path
     lcm_spy: Path
     lcm_jar: Path
+    lcm_logger: Path
+    lcm_logplayer: Path
+    lcm_logplayer_gui: Path
     version: str  # what `lcm-gen --version` prints, e.g. "lcm-gen 1.5.3"
 
 
@@ -52,6 +55,9 @@ def find_lcm_tools() -> LcmTools:
         lcm_gen=lcm_gen,
         lcm_spy=bin_dir / "lcm-spy",
         lcm_jar=bin_dir.parent / "share" / "java" / "lcm.jar",
+        lcm_logger=bin_dir / "lcm-logger",
+        lcm_logplayer=bin_dir / "lcm-logplayer",
+        lcm_logplayer_gui=bin_dir / "lcm-logplayer-gui",
         version=version,
     )
 

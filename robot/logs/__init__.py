@@ -1,0 +1,1 @@
+"""Recording, replaying and converting LCM logs of the stack."""

@@ -1,0 +1,18 @@
+"""Children that cannot outlive the process that started them (Linux ``PR_SET_PDEATHSIG``)."""
+
+from __future__ import annotations
+
+import ctypes
+import signal
+
+PR_SET_PDEATHSIG = 1
+
+
+def die_with_parent() -> None:
+    """``preexec_fn`` for ``subprocess.Popen``: the child gets SIGTERM when its parent dies.
+
+    A supervisor that is itself killed with SIGKILL gets no chance to stop its children; the
+    kernel does it instead.
+    """
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)

@@ -1,0 +1,95 @@
+"""Processes on real LCM multicast for the log tests, stopped by pid whatever happens."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import lcm
+import pytest
+
+REPO = Path(__file__).resolve().parents[3]
+
+
+class Processes:
+    """Starts the project's modules with one LCM URL; output goes to a file per process."""
+
+    def __init__(self, url: str, folder: Path) -> None:
+        self.url = url
+        self.folder = folder
+        self.started: list[subprocess.Popen[bytes]] = []
+
+    @property
+    def env(self) -> dict[str, str]:
+        return {**os.environ, "LCM_DEFAULT_URL": self.url}
+
+    def start(self, name: str, *command: str) -> subprocess.Popen[bytes]:
+        """``command`` is a module (``robot.sim.sim_process``) or a path to an executable."""
+        argv = list(command) if "/" in command[0] else [sys.executable, "-m", *command]
+        with open(self.folder / f"{name}.txt", "wb") as output:
+            process = subprocess.Popen(
+                argv, cwd=REPO, env=self.env, stdout=output, stderr=subprocess.STDOUT
+            )
+        self.started.append(process)
+        return process
+
+    def output(self, name: str) -> str:
+        return (self.folder / f"{name}.txt").read_text(errors="replace")
+
+    def run(self, *module_and_args: str, timeout_s: float = 60) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [sys.executable, "-m", *module_and_args],
+            cwd=REPO,
+            env=self.env,
+            capture_output=True,
+            text=True,
+            timeout=timeout_s,
+        )
+
+    def stop(self, process: subprocess.Popen[bytes], sig: int = signal.SIGTERM) -> int:
+        if process.poll() is None:
+            process.send_signal(sig)
+            try:
+                process.wait(10)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+        return process.returncode
+
+    def stop_all(self) -> None:
+        for process in reversed(self.started):
+            self.stop(process)
+
+
+def wait_for(condition: Callable[[], bool], timeout_s: float, what: str) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out waiting for {what}")
+        time.sleep(0.1)
+
+
+def multicast_url(port: int) -> str:
+    url = f"udpm://239.255.76.67:{port}?ttl=0&recv_buf_size=4194304"
+    try:
+        lcm.LCM(url)
+    except RuntimeError as error:
+        pytest.skip(
+            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
+            "network namespace with a route for 239.0.0.0/8"
+        )
+    return url
+
+
+@pytest.fixture
+def processes(tmp_path: Path) -> Iterator[Processes]:
+    running = Processes(multicast_url(7500 + os.getpid() % 200), tmp_path)
+    try:
+        yield running
+    finally:
+        running.stop_all()

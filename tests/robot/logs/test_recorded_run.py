@@ -1,0 +1,187 @@
+"""A kinematic run of a library behavior recorded with bin/record, then played back.
+
+The run: kinematic robot, behavior process, recorder and a live ``behavior-client watch``; an
+operator edit (``automaticExecution true``) starts the tree. The log must replay into a watcher
+with the same status transitions, read in LCM's own tools, and let a late client rebuild the
+whole tree from the stream alone.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+from typing import NamedTuple
+
+import lcm
+import pytest
+
+from behaviors.io import BehaviorFileLoader
+from behaviors.sync import tree_message_codec as codec
+from behaviors.sync.tree_replica import KEYFRAME_TICKS
+from lcmtypes.build import find_lcm_tools
+from robot.logs.log_sidecar import LogSidecar
+
+from .conftest import REPO, Processes, multicast_url, wait_for
+
+pytestmark = pytest.mark.slow
+TREE = "look/LookAround.json"
+CLIENT = "operator_ui.client.behavior_client_command"
+STATUS = re.compile(r"^(/.*): status (isNextForExecution|isExecuting|hasFailed) (\S+) -> (\S+)$")
+
+
+class RecordedRun(NamedTuple):
+    log: Path
+    live_watch: str
+
+
+def transitions(watch_output: str) -> dict[str, list[tuple[str, str]]]:
+    """Node path -> the (flag, new value) changes a watcher printed, in order."""
+    per_node: dict[str, list[tuple[str, str]]] = {}
+    for line in watch_output.splitlines():
+        match = STATUS.match(line)
+        if match:
+            per_node.setdefault(match[1], []).append((match[2], match[4]))
+    return per_node
+
+
+def last_leaf_done(output: str) -> bool:
+    return "/Square torso: status isExecuting true -> false" in output
+
+
+@pytest.fixture(scope="module")
+def recorded_run(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RecordedRun]:
+    folder = tmp_path_factory.mktemp("run")
+    run = Processes(multicast_url(7300 + os.getpid() % 200), folder)
+    log = folder / "run.lcmlog"
+    try:
+        run.start("kinematic", "robot.kinematic.kinematic_robot_process")
+        run.start("behavior", "robot.behavior.behavior_command", TREE)
+        recorder = run.start("record", "robot.logs.record_command", str(log))
+        watcher = run.start("watch", CLIENT, "watch")
+        wait_for(lambda: "Look left" in run.output("watch"), 60, "the live watcher to see the tree")
+        started = run.run(CLIENT, "--timeout", "20", "set", "/", "automaticExecution", "true")
+        assert started.returncode == 0, started.stdout + started.stderr
+        wait_for(lambda: last_leaf_done(run.output("watch")), 90, "the behavior to finish")
+        assert run.stop(recorder, signal.SIGINT) == 0, run.output("record")
+        run.stop(watcher)
+        yield RecordedRun(log, run.output("watch"))
+    finally:
+        run.stop_all()
+
+
+def test_the_log_is_a_standard_event_log_with_its_sidecar(recorded_run: RecordedRun) -> None:
+    channels = {event.channel for event in lcm.EventLog(str(recorded_run.log), "r")}
+    robot_ids = {
+        snapshot.sender_id
+        for event in lcm.EventLog(str(recorded_run.log), "r")
+        if event.channel == "BEHAVIOR_TREE"
+        and (snapshot := codec.decode(event.data)).sender_role == 0
+    }
+    sidecar = LogSidecar.read(LogSidecar.path_for(recorded_run.log))
+
+    assert {"BEHAVIOR_TREE", "ROBOT_STATE", "HEARTBEAT", "CONTROLLER_STATUS"} <= channels
+    assert sidecar.log_file == "run.lcmlog" and sidecar.channels == ".*"
+    assert sidecar.stopped_s is not None and sidecar.stopped_s > sidecar.started_s
+    assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?|unknown", sidecar.git_revision)
+    assert {"kinematic-robot", "behavior"} <= {process.name for process in sidecar.processes}
+    assert sidecar.robot_ids == sorted(robot_ids) and len(robot_ids) == 1
+
+
+def test_replay_shows_the_same_status_transitions_as_live(
+    recorded_run: RecordedRun, processes: Processes
+) -> None:
+    live = transitions(recorded_run.live_watch)
+    lc = lcm.LCM(processes.url)
+    heard: list[bytes] = []
+    lc.subscribe("BEHAVIOR_TREE", lambda _, data: heard.append(data))
+    watcher = processes.start("watch", CLIENT, "--timeout", "60", "watch")
+
+    def watcher_publishes() -> bool:  # then it is subscribed too
+        lc.handle_timeout(50)
+        return bool(heard)
+
+    wait_for(watcher_publishes, 30, "the watcher to start")
+
+    replayed = processes.run("robot.logs.replay_command", str(recorded_run.log), timeout_s=120)
+    processes.stop(watcher)
+
+    assert replayed.returncode == 0, replayed.stderr
+    assert len(live) == 9 and all(live.values())
+    assert transitions(processes.output("watch")) == live
+
+
+def test_a_client_started_mid_logplayer_replay_has_every_name_within_a_keyframe(
+    recorded_run: RecordedRun, processes: Processes
+) -> None:
+    lc = lcm.LCM(processes.url)
+    seen: list[int] = []
+    lc.subscribe("BEHAVIOR_TREE", lambda _, data: seen.append(codec.decode(data).update_number))
+    robot_ticks = sum(
+        1
+        for event in lcm.EventLog(str(recorded_run.log), "r")
+        if event.channel == "BEHAVIOR_TREE" and codec.decode(event.data).sender_role == 0
+    )
+    tools = find_lcm_tools()
+    player = processes.start(
+        "logplayer", str(tools.lcm_logplayer), f"--lcm-url={processes.url}", str(recorded_run.log)
+    )
+
+    def halfway() -> bool:
+        lc.handle_timeout(50)
+        return bool(seen) and max(seen) >= robot_ticks // 2
+
+    wait_for(halfway, 60, "the player to reach the middle of the log")
+    keyframe_s = KEYFRAME_TICKS / 30.0
+    shown = processes.run(CLIENT, "--timeout", str(keyframe_s + 2.0), "show", timeout_s=30)
+    processes.stop(player, signal.SIGINT)
+
+    assert shown.returncode == 0, shown.stdout + shown.stderr
+    names = [state.name for state in BehaviorFileLoader().load(TREE).root.walk()]
+    lines = shown.stdout.splitlines()
+    for name, line in zip(names, lines):
+        assert re.search(rf"(^|── ){re.escape(name)}  \[", line), (name, shown.stdout)
+    assert any(
+        line.startswith("execution: automaticExecution true") for line in lines
+    ), shown.stdout
+
+
+def test_the_logplayer_reads_the_whole_file(recorded_run: RecordedRun) -> None:
+    tools = find_lcm_tools()
+    played = subprocess.run(
+        [str(tools.lcm_logplayer), "--speed=1000", "--lcm-url=memq://", str(recorded_run.log)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert played.returncode == 0, played.stderr
+
+
+def test_bin_log_player_opens_lcms_player_gui_and_plays_the_log(
+    recorded_run: RecordedRun, processes: Processes, tmp_path: Path
+) -> None:
+    display = 50 + os.getpid() % 400
+    processes.start("xvfb", "/usr/bin/Xvfb", f":{display}", "-screen", "0", "800x600x24")
+    wait_for(lambda: Path(f"/tmp/.X11-unix/X{display}").exists(), 30, "Xvfb")
+    lc = lcm.LCM(processes.url)
+    trees: list[bytes] = []
+    lc.subscribe("BEHAVIOR_TREE", lambda _, data: trees.append(data))
+    os.environ["DISPLAY"] = f":{display}"
+    try:
+        processes.start(
+            "log-player", str(REPO / "bin" / "log-player"), str(recorded_run.log),
+            f"--lcm-url={processes.url}",
+        )
+    finally:
+        del os.environ["DISPLAY"]
+
+    def playing() -> bool:
+        lc.handle_timeout(50)
+        return len(trees) >= 30
+
+    wait_for(playing, 90, "the GUI player to publish the log's BEHAVIOR_TREE")
+    assert "Total seconds" in processes.output("log-player")
+    codec.decode(trees[-1])  # the bytes are the recorded ones
