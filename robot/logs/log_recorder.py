@@ -15,9 +15,11 @@ from behaviors.fields.replica_role import ReplicaRole
 from lcmtypes import behavior_tree_t, channels, heartbeat_t
 from robot.logs.log_sidecar import LogSidecar, SeenProcess
 from robot.process.child_process import die_with_parent
+from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
 SIDECAR_EVERY_S = 1.0
+LOOP_RATE_HZ = 10.0
 STOP_TIMEOUT_S = 4.0
 _TREE_FINGERPRINT = behavior_tree_t._get_packed_fingerprint()
 _TREE_SENDER = struct.Struct(">qqb")  # behavior_tree_t's first fields: utime, sender id, role
@@ -58,6 +60,7 @@ class LogRecorder:
         self._seen: set[tuple[str, str, int]] = set()
         self._stopping = False
         self._logger: subprocess.Popen[bytes] | None = None
+        self.heartbeat = HeartbeatPublisher(lc, "record", LOOP_RATE_HZ)
         self._subscriptions = [
             lc.subscribe(channels.HEARTBEAT, self._on_heartbeat),
             lc.subscribe(channels.BEHAVIOR_TREE, self._on_tree),
@@ -89,9 +92,10 @@ class LogRecorder:
                 if end_s is not None and time.monotonic() >= end_s:
                     break
                 try:
-                    self.lc.handle_timeout(100)
+                    self.lc.handle_timeout(round(1000 / LOOP_RATE_HZ))
                 except OSError:
                     continue  # a signal interrupted the wait
+                self.heartbeat.iteration(time.monotonic(), round(self.wall_clock() * 1e6))
                 if time.monotonic() >= next_write_s:
                     self.sidecar.write(self.sidecar_path)
                     next_write_s += SIDECAR_EVERY_S

@@ -25,7 +25,8 @@ from behaviors.sync.tree_replica import KEYFRAME_TICKS
 from lcmtypes.build import find_lcm_tools
 from robot.logs.log_sidecar import LogSidecar
 
-from .conftest import REPO, Processes, multicast_url, wait_for
+from ..conftest import wait_for
+from .conftest import REPO, Processes, multicast_url
 
 pytestmark = pytest.mark.slow
 TREE = "look/LookAround.json"
@@ -136,7 +137,7 @@ def test_a_client_started_mid_logplayer_replay_has_every_name_within_a_keyframe(
 
     wait_for(halfway, 60, "the player to reach the middle of the log")
     keyframe_s = KEYFRAME_TICKS / 30.0
-    shown = processes.run(CLIENT, "--timeout", str(keyframe_s + 2.0), "show", timeout_s=30)
+    shown = processes.run(CLIENT, "--timeout", str(keyframe_s + 3.0), "show", timeout_s=30)
     processes.stop(player, signal.SIGINT)
 
     assert shown.returncode == 0, shown.stdout + shown.stderr

@@ -1,0 +1,103 @@
+"""bin/launch sim as a real process tree: heartbeats, a SIGKILLed child restarted, clean Ctrl-C."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+from pathlib import Path
+
+import lcm
+import pytest
+
+from robot.logs.log_sidecar import LogSidecar
+
+from ..conftest import wait_for
+
+REPO = Path(__file__).resolve().parents[3]
+pytestmark = pytest.mark.slow
+
+
+def descendants(pid: int) -> set[int]:
+    """Every live process below ``pid`` (from /proc)."""
+    parents: dict[int, int] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            parents[int(entry.name)] = int(stat.rsplit(")", 1)[1].split()[1])
+    found, frontier = set(), {pid}
+    while frontier:
+        frontier = {child for child, parent in parents.items() if parent in frontier}
+        found |= frontier
+    return found
+
+
+def alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_launch_sim_restarts_a_killed_process_and_ctrl_c_leaves_nothing(tmp_path: Path) -> None:
+    url = f"udpm://239.255.76.67:{7100 + os.getpid() % 200}?ttl=0&recv_buf_size=4194304"
+    try:
+        lcm.LCM(url)
+    except RuntimeError as error:
+        pytest.skip(f"no LCM multicast here ({error}); bin/test runs in a network namespace")
+    log = tmp_path / "run.lcmlog"
+    output = tmp_path / "launch.txt"
+    with output.open("wb") as stream:
+        launcher = subprocess.Popen(
+            [str(REPO / "bin" / "launch"), "sim", "--tree", "look/LookAround.json",
+             "--record", str(log)],
+            env={**os.environ, "LCM_DEFAULT_URL": url},
+            stdout=stream,
+            stderr=subprocess.STDOUT,
+        )
+
+    def text() -> str:
+        return output.read_text(errors="replace")
+
+    pids: set[int] = set()
+    try:
+        for name in ("controller", "estimator", "sim", "behavior", "record"):
+            wait_for(lambda: f"launch: {name}: running" in text(), 180, f"{name} to run")
+        estimator = int(re.search(r"launch: estimator: started \(pid (\d+)\)", text())[1])
+        os.kill(estimator, signal.SIGKILL)
+        wait_for(
+            lambda: "launch: estimator: exited (killed by signal 9); restarting" in text(),
+            30,
+            "the launcher to see the kill",
+        )
+        wait_for(lambda: "launch: estimator: restarted (pid" in text(), 30, "the restart")
+        restarted = int(re.search(r"launch: estimator: restarted \(pid (\d+)", text())[1])
+        wait_for(
+            lambda: text().count("launch: estimator: running") >= 2, 60, "the new heartbeat"
+        )
+        pids = descendants(launcher.pid)
+        assert restarted in pids and estimator not in pids
+        assert len(pids) >= 6, text()  # five processes and the recorder's lcm-logger
+
+        launcher.send_signal(signal.SIGINT)
+        launcher.wait(30)
+    finally:
+        if launcher.poll() is None:
+            launcher.kill()
+            launcher.wait()
+        for pid in pids:  # only if the test failed: the launcher should have stopped them
+            if alive(pid):
+                os.kill(pid, signal.SIGKILL)
+
+    assert launcher.returncode == 0, text()
+    assert [pid for pid in pids if alive(pid)] == [], text()
+    assert "launch: everything stopped in" in text()
+    sidecar = LogSidecar.read(LogSidecar.path_for(log))
+    names = [process.name for process in sidecar.processes]
+    assert names.count("estimator") == 2 and {"sim", "controller", "behavior"} <= set(names)
+    assert sum(1 for _ in lcm.EventLog(str(log), "r")) > 0
