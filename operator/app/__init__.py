@@ -1,0 +1,1 @@
+"""The operator app: its process, frame loop, layout, snapshot, and the state panels share."""

@@ -1,0 +1,225 @@
+"""The operator app: Dear PyGui on one thread, each frame the local work of the replica's tick."""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import dearpygui.dearpygui as dpg
+from operator_ui.app.app_context import AppContext
+from operator_ui.app.connection_status import connection_status
+from operator_ui.app.layout_files import LayoutFiles
+from operator_ui.app.message_inbox import MessageInbox
+from operator_ui.app.snapshot_writer import SCREENSHOT, write_state
+from operator_ui.client.behavior_client import BehaviorClient
+from operator_ui.panels.behavior_tree_panel import BehaviorTreePanel
+from operator_ui.panels.execution_toolbar import ExecutionToolbar
+from operator_ui.panels.inspector_panel import InspectorPanel
+from operator_ui.panels.menu_bar import MenuBar
+from operator_ui.panels.node_library_dialog import NodeLibraryDialog
+from operator_ui.panels.panel import Panel
+
+from behaviors.errors import StackError
+from behaviors.io.behavior_library import BehaviorLibrary
+
+VIEWPORT_SIZE = (1600, 900)
+LAYOUT_SAVE_PERIOD_S = 2.0
+DRAIN_LIMIT = 5000
+"""Most messages handled between two frames (a flood cannot stall the UI)."""
+SCREENSHOT_FRAMES = 30
+"""Frames to wait for the screenshot file (Dear PyGui writes it after the next frame)."""
+
+
+class NoDisplayError(RuntimeError):
+    """There is no X display: Dear PyGui would abort the process when showing its viewport."""
+
+
+class OperatorApp:
+    """The operator app over an operator replica.
+
+    Every frame is the local work of the replica loop's tick: the panels read the replica,
+    Dear PyGui renders, then the callback queue runs, so every edit happens on this one thread
+    between merging and publishing. The UI holds no copy of the tree; *Reset layout* tears the
+    UI down and builds it again from the default layout while the replica stays.
+
+    Args:
+        lc: the LCM handle.
+        library: where files are loaded from and saved to.
+        layout: the layout files.
+        monotonic: the local clock [s].
+    """
+
+    def __init__(
+        self,
+        lc: Any,
+        library: BehaviorLibrary,
+        layout: LayoutFiles,
+        monotonic: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self.client = BehaviorClient(lc, monotonic)
+        self.inbox = MessageInbox(lc, monotonic)
+        self.ui = AppContext.create(self.client, self.inbox, library, monotonic)
+        self.layout = layout
+        self.monotonic = monotonic
+        self.client.loop.local_work = lambda _replica: self.frame()
+        self.panels: list[Panel] = []
+        self.frames = 0
+        self.frame_times_s: list[float] = []
+        self._built = False
+        self._last_layout_save_s = monotonic()
+        self._select_path: str | None = None
+
+    # ------------------------------------------------------------------ UI lifetime
+
+    def build(self) -> None:
+        """Create the Dear PyGui context, the viewport and every panel."""
+        if not os.environ.get("DISPLAY"):
+            raise NoDisplayError(
+                "no X display (DISPLAY is unset): run under a display, or headless with "
+                "`xvfb-run -a bin/operator ...`"
+            )
+        dpg.create_context()
+        dpg.configure_app(
+            manual_callback_management=True,
+            docking=True,
+            docking_space=True,
+            init_file=str(self.layout.prepare()),
+        )
+        width, height = VIEWPORT_SIZE
+        dpg.create_viewport(title="Operator", width=width, height=height, x_pos=0, y_pos=0)
+        self.tree_panel = BehaviorTreePanel(self.ui)
+        self.panels = [
+            self.tree_panel,
+            ExecutionToolbar(self.ui),
+            InspectorPanel(self.ui),
+        ]
+        self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
+        self.library_dialog = NodeLibraryDialog(self.ui)
+        for panel in self.panels:
+            panel.build()
+        self.menu.build()
+        self.library_dialog.build()
+        dpg.setup_dearpygui()
+        dpg.show_viewport()
+        self._built = True
+
+    def teardown(self) -> None:
+        """Save the layout and destroy the UI (the replica stays)."""
+        if self._built:
+            self.save_layout()
+            dpg.destroy_context()
+            self._built = False
+
+    def save_layout(self) -> None:
+        """Write the current docking layout to the user's file."""
+        self.layout.save(dpg.save_init_file)
+
+    def reset_layout(self) -> None:
+        """Rebuild the UI with the default layout."""
+        dpg.destroy_context()  # it writes the current layout; the default replaces it next
+        self._built = False
+        self.layout.reset()
+        self.build()
+        self.ui.view.say("layout reset to the default")
+
+    # ------------------------------------------------------------------ frames
+
+    def frame(self) -> None:
+        """Draw every panel from the replica, render, then run the queued callbacks."""
+        start_s = time.perf_counter()
+        self.ui.pending.update()
+        tree = self.client.replica.tree
+        if self._select_path is not None and tree is not None:
+            try:
+                self.ui.view.selected_id = tree.find(self._select_path).id
+                self._select_path = None
+            except StackError:
+                pass  # not here yet (or the robot's tree has no such node): keep looking
+        self.menu.draw()
+        for panel in self.panels:
+            if panel.shown():
+                panel.draw()
+        self.library_dialog.draw()
+        dpg.render_dearpygui_frame()
+        dpg.run_callbacks(dpg.get_callback_queue())
+        self.frames += 1
+        self.frame_times_s.append(time.perf_counter() - start_s)
+        del self.frame_times_s[:-1000]
+        if self.ui.view.reset_layout_requested:
+            self.ui.view.reset_layout_requested = False
+            self.reset_layout()
+        elif self.monotonic() - self._last_layout_save_s >= LAYOUT_SAVE_PERIOD_S:
+            self._last_layout_save_s = self.monotonic()
+            self.save_layout()
+
+    def running(self) -> bool:
+        """Whether the viewport is open and nobody asked to quit."""
+        return self._built and dpg.is_dearpygui_running() and not self.ui.view.quit_requested
+
+    def run(
+        self, duration_s: float | None = None, stop: Callable[[], bool] = lambda: False
+    ) -> None:
+        """Tick (sync, frame, publish) until the window closes, ``stop()``, or ``duration_s``."""
+        end_s = None if duration_s is None else self.monotonic() + duration_s
+        while self.running() and not stop() and (end_s is None or self.monotonic() < end_s):
+            self.step()
+
+    def step(self) -> None:
+        """One tick: take every message already here, then sync, frame and publish."""
+        self.drain()
+        self.client.loop.step()
+
+    def drain(self) -> int:
+        """Handle the messages waiting now, without waiting for more.
+
+        The loop handles LCM only while it waits for the next tick; a frame slower than the
+        tick period leaves no wait, so without this the socket would fill and drop.
+        """
+        handled = 0
+        while handled < DRAIN_LIMIT and self.client.link.lc.handle_timeout(0) > 0:
+            handled += 1
+        return handled
+
+    def select_when_synced(self, path: str) -> None:
+        """Select the node at ``path`` as soon as the tree holds it."""
+        self._select_path = path
+
+    # ------------------------------------------------------------------ snapshot
+
+    def state(self) -> dict[str, Any]:
+        """What the app shows: panels, connection, tree rows, inspector, toolbar."""
+        times = sorted(self.frame_times_s)
+        return {
+            "frames": self.frames,
+            "frame_time_ms": {
+                "median": 1e3 * times[len(times) // 2] if times else None,
+                "p99": 1e3 * times[int(len(times) * 0.99)] if times else None,
+            },
+            "panels": {
+                panel.title: {
+                    "tag": panel.tag,
+                    "shown": panel.shown(),
+                }
+                for panel in self.panels
+            },
+            "connection": connection_status(self.client, self.monotonic()).as_json(),
+            "menu": self.menu.state(),
+            "selected": self.ui.view.selected_id,
+            **{type(panel).__name__: panel.state() for panel in self.panels},
+        }
+
+    def snapshot(self, folder: Path) -> None:
+        """Write ``screenshot.png`` (the whole viewport) and ``state.json`` into ``folder``."""
+        folder.mkdir(parents=True, exist_ok=True)
+        screenshot = folder / SCREENSHOT
+        screenshot.unlink(missing_ok=True)
+        self.step()
+        dpg.output_frame_buffer(file=str(screenshot))
+        for _ in range(SCREENSHOT_FRAMES):
+            self.step()
+            if screenshot.is_file() and screenshot.stat().st_size > 0:
+                break
+        write_state(folder, self.state())

@@ -1,0 +1,90 @@
+"""``bin/operator``: the operator app, with a docked layout, on the live replica."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import signal
+import sys
+from pathlib import Path
+
+from operator_ui.app.layout_files import LayoutFiles
+from operator_ui.app.operator_app import NoDisplayError, OperatorApp
+
+from behaviors.io.behavior_library import BehaviorLibrary
+from lcmtypes.connection import LcmUnavailableError, open_lcm
+
+DEFAULT_SNAPSHOT_AFTER_S = 2.0
+
+
+def parser() -> argparse.ArgumentParser:
+    """The command line of bin/operator."""
+    top = argparse.ArgumentParser(prog="operator", description=__doc__.split(": ", 1)[1])
+    top.add_argument(
+        "--layout",
+        type=Path,
+        metavar="FILE",
+        help="the layout file (default: the per-user file, made from the default layout)",
+    )
+    top.add_argument("--library", type=Path, metavar="DIR", help="the behavior library folder")
+    top.add_argument(
+        "--snapshot",
+        type=Path,
+        metavar="DIR",
+        help="run like a user would, then write DIR/screenshot.png and DIR/state.json and exit",
+    )
+    top.add_argument(
+        "--after",
+        type=float,
+        metavar="SECONDS",
+        default=DEFAULT_SNAPSHOT_AFTER_S,
+        help=f"with --snapshot: run this long first (default {DEFAULT_SNAPSHOT_AFTER_S:g} s)",
+    )
+    top.add_argument(
+        "--select",
+        metavar="NODE_PATH",
+        help="select this node once the tree is here (e.g. '/Approach door/Head up')",
+    )
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run bin/operator."""
+    args = parser().parse_args(argv)
+    logging.basicConfig(level=logging.WARNING, format="operator: %(message)s")
+    if args.after < 0:
+        print("operator: --after must be at least 0 seconds", file=sys.stderr)
+        return 2
+    try:
+        lc = open_lcm()
+    except LcmUnavailableError as error:
+        print(f"operator: {error}", file=sys.stderr)
+        return 1
+    library = BehaviorLibrary(args.library)
+    if not library.root.is_dir():
+        print(f"operator: --library {args.library} is not a folder", file=sys.stderr)
+        return 2
+    app = OperatorApp(lc, library, LayoutFiles(args.layout))
+    try:
+        app.build()
+    except NoDisplayError as error:
+        print(f"operator: {error}", file=sys.stderr)
+        return 2
+    stopping: list[bool] = []
+    signal.signal(signal.SIGTERM, lambda *_: stopping.append(True))
+    signal.signal(signal.SIGINT, lambda *_: stopping.append(True))
+    try:
+        if args.select:
+            app.select_when_synced(args.select)
+        if args.snapshot is not None:
+            app.run(args.after, stop=lambda: bool(stopping))
+            app.snapshot(args.snapshot)
+        else:
+            app.run(stop=lambda: bool(stopping))
+    finally:
+        app.teardown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

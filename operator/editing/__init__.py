@@ -1,0 +1,1 @@
+"""Operator-side edits of the replica: tree operations, undo and redo, saving, pending edits."""

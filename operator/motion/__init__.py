@@ -1,0 +1,1 @@
+"""Inspector widgets of the motion node types."""
