@@ -27,6 +27,7 @@ from behaviors.io.behavior_library import BehaviorLibrary
 
 VIEWPORT_SIZE = (1600, 900)
 LAYOUT_SAVE_PERIOD_S = 2.0
+RESET_FLUSH_S = 1.0
 DRAIN_LIMIT = 5000
 """Most messages handled between two frames (a flood cannot stall the UI)."""
 SCREENSHOT_FRAMES = 30
@@ -42,14 +43,14 @@ class OperatorApp:
 
     Every frame is the local work of the replica loop's tick: the panels read the replica,
     Dear PyGui renders, then the callback queue runs, so every edit happens on this one thread
-    between merging and publishing. The UI holds no copy of the tree; *Reset layout* tears the
-    UI down and builds it again from the default layout while the replica stays.
+    between merging and publishing. The UI holds no copy of the tree.
 
     Args:
         lc: the LCM handle.
         library: where files are loaded from and saved to.
         layout: the layout files.
         monotonic: the local clock [s].
+        restart: starts the app again (after *Reset layout*); by default it just stops.
     """
 
     def __init__(
@@ -58,12 +59,14 @@ class OperatorApp:
         library: BehaviorLibrary,
         layout: LayoutFiles,
         monotonic: Callable[[], float] = time.monotonic,
+        restart: Callable[[], None] = lambda: None,
     ) -> None:
         self.client = BehaviorClient(lc, monotonic)
         self.inbox = MessageInbox(lc, monotonic)
         self.ui = AppContext.create(self.client, self.inbox, library, monotonic)
         self.layout = layout
         self.monotonic = monotonic
+        self.restart = restart
         self.client.loop.local_work = lambda _replica: self.frame()
         self.panels: list[Panel] = []
         self.frames = 0
@@ -118,12 +121,20 @@ class OperatorApp:
         self.layout.save(dpg.save_init_file)
 
     def reset_layout(self) -> None:
-        """Rebuild the UI with the default layout."""
+        """Put the default layout in the user's file and start the app again on it.
+
+        Dear PyGui reads the layout only when a context starts, and a second context in one
+        process corrupted its heap here (2.3.1), so the app restarts itself. Edits still on
+        their way are given up to a second to reach the robot first; the restarted app mirrors
+        the robot again within a second.
+        """
+        deadline_s = self.monotonic() + RESET_FLUSH_S
+        while self.ui.pending.any_pending() and self.monotonic() < deadline_s:
+            self.step()
         dpg.destroy_context()  # it writes the current layout; the default replaces it next
         self._built = False
         self.layout.reset()
-        self.build()
-        self.ui.view.say("layout reset to the default")
+        self.restart()
 
     # ------------------------------------------------------------------ frames
 
@@ -202,6 +213,8 @@ class OperatorApp:
                 panel.title: {
                     "tag": panel.tag,
                     "shown": panel.shown(),
+                    "pos": list(dpg.get_item_pos(panel.tag)),
+                    "size": list(dpg.get_item_rect_size(panel.tag)),
                 }
                 for panel in self.panels
             },

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import signal
 import sys
 from pathlib import Path
@@ -64,7 +65,10 @@ def main(argv: list[str] | None = None) -> int:
     if not library.root.is_dir():
         print(f"operator: --library {args.library} is not a folder", file=sys.stderr)
         return 2
-    app = OperatorApp(lc, library, LayoutFiles(args.layout))
+    command = [sys.executable, "-m", "operator_ui.app.operator_command", *(argv or sys.argv[1:])]
+    app = OperatorApp(
+        lc, library, LayoutFiles(args.layout), restart=lambda: os.execv(command[0], command)
+    )
     try:
         app.build()
     except NoDisplayError as error:

@@ -49,6 +49,10 @@ class PendingEdits:
         """Whether the robot has not shown this edit yet."""
         return key in self._pending
 
+    def any_pending(self) -> bool:
+        """Whether any edit still waits for the robot."""
+        return bool(self._pending)
+
     def update(self) -> None:
         """Settle the edits the robot now shows (call once per frame)."""
         for key, ours in list(self._pending.items()):

@@ -111,7 +111,7 @@ class FieldEditor:
                     callback=self._entered,
                 )
             dpg.set_item_user_data(item, spec)
-            self._notes[spec.json_name] = dpg.add_text("", show=False)
+            self._notes[spec.json_name] = dpg.add_text("", show=False, wrap=400)
             with dpg.tooltip(item):
                 dpg.add_text(spec.doc or spec.json_name, wrap=360)
                 self._tooltips[spec.json_name] = dpg.add_text("", wrap=360)

@@ -1,0 +1,239 @@
+"""The operator app in this process against a robot replica on memq://, under Xvfb."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import dearpygui.dearpygui as dpg
+import lcm
+import pytest
+from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
+from operator_ui.app.operator_app import OperatorApp
+from operator_ui.app.snapshot_writer import SCREENSHOT, STATE
+
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.io.behavior_file_loader import BehaviorFileLoader
+from behaviors.io.behavior_library import BehaviorLibrary
+from behaviors.sync.replica_link import ReplicaLink
+from behaviors.sync.replica_loop import ReplicaLoop
+from behaviors.sync.scene_replica import SceneReplica
+from behaviors.sync.tree_replica import TreeReplica
+from tests.operator.conftest import run_scenario
+
+TREE = "look/LookAround.json"
+
+
+class Robot:
+    """A robot replica on the same memq:// handle, ticked by the test."""
+
+    def __init__(self, lc: lcm.LCM) -> None:
+        self.replica = TreeReplica(ReplicaRole.ROBOT)
+        self.scene = SceneReplica(self.replica)
+        self.replica.replace_root(BehaviorFileLoader().load(TREE).root)
+        start_s = time.monotonic()
+        self.link = ReplicaLink(lc, self.replica, lambda: time.monotonic() - start_s, self.scene)
+        self.loop = ReplicaLoop(self.link)
+
+
+@contextlib.contextmanager
+def running_app(tmp_path: Path) -> Iterator[tuple[OperatorApp, lcm.LCM]]:
+    lc = lcm.LCM("memq://")
+    operator = OperatorApp(lc, BehaviorLibrary(), LayoutFiles(tmp_path / "layout.ini"))
+    operator.build()
+    try:
+        yield operator, lc
+    finally:
+        operator.teardown()
+
+
+def play(name: str, tmp_path: Path) -> None:
+    """Run one scenario of this module with a fresh app (in its own process)."""
+    with running_app(tmp_path) as (app, lc):
+        globals()[name](app, lc, tmp_path)
+
+
+def run_until(app: OperatorApp, done: Callable[[], bool], robot: Robot | None = None) -> None:
+    deadline = time.monotonic() + 20
+    while not done():
+        assert time.monotonic() < deadline, "timed out"
+        if robot is not None:
+            robot.loop.sync.tick(robot.link.clock(), time.monotonic())
+        app.step()
+
+
+def rows(app: OperatorApp) -> dict[str, dict[str, object]]:
+    return {row["path"]: row for row in app.state()["BehaviorTreePanel"]["rows"]}
+
+
+def field_input(app: OperatorApp, name: str) -> int | str:
+    widget = app.panels[2].widget  # type: ignore[attr-defined]
+    assert widget is not None
+    return widget.fields._inputs[name]  # the item an operator types into
+
+
+def enter(item: int | str, value: object) -> None:
+    """What pressing Enter in an input does: its callback with the typed value."""
+    dpg.get_item_callback(item)(item, value, dpg.get_item_user_data(item))
+
+
+def test_with_no_robot_the_app_waits_and_says_so(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "no_robot", tmp_path)
+
+
+def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    for _ in range(3):
+        app.step()
+    app.snapshot(tmp_path / "snap")
+    state = json.loads((tmp_path / "snap" / STATE).read_text())
+    assert state["connection"]["state"] == "waiting for robot"
+    assert state["menu"]["connection"] == "waiting for robot"
+    assert state["BehaviorTreePanel"] == {"waiting": True, "rows": []}
+    assert {"Behavior tree", "Execution", "Node inspector"} <= set(state["panels"])
+    assert (tmp_path / "snap" / SCREENSHOT).stat().st_size > 1000
+
+
+def test_the_tree_its_status_and_edits_both_ways(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "tree_and_edits", tmp_path)
+
+
+def tree_and_edits(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
+    assert app.state()["connection"]["state"] == "connected"
+    tree = robot.replica.tree
+    assert tree is not None
+    look_left, look_right = tree.find("/Look left"), tree.find("/Look right")
+    look_left.is_executing = True
+    look_left.nominal_execution_duration, look_left.elapsed_execution_time = 2.0, 1.0
+    look_right.has_failed = True
+    run_until(app, lambda: rows(app)["/Look right"]["status"] == "failed", robot)
+    assert rows(app)["/Look left"]["status"] == "executing"
+    assert rows(app)["/Look left"]["progress"] == pytest.approx(0.5)
+
+    app.ui.view.selected_id = look_left.id
+    app.step()
+    enter(field_input(app, "pitchInDegrees"), 12.5)
+    assert app.state()["InspectorPanel"]["fields"]["pitchInDegrees"]["pending"]
+    run_until(app, lambda: look_left.definition.pitch_in_degrees == 12.5, robot)
+    run_until(
+        app,
+        lambda: not app.state()["InspectorPanel"]["fields"]["pitchInDegrees"]["pending"],
+        robot,
+    )
+    shown = app.state()["InspectorPanel"]["fields"]["pitchInDegrees"]
+    assert shown["value"] == 12.5 and shown["writer"] == "this operator"
+
+    robot.replica.set_field(look_left.id, "yawInDegrees", -30.0)
+    run_until(
+        app,
+        lambda: app.state()["InspectorPanel"]["fields"]["yawInDegrees"]["value"] == -30.0,
+        robot,
+    )
+    assert app.state()["InspectorPanel"]["fields"]["yawInDegrees"]["writer"] == "the robot"
+
+    enter(field_input(app, "trajectoryDuration"), -1.0)
+    app.step()
+    refused = app.state()["InspectorPanel"]["fields"]["trajectoryDuration"]
+    assert "refused, not sent" in refused["note"] and "at least 0" in refused["note"]
+    assert look_left.definition.trajectory_duration != -1.0
+
+
+def test_a_lost_race_shows_the_winner_and_who_wrote_it(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "lost_race", tmp_path)
+
+
+def lost_race(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
+    node = app.client.find("/Look left")
+    app.ui.view.selected_id = node.id
+    app.step()
+    enter(field_input(app, "pitchInDegrees"), 5.0)  # stamped, not yet merged by the robot
+    assert robot.replica.tree is not None
+    robot_node = robot.replica.tree.node(node.id)
+    robot.replica.now_s += 100.0  # a later write with the same number: the robot wins the race
+    robot.replica.set_field(robot_node.id, "pitchInDegrees", 40.0)
+    run_until(
+        app,
+        lambda: "won" in app.state()["InspectorPanel"]["fields"]["pitchInDegrees"]["note"],
+        robot,
+    )
+    field = app.state()["InspectorPanel"]["fields"]["pitchInDegrees"]
+    assert field["value"] == 40.0
+    assert field["note"] == "a concurrent edit by the robot won"
+    assert robot_node.definition.pitch_in_degrees == 40.0
+
+
+def test_insert_delete_and_toolbar_reach_the_robot(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "insert_delete_toolbar", tmp_path)
+
+
+def insert_delete_toolbar(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
+    assert robot.replica.tree is not None
+    app.ui.view.selected_id = app.client.find("/Look left").id
+    app.ui.view.insert_where = "after"
+    app.step()
+    dpg.get_item_callback("library-type-WaitActionDefinition")(
+        "library-type-WaitActionDefinition", None, "WaitActionDefinition"
+    )
+    tree = robot.replica.tree
+    run_until(app, lambda: any(state.name == "WaitAction" for state in tree), robot)
+    paths = [tree.path_of(state) for state in tree]
+    assert paths.index("/WaitAction") == paths.index("/Look left") + 1
+    assert "/WaitAction" in rows(app)
+
+    app.ui.editor.delete(app.client.find("/WaitAction").id)
+    run_until(app, lambda: all(state.name != "WaitAction" for state in tree), robot)
+
+    enter("exec-concurrencyEnabled", False)
+    run_until(app, lambda: robot.replica.control.concurrency_enabled is False, robot)
+    assert app.state()["ExecutionToolbar"]["concurrencyEnabled"] is False
+    robot.replica.set_execution("automaticExecution", True)
+    run_until(app, lambda: app.state()["ExecutionToolbar"]["automaticExecution"] is True, robot)
+    assert app.state()["ExecutionToolbar"]["manual_step_enabled"] is False
+
+
+def test_reset_layout_puts_the_default_back_and_restarts(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "layouts", tmp_path)
+
+
+def window_section(layout: str, tag: int) -> str:
+    start = layout.index(f"[Window][###{tag}]")
+    return layout[start : layout.index("\n\n", start)]
+
+
+def layouts(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    path = tmp_path / "layout.ini"
+    restarts: list[bool] = []
+    app.restart = lambda: restarts.append(True)
+    for _ in range(3):
+        app.step()
+    app.save_layout()
+    assert "DockId=0x00000031" in window_section(path.read_text(), 102)  # docked on the right
+    app.ui.view.reset_layout_requested = True
+    app.step()
+    assert restarts == [True]
+    assert path.read_text() == DEFAULT_LAYOUT.read_text()
+
+
+def restored_layout(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    for _ in range(3):
+        app.step()
+    app.save_layout()
+    restored = window_section((tmp_path / "layout.ini").read_text(), 102)
+    assert "Pos=700,300" in restored and "DockId" not in restored, restored
+
+
+def test_a_restarted_app_keeps_the_saved_layout(display: str, tmp_path: Path) -> None:
+    path = tmp_path / "layout.ini"
+    # the operator dragged the inspector out of its dock: a floating window at 700,300
+    default = DEFAULT_LAYOUT.read_text()
+    floating = "[Window][###102]\nPos=700,300\nSize=300,200\nCollapsed=0"
+    path.write_text(default.replace(window_section(default, 102), floating))
+    run_scenario(__file__, "restored_layout", tmp_path)
