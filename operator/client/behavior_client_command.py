@@ -12,7 +12,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from operator_ui.client.behavior_client import BehaviorClient
-from operator_ui.client.tree_printer import changes, scene_lines, tree_lines, view
+from operator_ui.client.tree_printer import changes, node_lines, scene_lines, tree_lines, view
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
@@ -57,6 +57,9 @@ def run(args: argparse.Namespace, client: BehaviorClient) -> int:
     """Carry out one subcommand on a connected client."""
     timeout_s = args.timeout
     if args.command == "show":
+        if args.node_path is not None:
+            print("\n".join(node_lines(client.replica, args.node_path)))
+            return 0
         print("\n".join(tree_lines(client.replica) + scene_lines(client.scene)))
         return 0
     if args.command == "watch":
@@ -115,10 +118,18 @@ def parser() -> argparse.ArgumentParser:
     )
     top.add_argument("--library", type=Path, metavar="DIR", help="library root for FILE names")
     commands = top.add_subparsers(dest="command", required=True)
-    commands.add_parser("show", help="print the robot's tree with each node's status")
+    node_help = "/ then the names below the root joined by /, e.g. '/Approach door/Head up'"
+    command = commands.add_parser(
+        "show", help="print the robot's tree with each node's status, or one node's fields"
+    )
+    command.add_argument(
+        "node_path",
+        metavar="NODE_PATH",
+        nargs="?",
+        help=f"print this node's fields and status: {node_help}",
+    )
     command = commands.add_parser("watch", help="print changes as they arrive")
     command.add_argument("--duration", type=float, help="stop after this many seconds")
-    node_help = "/ then the names below the root joined by /, e.g. '/Approach door/Head up'"
     command = commands.add_parser("set", help="edit a definition field or a root execution field")
     command.add_argument("node_path", metavar="NODE_PATH", help=node_help)
     command.add_argument("field", metavar="FIELD", help="JSON field name, e.g. pitchInDegrees")

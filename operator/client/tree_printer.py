@@ -57,6 +57,19 @@ def tree_lines(replica: TreeReplica) -> list[str]:
     return lines
 
 
+def node_lines(replica: TreeReplica, path: str) -> list[str]:
+    """One node as the replica holds it: path and type, each field, then each status value."""
+    tree = replica.tree
+    if tree is None:
+        return ["(no tree)"]
+    state = tree.find(path)
+    lines = [f"{tree.path_of(state)}  [{state.definition.json_type}]  id {state.id:x}"]
+    lines += [f"  {name} = {json.dumps(value)}" for name, value in _json(state.definition).items()]
+    lines.append("status:")
+    lines += [f"  {name} = {json.dumps(value)}" for name, value in _json(state).items()]
+    return lines
+
+
 def scene_lines(scene: SceneReplica) -> list[str]:
     """One line per scene object: type, pose, acceptance, and whether the operator froze it."""
     if not scene.objects:
