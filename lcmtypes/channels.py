@@ -11,6 +11,8 @@ JOINT_COMMAND = "JOINT_COMMAND"  # joint_command_t: controller -> sim, every tic
 ROBOT_STATE = "ROBOT_STATE"  # robot_state_estimate_t: estimator -> everyone, every tick
 CAMERA_COLOR = "CAMERA_COLOR"  # camera_image_t: head camera color, at camera rate
 CAMERA_DEPTH = "CAMERA_DEPTH"  # depth_image_t: head camera depth, same utime as the color image
+# segmentation_image_t: the sim's ground-truth class render, same utime as the color image
+CAMERA_SEGMENTATION = "CAMERA_SEGMENTATION"
 GROUND_TRUTH = "GROUND_TRUTH"  # ground_truth_t: sim truth, for metrics and tests only
 SIM_CONTROL = "SIM_CONTROL"  # sim_control_t: reset / pause / resume / push
 
@@ -57,6 +59,7 @@ CHANNEL_TYPES: dict[str, str] = {
     ROBOT_STATE: "robot_state_estimate_t",
     CAMERA_COLOR: "camera_image_t",
     CAMERA_DEPTH: "depth_image_t",
+    CAMERA_SEGMENTATION: "segmentation_image_t",
     GROUND_TRUTH: "ground_truth_t",
     SIM_CONTROL: "sim_control_t",
     CONTROLLER_FOOTSTEPS: "footstep_list_t",

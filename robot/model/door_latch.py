@@ -14,6 +14,8 @@ DOOR_LEVER_JOINT = "door_lever_hinge"
 DOOR_LATCH_EQUALITY = "door_latch"
 DOOR_LEVER_RELEASE_ANGLE_NUMERIC = "door_lever_release_angle_rad"
 DOOR_LEVER_RELEASE_ANGLE_RAD = 0.45
+# the hinge angle a door world starts at (custom numeric); an open door starts unlatched
+DOOR_INITIAL_ANGLE_NUMERIC = "door_initial_angle_rad"
 DOOR_CLOSED_TOLERANCE_RAD = 0.02
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from robot.model.door_latch import (
     DOOR_HINGE_JOINT,
+    DOOR_INITIAL_ANGLE_NUMERIC,
     DOOR_LATCH_EQUALITY,
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
@@ -82,6 +83,9 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
     width_m = _positive(params, "width_m")
     jitter_m = float(params["pose_jitter_m"])
     jitter_rad = math.radians(float(params["yaw_jitter_deg"]))
+    open_rad = math.radians(float(params["open_angle_deg"]))
+    if not 0.0 <= open_rad <= math.radians(100.0):
+        raise RobotModelError(f"open_angle_deg={params['open_angle_deg']!r}; expected 0 to 100")
     # h: the hinge side in y (robot's left is +y); o: the opening direction in x (away is +x)
     h = 1.0 if hinge == "LEFT" else -1.0
     o = 1.0 if opening == "PUSH" else -1.0
@@ -155,7 +159,8 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "range": _f(0.0, math.radians(100.0)),
             "limited": "true",
             "stiffness": str(_positive(params, "closing_stiffness_nm_per_rad")),
-            "springref": "0",
+            # an open door is held open by its spring, as by a door stop
+            "springref": _f(open_rad),
             "damping": "8",
             "frictionloss": "0.5",
             "armature": "0.1",
@@ -228,7 +233,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "name": DOOR_LATCH_EQUALITY,
             "joint1": DOOR_HINGE_JOINT,
             "polycoef": "0 0 0 0 0",
-            "active": "true",
+            "active": "true" if open_rad == 0.0 else "false",
         },
     )
     custom = _section(root, "custom")
@@ -240,6 +245,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "data": str(DOOR_LEVER_RELEASE_ANGLE_RAD),
         },
     )
+    ET.SubElement(custom, "numeric", {"name": DOOR_INITIAL_ANGLE_NUMERIC, "data": _f(open_rad)})
 
 
 def _build_table(root: ET.Element, rng: np.random.Generator, params: Mapping[str, Any]) -> None:
@@ -326,6 +332,7 @@ WORLDS: Mapping[str, _WorldSpec] = MappingProxyType(
                 "pose_jitter_m": 0.03,
                 "yaw_jitter_deg": 3.0,
                 "closing_stiffness_nm_per_rad": 10.0,
+                "open_angle_deg": 0.0,
             },
             "a latched, spring-closed lever door across the robot's path",
         ),
@@ -358,7 +365,8 @@ def build_world(
 
     Worlds: ``flat`` (friction); ``door`` (hinge LEFT|RIGHT as seen by the robot, opening
     PUSH|PULL, distance_m to the door plane, width_m, pose_jitter_m and yaw_jitter_deg drawn from
-    the seed, closing_stiffness_nm_per_rad); ``table`` (height_m, distance_m, lateral_m, yaw_deg,
+    the seed, closing_stiffness_nm_per_rad, open_angle_deg: the hinge angle it starts and rests
+    at, unlatched when above 0); ``table`` (height_m, distance_m, lateral_m, yaw_deg,
     with_objects; object placement drawn from the seed). The door's latch is an equality the sim
     toggles, see ``robot.model.door_latch``.
 

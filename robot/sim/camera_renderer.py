@@ -1,4 +1,4 @@
-"""Offscreen head-camera color and depth renders as camera_image_t / depth_image_t, depth noised."""
+"""Offscreen head-camera renders: color, noised depth and ground-truth class segmentation."""
 
 from __future__ import annotations
 
@@ -10,8 +10,9 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
-from lcmtypes import camera_image_t, depth_image_t, pinhole_intrinsics_t
+from lcmtypes import camera_image_t, depth_image_t, pinhole_intrinsics_t, segmentation_image_t
 from robot.model.model_errors import UnknownNameError
+from robot.model.segmentation_classes import SEGMENTATION_CLASSES, geom_class_table
 from robot.sim.lcm_conversions import pose3d
 
 FloatArray = npt.NDArray[np.float64]
@@ -56,6 +57,8 @@ class CameraFrame(NamedTuple):
         intrinsics: fx, fy, cx, cy [px].
         position_in_world_m: optical frame origin [m].
         orientation_in_world: optical frame (x right, y down, z forward) to world, w x y z.
+        segmentation: height x width class index (``SEGMENTATION_CLASSES``) from the geom each
+            pixel shows, uint8; None when the renderer does not segment.
     """
 
     color: npt.NDArray[np.uint8]
@@ -63,6 +66,7 @@ class CameraFrame(NamedTuple):
     intrinsics: pinhole_intrinsics_t
     position_in_world_m: FloatArray
     orientation_in_world: FloatArray
+    segmentation: npt.NDArray[np.uint8] | None = None
 
 
 def intrinsics_from_fovy(width_px: int, height_px: int, fovy_deg: float) -> pinhole_intrinsics_t:
@@ -81,7 +85,10 @@ def intrinsics_from_fovy(width_px: int, height_px: int, fovy_deg: float) -> pinh
 class CameraRenderer:
     """Renders one MJCF camera's color and depth offscreen (needs MUJOCO_GL=egl or osmesa).
 
-    Color and depth come from the same camera, so they are pixel-aligned.
+    Color, depth and segmentation come from the same camera, so they are pixel-aligned. The
+    segmentation is MuJoCo's segmentation render mapped from geom ids to classes by geom name
+    (``robot.model.segmentation_classes``): ground truth, for the ``sim_segmentation`` detector
+    backend and for training data.
 
     Args:
         model: the world model.
@@ -95,6 +102,7 @@ class CameraRenderer:
         camera_name: the name written into the messages.
         shadows: render shadows and reflections; off by default because on CPU-only Mesa they
             cost about six times the rest of a color frame.
+        segmentation: also render the class segmentation.
     """
 
     def __init__(
@@ -109,6 +117,7 @@ class CameraRenderer:
         seed: int = 0,
         camera_name: str = "head",
         shadows: bool = False,
+        segmentation: bool = True,
     ) -> None:
         camera_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
         if camera_id < 0:
@@ -125,6 +134,8 @@ class CameraRenderer:
         self.min_range_m, self.max_range_m = min_range_m, max_range_m
         self.noise = noise
         self.shadows = shadows
+        self.segmentation = segmentation
+        self._geom_classes = geom_class_table(model)
         self.intrinsics = intrinsics_from_fovy(
             width_px, height_px, float(model.cam_fovy[camera_id])
         )
@@ -152,6 +163,7 @@ class CameraRenderer:
         depth = renderer.render().astype(np.float64)
         renderer.disable_depth_rendering()
         depth = self._noised(depth)
+        segmentation = self._segmentation(data) if self.segmentation else None
         rotation = data.cam_xmat[self.camera_id].reshape(3, 3) @ _CAMERA_TO_OPTICAL
         quaternion = np.zeros(4)
         mujoco.mju_mat2Quat(quaternion, rotation.reshape(9))
@@ -161,7 +173,20 @@ class CameraRenderer:
             intrinsics=self.intrinsics,
             position_in_world_m=data.cam_xpos[self.camera_id].copy(),
             orientation_in_world=quaternion,
+            segmentation=segmentation,
         )
+
+    def _segmentation(self, data: mujoco.MjData) -> npt.NDArray[np.uint8]:
+        renderer = self._renderer
+        renderer.enable_segmentation_rendering()
+        renderer.update_scene(data, camera=self.camera_id)
+        ids = renderer.render()
+        renderer.disable_segmentation_rendering()
+        # channel 0 is the object id, channel 1 its type; -1 where nothing was hit
+        is_geom = (ids[:, :, 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids[:, :, 0] >= 0)
+        classes = np.zeros(ids.shape[:2], dtype=np.uint8)
+        classes[is_geom] = self._geom_classes[ids[:, :, 0][is_geom]]
+        return classes
 
     def _noised(self, depth_m: FloatArray) -> FloatArray:
         valid = (depth_m >= self.min_range_m) & (depth_m <= self.max_range_m)
@@ -199,3 +224,22 @@ class CameraRenderer:
         depth.data = np.ascontiguousarray(frame.depth_m, dtype="<f4").tobytes()
         depth.data_size = len(depth.data)
         return color, depth
+
+    def segmentation_message(self, frame: CameraFrame, utime: int) -> segmentation_image_t:
+        """The CAMERA_SEGMENTATION message of a capture, stamped ``utime``, marked ground truth.
+
+        Raises:
+            ValueError: the capture has no segmentation.
+        """
+        if frame.segmentation is None:
+            raise ValueError("this capture has no segmentation; build the renderer with it")
+        message = segmentation_image_t()
+        message.utime = utime
+        message.camera_name = self.camera_name
+        message.width, message.height = self.width_px, self.height_px
+        message.ground_truth = True
+        message.class_names = list(SEGMENTATION_CLASSES)
+        message.num_classes = len(message.class_names)
+        message.data = np.ascontiguousarray(frame.segmentation, dtype=np.uint8).tobytes()
+        message.data_size = len(message.data)
+        return message

@@ -35,13 +35,14 @@ class SimProcess:
     """Owns the LCM handle of a Simulation: publishes its sensors, applies commands, steps.
 
     Each tick k publishes SIM_SENSORS and GROUND_TRUTH stamped with the simulation time, and
-    CAMERA_COLOR / CAMERA_DEPTH on the ticks of the camera rate (of simulation time). In lockstep
-    (the default) it then waits up to ``command_timeout_s`` of wall time for the JOINT_COMMAND
-    whose utime equals that stamp, applies it and steps; without one it counts a timeout and steps
-    under the command it holds (zero torque before the first). A command for another tick is
-    stale: counted and dropped. With ``realtime`` it never waits: every command is applied as it
-    arrives and ``run`` paces the steps to the wall clock. SIM_CONTROL resets, pauses, resumes and
-    pushes; while paused nothing is published but the heartbeat.
+    CAMERA_COLOR / CAMERA_DEPTH (and CAMERA_SEGMENTATION, the ground-truth class render, when the
+    renderer segments) on the ticks of the camera rate (of simulation time), all with one utime. In
+    lockstep (the default) it then waits up to ``command_timeout_s`` of wall time for the
+    JOINT_COMMAND whose utime equals that stamp, applies it and steps; without one it counts a
+    timeout and steps under the command it holds (zero torque before the first). A command for
+    another tick is stale: counted and dropped. With ``realtime`` it never waits: every command is
+    applied as it arrives and ``run`` paces the steps to the wall clock. SIM_CONTROL resets, pauses,
+    resumes and pushes; while paused nothing is published but the heartbeat.
 
     Args:
         lc: the LCM handle.
@@ -201,9 +202,13 @@ class SimProcess:
         self.lc.publish(channels.GROUND_TRUTH, sim.ground_truth_message(utime).encode())
         period = self.camera_period_ticks
         if self.renderer is not None and period and sim.tick % period == 0:
-            color, depth = self.renderer.messages(self.renderer.render(sim.data), utime)
+            frame = self.renderer.render(sim.data)
+            color, depth = self.renderer.messages(frame, utime)
             self.lc.publish(channels.CAMERA_COLOR, color.encode())
             self.lc.publish(channels.CAMERA_DEPTH, depth.encode())
+            if frame.segmentation is not None:
+                segmentation = self.renderer.segmentation_message(frame, utime)
+                self.lc.publish(channels.CAMERA_SEGMENTATION, segmentation.encode())
             self.camera_frames += 1
         return utime
 
@@ -318,6 +323,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--depth-sigma-base", type=float, default=0.001, help="[m]")
     parser.add_argument("--depth-sigma-quadratic", type=float, default=0.002, help="[1/m]")
     parser.add_argument("--depth-dropout", type=float, default=0.01, help="probability [-]")
+    parser.add_argument(
+        "--no-segmentation",
+        action="store_true",
+        help="do not render or publish the ground-truth segmentation",
+    )
     parser.add_argument("--duration", type=float, help="stop at this simulation time [s]")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format=f"{PROCESS_NAME}: %(message)s")
@@ -341,6 +351,7 @@ def main(argv: list[str] | None = None) -> int:
             height_px=args.camera_height,
             noise=noise,
             seed=args.seed,
+            segmentation=not args.no_segmentation,
         )
 
     try:

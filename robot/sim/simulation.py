@@ -13,6 +13,7 @@ import numpy.typing as npt
 from lcmtypes import ground_truth_t, joint_command_t, sim_sensors_t, twist3d_t
 from robot.model.door_latch import (
     DOOR_HINGE_JOINT,
+    DOOR_INITIAL_ANGLE_NUMERIC,
     DOOR_LATCH_EQUALITY,
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
@@ -151,6 +152,13 @@ class Simulation:
                 int(model.jnt_qposadr[model.joint(DOOR_LEVER_JOINT).id]),
                 release_rad,
             )
+        initial = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, DOOR_INITIAL_ANGLE_NUMERIC)
+        self._door_initial: tuple[int, float] | None = None
+        if initial >= 0:
+            self._door_initial = (
+                int(model.jnt_qposadr[model.joint(DOOR_HINGE_JOINT).id]),
+                float(model.numeric_data[model.numeric_adr[initial]]),
+            )
         self._reset_state()
 
     def _reset_state(self) -> None:
@@ -166,6 +174,9 @@ class Simulation:
             0.0,
         )
         qpos[self._qpos_adr] = self.description.standing_posture
+        if self._door_initial is not None:
+            hinge_adr, angle_rad = self._door_initial
+            qpos[hinge_adr] = angle_rad
         self.tick = 0
         self._pushes: list[Push] = []
         self._torque_nm = np.zeros(self.model.nu)

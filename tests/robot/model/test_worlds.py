@@ -51,7 +51,7 @@ def test_unknown_world_lists_the_known_ones() -> None:
 
 
 def test_unknown_parameter_lists_the_valid_ones() -> None:
-    with pytest.raises(UnknownNameError, match="parameter of world 'door'.*hinge, opening"):
+    with pytest.raises(UnknownNameError, match="parameter of world 'door'.*hinge, open_angle_deg, opening"):
         build_world("door", hnge="LEFT")
     assert "height_m" in world_parameters("table")
 
@@ -61,6 +61,8 @@ def test_bad_parameter_values_are_rejected() -> None:
         build_world("door", hinge="UP")
     with pytest.raises(RobotModelError, match="positive"):
         build_world("table", height_m=-1.0)
+    with pytest.raises(RobotModelError, match="open_angle_deg.*0 to 100"):
+        build_world("door", open_angle_deg=120.0)
 
 
 def test_door_pose_stays_within_the_jitter() -> None:

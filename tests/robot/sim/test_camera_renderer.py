@@ -10,7 +10,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from lcmtypes import camera_image_t, channels, depth_image_t
+from lcmtypes import camera_image_t, channels, depth_image_t, segmentation_image_t
+from robot.model.segmentation_classes import SEGMENTATION_CLASSES, class_of_geom
 from robot.sim.camera_renderer import (
     NO_DEPTH_NOISE,
     CameraRenderer,
@@ -99,8 +100,10 @@ def test_the_process_publishes_aligned_images_at_the_camera_rate(
     lc = lcm.LCM("memq://")
     colors: list[bytes] = []
     depths: list[bytes] = []
+    segmentations: list[bytes] = []
     lc.subscribe(channels.CAMERA_COLOR, lambda _c, data: colors.append(data))
     lc.subscribe(channels.CAMERA_DEPTH, lambda _c, data: depths.append(data))
+    lc.subscribe(channels.CAMERA_SEGMENTATION, lambda _c, data: segmentations.append(data))
     process = SimProcess(
         lc,
         door,
@@ -114,13 +117,39 @@ def test_the_process_publishes_aligned_images_at_the_camera_rate(
     finally:
         process.close()
     assert process.camera_period_ticks == 0  # closed
-    assert len(colors) == len(depths) == 3  # ticks 0, 10 and 20 at 50 Hz of 2 ms steps
+    assert len(colors) == len(depths) == len(segmentations) == 3  # ticks 0, 10, 20 at 50 Hz
     color = camera_image_t.decode(colors[-1])
     depth = depth_image_t.decode(depths[-1])
-    assert color.utime == depth.utime == 40_000
+    segmentation = segmentation_image_t.decode(segmentations[-1])
+    assert color.utime == depth.utime == segmentation.utime == 40_000
+    assert segmentation.ground_truth and segmentation.class_names == list(SEGMENTATION_CLASSES)
+    assert len(segmentation.data) == 160 * 120
     assert (color.width, color.height, color.encoding) == (160, 120, "rgb8")
     assert len(color.data) == 160 * 120 * 3
     assert depth.encoding == "32FC1" and len(depth.data) == 160 * 120 * 4
     values = np.frombuffer(depth.data, dtype="<f4")
     assert np.all((values == 0) | ((values >= depth.min_range) & (values <= depth.max_range)))
     assert 0.5 < float(np.median(values[values > 0])) < 10.0
+
+
+def test_geom_names_give_classes_and_the_robot_is_background() -> None:
+    assert class_of_geom("door_lever_back") == "door_lever"
+    assert class_of_geom("door_frame_post_left") == "door_frame"
+    assert class_of_geom("table_leg_front_left") == "table"
+    assert class_of_geom("door_panel") == "door_panel"
+    assert class_of_geom("head_geom") == "background"
+    assert class_of_geom("floor") == "background"
+    assert class_of_geom("boxer") == "background"
+
+
+def test_the_segmentation_labels_the_door_where_depth_lands_on_it(
+    door: Simulation, exact: CameraRenderer
+) -> None:
+    frame = exact.render(door.data)
+    assert frame.segmentation is not None and frame.segmentation.shape == (240, 320)
+    labels = {SEGMENTATION_CLASSES[i] for i in np.unique(frame.segmentation)}
+    assert {"background", "door_panel", "door_lever", "door_frame"} <= labels
+    panel = frame.segmentation == SEGMENTATION_CLASSES.index("door_panel")
+    # the panel stands 1.5 m ahead, about 1.5 m from the camera; the floor is background
+    assert 1.3 < float(np.median(frame.depth_m[panel])) < 1.8
+    assert frame.segmentation[-1, 0] == 0

@@ -174,3 +174,15 @@ def test_the_latch_holds_the_door_until_the_lever_is_turned(
     assert sim.joint_position(DOOR_HINGE_JOINT) > 0.2
     truth = sim.ground_truth_message()
     assert DOOR_HINGE_JOINT in truth.world_joint_names
+
+
+def test_an_open_door_starts_unlatched_at_its_angle_and_rests_there(standing_hold) -> None:
+    sim = Simulation("door", seed=1, hinge="RIGHT", opening="PULL", open_angle_deg=40.0)
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0))
+    sim.apply(standing_hold(sim, 0))
+    for _ in range(250):
+        sim.step()
+    assert sim.latch_engaged is False
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0), abs=0.01)
+    sim.reset()
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0))
