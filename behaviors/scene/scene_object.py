@@ -37,8 +37,18 @@ class SceneObject(FieldHolder):
         "UNKNOWN",
         "a door frame's hinge side and opening direction, as perceived",
     )
+    hinge_side = StatusSpec(
+        "hingeSide",
+        Choice("UNKNOWN", "LEFT", "RIGHT"),
+        "UNKNOWN",
+        "a door panel's or frame's hinge side seen from the approach; the lever is opposite",
+    )
     open_angle_in_degrees = StatusSpec(
-        "openAngleInDegrees", ANGLE, 0.0, "a door frame's panel angle from closed [deg]"
+        "openAngleInDegrees",
+        ANGLE,
+        0.0,
+        "a door frame's signed panel yaw about its hinge from closed, counter-clockwise "
+        "seen from above [deg]",
     )
     frozen = FieldSpec(
         "frozen",

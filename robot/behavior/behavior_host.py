@@ -15,6 +15,7 @@ from behaviors.sync.tree_replica import TreeReplica
 from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.perception_feed import PerceptionFeed
 from robot.behavior.root_executor import RootExecutor
 from robot.model.robot_description import load_robot_description
 from robot.process.heartbeat_publisher import HeartbeatPublisher
@@ -30,7 +31,8 @@ class BehaviorHost:
     Each tick merges what operators sent, runs the tree (``RootExecutor``), and publishes the
     tree and the behavior scene. AI2R nodes take goto requests from AI2R_COMMAND and publish
     their status through the outbox. Leaf types whose executor is not built yet fail when
-    started, saying so; the scene stays empty until perception fills it.
+    started, saying so. Perception's detections become persistent objects in the scene
+    (``PerceptionFeed``); scene actions derive door panels, door frames and tables from them.
 
     Args:
         lc: the LCM handle.
@@ -50,6 +52,7 @@ class BehaviorHost:
         self.robot_frames = RobotFrames(load_robot_description())
         self.feedback = ControllerFeedback(lc, on_state=self._update_frames)
         self.ai2r_inbox = AI2RCommandInbox(lc)
+        self.perception = PerceptionFeed(lc)
         self.lc = lc
         self.progress: list[tuple[float, str, str]] = []
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
@@ -69,6 +72,7 @@ class BehaviorHost:
         self.context.now_s = replica.now_s
         self.context.preview = bool(replica.control.preview_mode)
         self.feedback.fill(self.context)
+        self.perception.fill(self.context)
         self.ai2r_inbox.fill(self.context)
         self.executor.tick(self.context)
         for channel, message in self.context.outbox:

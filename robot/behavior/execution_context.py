@@ -26,6 +26,10 @@ class ExecutionContext:
         controller_status: the newest ``controller_status_t``, or None.
         footstep_events: ``footstep_status_t`` messages received since the last tick.
         scene: the robot's behavior scene (a ``SceneReplica``), or None where there is none.
+        point_cloud: the newest world point cloud from perception (a ``ScenePointCloud``), or
+            None before the first.
+        last_detections_time_s: robot time of the newest DETECTIONS from perception, None before
+            the first [s].
         preview: actions show what they would do and command nothing.
         outbox: (channel, LCM message) pairs to publish after the tick.
         jump_to: set by a goto: the name of the node execution continues at ("Next" for none).
@@ -50,6 +54,8 @@ class ExecutionContext:
     controller_status: Any = None
     footstep_events: list[Any] = field(default_factory=list)
     scene: Any = None
+    point_cloud: Any = None
+    last_detections_time_s: float | None = None
     preview: bool = False
     outbox: list[tuple[str, Any]] = field(default_factory=list)
     jump_to: str | None = None

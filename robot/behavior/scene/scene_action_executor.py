@@ -19,9 +19,19 @@ from lcmtypes import channels, perception_config_t
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.scene.perceived_objects import (
+    NotPerceivedYet,
+    PerceivedObject,
+    approach_table,
+    door_frame,
+    door_panel,
+)
+from robot.scene.detection_scene_writer import pose_record
 
 COMPOSITE = ("APPROACH_FRAME", "HYBRID_FRAME")
 WORLD = "World"
+# perception's newest detections older than this mean it is not running [s]
+PERCEPTION_SILENT_S = 1.0
 
 
 class SceneActionExecutor(ActionExecutor):
@@ -31,10 +41,15 @@ class SceneActionExecutor(ActionExecutor):
       frame A toward frame B (yaw only, z up) with its origin ``approachDistance`` short of B at
       A's height; a HYBRID_FRAME has A's position and B's orientation. Sources may themselves be
       composite frames (layering).
-    - Perceived objects (YOLO_ONLY, DOOR_PANEL, DOOR_FRAME, APPROACH_TABLE) come from the robot's
-      behavior scene, which perception fills: setting one up waits until the scene holds it
-      established with at least ``minimumHistorySize`` detections, then puts its frame in the
-      frame tree; it fails after ``timeout``.
+    - Perceived objects come from the robot's behavior scene, which perception fills. A
+      YOLO_ONLY object waits until the scene holds it established with at least
+      ``minimumHistorySize`` detections. Derived objects (``perceived_objects``) wait for their
+      sources: a DOOR_PANEL for the mechanism (frameNameA) and panel (frameNameB) detections, a
+      DOOR_FRAME for the door panel object (frameNameA) and a point cloud newer than the action's
+      start, an APPROACH_TABLE for such a cloud; the action then writes the object into the scene.
+      Either way the object's frame goes into the frame tree, where composite frames can layer
+      on it; a frozen object keeps the pose it has. After ``timeout`` the action fails with what
+      was missing, and whether perception is running at all.
     - REFRESH_OBJECT re-reads a perceived object's pose, FREEZE_OBJECT / FREEZE_SCENE stop
       detections moving objects, DELETE_OBJECT and CLEAR_SCENE remove objects and their frames,
       CONFIGURE_DETECTION sends the detection model (and class) to perception.
@@ -76,32 +91,62 @@ class SceneActionExecutor(ActionExecutor):
         definition = self.state.definition
         assert isinstance(definition, SceneActionDefinition)
         action = definition.scene_action_type
-        if not (
-            action in ("SETUP_OBJECT", "REFRESH_OBJECT")
-            and definition.scene_object_definition["objectType"] not in COMPOSITE
-        ):
+        spec = definition.scene_object_definition
+        object_type = str(spec["objectType"])
+        if action not in ("SETUP_OBJECT", "REFRESH_OBJECT") or object_type in COMPOSITE:
             return ActionOutcome.SUCCEEDED
         name = self._object_name(definition)
-        item = self._scene(context).objects.get(name)
-        if item is not None:
-            self.state.history_size = int(item.history_size)
-        if (
-            item is None
-            or not item.is_established
-            or (item.history_size < definition.minimum_history_size)
-        ):
+        scene = self._scene(context)
+        try:
+            existing = scene.objects.get(name)
+            if existing is not None:
+                self.state.history_size = int(existing.history_size)
+            if object_type == "YOLO_ONLY" or (existing is not None and existing.frozen):
+                if existing is None or not existing.is_established:
+                    raise NotPerceivedYet(f"no established '{name}' in the behavior scene")
+                if existing.history_size < definition.minimum_history_size:
+                    raise NotPerceivedYet(
+                        f"'{name}' has {existing.history_size} detections, fewer than "
+                        f"{definition.minimum_history_size}"
+                    )
+                parent, pose = str(existing.parent_frame_name), _pose(existing.pose).to_se3()
+            else:
+                perceived = self._perceive(context, object_type, spec)
+                pose_in_world = Pose3D.from_se3(perceived.pose_in_world)
+                scene.put(
+                    name,
+                    object_type=object_type,
+                    parent_frame_name=WORLD,
+                    pose=pose_record(pose_in_world),
+                    is_established=True,
+                    **perceived.status,
+                )
+                self.state.history_size = int(perceived.status.get("history_size", 1))
+                parent, pose = WORLD, perceived.pose_in_world
+        except NotPerceivedYet as reason:
             if context.now_s - self.start_s >= definition.timeout:
                 self.state.log(
                     "ERROR",
-                    f"no established '{name}' in the behavior scene after "
-                    f"{definition.timeout:g} s (is perception running?)",
+                    f"'{name}' not perceived after {definition.timeout:g} s: {reason}; "
+                    f"{_perception_health(context)}",
                     context.now_s,
                 )
                 return ActionOutcome.FAILED
             return ActionOutcome.RUNNING
-        self._put_frame(context, name, str(item.parent_frame_name), _pose(item.pose).to_se3())
+        self._put_frame(context, name, parent, pose)
         self.state.object_established = True
         return ActionOutcome.SUCCEEDED
+
+    def _perceive(
+        self, context: ExecutionContext, object_type: str, spec: Mapping[str, Any]
+    ) -> PerceivedObject:
+        definition = self.state.definition
+        assert isinstance(definition, SceneActionDefinition)
+        if object_type == "DOOR_PANEL":
+            return door_panel(context, spec, int(definition.minimum_history_size), self.start_s)
+        if object_type == "DOOR_FRAME":
+            return door_frame(context, spec, self.start_s)
+        return approach_table(context, spec, self.start_s)
 
     @staticmethod
     def _object_name(definition: SceneActionDefinition) -> str:
@@ -148,12 +193,11 @@ class SceneActionExecutor(ActionExecutor):
         self._put_frame(context, name, WORLD, frame_in_world)
         scene = context.scene
         if scene is not None and scene.role is ReplicaRole.ROBOT:
-            pose = Pose3D.from_se3(frame_in_world)
             scene.put(
                 name,
                 object_type=spec["objectType"],
                 parent_frame_name=WORLD,
-                pose=_record(pose),
+                pose=pose_record(Pose3D.from_se3(frame_in_world)),
                 is_established=True,
             )
         self.state.object_established = True
@@ -183,12 +227,11 @@ def _pose(record: Mapping[str, float]) -> Pose3D:
     )
 
 
-def _record(pose: Pose3D) -> dict[str, float]:
-    return {
-        "x": pose.x,
-        "y": pose.y,
-        "z": pose.z,
-        "yawInDegrees": pose.yaw_deg,
-        "pitchInDegrees": pose.pitch_deg,
-        "rollInDegrees": pose.roll_deg,
-    }
+def _perception_health(context: ExecutionContext) -> str:
+    last_s = context.last_detections_time_s
+    if last_s is None:
+        return "no DETECTIONS have arrived from perception (is bin/perception running?)"
+    age_s = context.now_s - last_s
+    if age_s > PERCEPTION_SILENT_S:
+        return f"perception's newest DETECTIONS are {age_s:.1f} s old (is bin/perception running?)"
+    return "perception is running"

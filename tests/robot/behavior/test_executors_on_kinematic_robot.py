@@ -444,7 +444,8 @@ def test_scene_action_without_perception_fails_and_says_why() -> None:
     executor = session.executor
     assert executor is not None and not session.succeeded
     assert executor.leaves[0].recent_log_messages[-1]["message"] == (
-        "no established 'Cup' in the behavior scene after 0.5 s (is perception running?)"
+        "'Cup' not perceived after 0.5 s: no established 'Cup' in the behavior scene; "
+        "no DETECTIONS have arrived from perception (is bin/perception running?)"
     )
 
 

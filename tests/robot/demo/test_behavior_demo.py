@@ -18,8 +18,8 @@ def test_a_behavior_that_needs_perception_fails_and_says_why() -> None:
     run = run_behavior(BehaviorFileLoader().load("table/ApproachTable.json").root, echo=False)
     assert not run.succeeded
     assert run.failures == [
-        "Find table edge: no established 'TableEdge' in the behavior scene after 3 s "
-        "(is perception running?)"
+        "Find table edge: 'TableEdge' not perceived after 3 s: no point cloud from perception "
+        "yet; no DETECTIONS have arrived from perception (is bin/perception running?)"
     ]
 
 

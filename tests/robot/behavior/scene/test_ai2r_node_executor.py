@@ -235,7 +235,8 @@ def test_status_reports_failures_with_their_messages() -> None:
     status = runner.status()
     assert status.failed_nodes == ["look"]
     assert status.failure_messages == [
-        "no established 'Cup' in the behavior scene after 0.2 s (is perception running?)"
+        "'Cup' not perceived after 0.2 s: no established 'Cup' in the behavior scene; "
+        "no DETECTIONS have arrived from perception (is bin/perception running?)"
     ]
     assert runner.control.automatic_execution is False
 

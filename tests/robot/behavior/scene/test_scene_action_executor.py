@@ -149,9 +149,17 @@ def test_a_perceived_object_is_set_up_once_the_scene_has_it_established(
 def test_a_perceived_object_that_never_appears_fails_after_the_timeout(
     context: ExecutionContext,
 ) -> None:
-    executor = make("SETUP_OBJECT", objectType="DOOR_PANEL", objectName="DoorPanel")
+    executor = make(
+        "SETUP_OBJECT",
+        objectType="DOOR_PANEL",
+        objectName="DoorPanel",
+        frameNameA="door_lever",
+        frameNameB="door_panel",
+    )
     assert run(executor, context, seconds=5.0) is ActionOutcome.FAILED
-    assert "no established 'DoorPanel'" in executor.state.recent_log_messages[-1]["message"]
+    message = executor.state.recent_log_messages[-1]["message"]
+    assert message.startswith("'DoorPanel' not perceived after 2 s: no established 'door_lever'")
+    assert "is bin/perception running?" in message
     assert context.now_s >= 2.0
 
 

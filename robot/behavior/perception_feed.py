@@ -1,0 +1,77 @@
+"""The LCM edge that feeds the behavior scene from perception: DETECTIONS and POINT_CLOUD."""
+
+from __future__ import annotations
+
+import logging
+from collections import Counter
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from lcmtypes import channels, detection_list_t, point_cloud_t
+from robot.behavior.execution_context import ExecutionContext
+from robot.scene.detection_scene_writer import DetectionSceneWriter
+from robot.scene.persistent_detection import DetectionSettings
+from robot.scene.persistent_detections import Observation, PersistentDetections
+from robot.scene.scene_point_cloud import ScenePointCloud, from_message
+
+LOG = logging.getLogger(__name__)
+
+
+class PerceptionFeed:
+    """Turns perception's messages into persistent detections, scene objects and the cloud.
+
+    Each tick, the detection lists received since the last one feed the persistent detections
+    (their capture utime is their robot time), the established objects are written into the
+    scene, and the newest point cloud is handed to the tick's context for the scene actions
+    that search it (door frame, approach table). Bad messages are counted and dropped.
+
+    Args:
+        lc: the LCM handle.
+        settings: the persistent detections' matching and acceptance.
+    """
+
+    def __init__(self, lc: Any, settings: DetectionSettings = DetectionSettings()) -> None:
+        self.tracker = PersistentDetections(settings)
+        self.writer = DetectionSceneWriter(self.tracker)
+        self.point_cloud: ScenePointCloud | None = None
+        self.last_detections_time_s: float | None = None
+        self.rejected: Counter[str] = Counter()
+        self._detections: list[Any] = []
+        lc.subscribe(channels.DETECTIONS, self._decoded(detection_list_t, self._detections.append))
+        lc.subscribe(channels.POINT_CLOUD, self._decoded(point_cloud_t, self._cloud))
+
+    def _decoded(self, message_type: Any, handler: Callable[[Any], None]) -> Callable[..., None]:
+        def receive(channel: str, data: bytes) -> None:
+            try:
+                message = message_type.decode(data)
+                handler(message)
+            except ValueError as error:
+                self.rejected[channel] += 1
+                LOG.warning("dropped a %s message: %s", channel, error)
+
+        return receive
+
+    def _cloud(self, message: Any) -> None:
+        self.point_cloud = from_message(message)
+
+    def fill(self, context: ExecutionContext) -> None:
+        """Feed the received detections into the scene and the newest cloud into the context."""
+        received, self._detections = self._detections, []
+        for message in received:
+            observations = [
+                Observation(
+                    str(d.class_name),
+                    float(d.confidence),
+                    np.array([d.centroid.x, d.centroid.y, d.centroid.z]),
+                )
+                for d in message.detections
+                if d.has_centroid
+            ]
+            self.tracker.add(message.utime / 1e6, observations)
+            self.last_detections_time_s = message.utime / 1e6
+        if context.scene is not None:
+            self.writer.write(context.scene, context.now_s)
+        context.point_cloud = self.point_cloud
+        context.last_detections_time_s = self.last_detections_time_s

@@ -1,0 +1,229 @@
+"""The door frame from the door panel and the point cloud: latch post, hinge, angle, door type.
+
+Frame convention (shared with the door behaviors, see ``behaviors/library/door``): origin on the
+ground at the hinge axis; x horizontal, normal to the closed panel, pointing through the doorway
+away from the side the robot approaches from; z up; y = z × x. So for a door hinged on the
+robot's left the doorway's centre is at y ≈ -0.45 m, for one hinged on its right at y ≈ +0.45 m.
+The open angle is the panel's yaw about the hinge axis from closed, counter-clockwise positive
+seen from above: a left-hinged door opens positive when pushed, a right-hinged one negative.
+
+The search (after IHMC's ``BehaviorTreeSceneDoorFrameExecutor``): a nominal hinge a fixed
+distance along the panel from the lever; a vertical capsule swept in yaw about it at the
+latch post's radius counts the cloud's points (the panel's own points removed) and the best
+yaw is the latch-side post, which does not move when the door opens. An open door (beyond
+``decide_angle_deg``) is push or pull by the sign of its angle; a closed one by a recess
+capsule: a push door's panel sits behind the frame's face, a pull door's is flush with it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from robot.scene.capsule_counter import count_in_vertical_capsules
+from robot.scene.door_panel_estimate import DoorPanelEstimate, frame_from_x
+
+FloatArray = npt.NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class DoorModel:
+    """The nominal door the search assumes, and the search's own parameters.
+
+    Attributes:
+        hinge_along_panel_m: hinge axis from the lever's centroid along the panel [m].
+        panel_thickness_m: the hinge axis lies on the panel face the door opens toward [m].
+        post_radius_m: latch post centre from the hinge axis [m].
+        post_face_depth_m: the latch post's visible face from the hinge axis across the
+            doorway, toward the approach side, for a push door (a pull door's is flush) [m].
+        sweep_step_rad: yaw step of the sweep [rad].
+        sweep_limit_rad: the sweep covers ± this from the panel's direction [rad].
+        capsule_half_height_m: the capsule's segment spans ± this about the lever's height [m].
+        capsule_radius_m: [m].
+        recess_depth_m: the recess capsule's centre behind the latch post's visible face [m].
+        recess_radius_m: [m].
+        decide_angle_deg: beyond this the open angle's sign decides push or pull [deg].
+        default_face_offset_m: the panel face behind the lever when no face was fitted [m].
+    """
+
+    hinge_along_panel_m: float = 0.755
+    panel_thickness_m: float = 0.04
+    post_radius_m: float = 0.945
+    post_face_depth_m: float = 0.12
+    sweep_step_rad: float = math.pi / 96.0
+    sweep_limit_rad: float = math.pi / 2.0
+    capsule_half_height_m: float = 0.3
+    capsule_radius_m: float = 0.07
+    recess_depth_m: float = 0.08
+    recess_radius_m: float = 0.03
+    decide_angle_deg: float = 7.0
+    default_face_offset_m: float = 0.06
+
+
+class DoorFrameEstimate(NamedTuple):
+    """A door frame as perceived.
+
+    Attributes:
+        pose_in_world: the door frame (origin at the hinge on the ground).
+        door_type: ``LEFT_PUSH``, ``LEFT_PULL``, ``RIGHT_PUSH`` or ``RIGHT_PULL``.
+        hinge_side: ``LEFT`` or ``RIGHT``.
+        open_angle_deg: signed open angle [deg].
+        post_points: points in the best sweep capsule [-].
+        recess_points: points in the recess capsule, or -1 when the angle decided [-].
+    """
+
+    pose_in_world: pin.SE3
+    door_type: str
+    hinge_side: str
+    open_angle_deg: float
+    post_points: int
+    recess_points: int
+
+
+class LatchPostNotFound(ValueError):
+    """No sweep capsule held enough points: the latch post is not in the cloud."""
+
+
+def _rotate_z(vector: FloatArray, angle_rad: float) -> FloatArray:
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([c * vector[0] - s * vector[1], s * vector[0] + c * vector[1], 0.0])
+
+
+def _signed_angle(from_vector: FloatArray, to_vector: FloatArray) -> float:
+    cross = from_vector[0] * to_vector[1] - from_vector[1] * to_vector[0]
+    return math.atan2(float(cross), float(np.dot(from_vector[:2], to_vector[:2])))
+
+
+def _away_normal(closed_direction: FloatArray, away: FloatArray) -> FloatArray:
+    # the doorway's x: normal to the closed panel, pointing away from the approach side
+    x_frame = np.array([-closed_direction[1], closed_direction[0], 0.0])
+    return x_frame if float(np.dot(x_frame[:2], away[:2])) >= 0.0 else -x_frame
+
+
+def estimate_door_frame(
+    panel: DoorPanelEstimate,
+    points_m: FloatArray,
+    viewpoint_m: FloatArray,
+    ground_z_m: float,
+    point_threshold: int,
+    model: DoorModel = DoorModel(),
+    backend: str = "torch",
+) -> DoorFrameEstimate:
+    """The door frame of a perceived door panel.
+
+    Args:
+        panel: the door panel (its frame, away normal and face).
+        points_m: N x 3 world points [m].
+        viewpoint_m: where the camera is, on the approach side, in world [m].
+        ground_z_m: the ground's height [m].
+        point_threshold: the fewest points in the best capsule that count as the post [-].
+        model: the nominal door and the search parameters.
+        backend: the capsule counter's, ``torch`` or ``numpy``.
+
+    Raises:
+        LatchPostNotFound: no capsule reached ``point_threshold``.
+    """
+    lever = panel.pose_in_world.translation
+    x_panel = panel.pose_in_world.rotation[:, 0]
+    normal = panel.away_normal
+    face = panel.face_offset_m if panel.face_offset_m is not None else model.default_face_offset_m
+    hinge_on_face = lever + model.hinge_along_panel_m * x_panel + face * normal
+    pivot = hinge_on_face + 0.5 * model.panel_thickness_m * normal
+    points = np.asarray(points_m, dtype=float)
+    relative = points - lever
+    # the panel's face and its free edge (its thickness) are not the post
+    across = relative @ normal - face
+    along = relative @ x_panel
+    on_panel = (
+        (across > -0.03)
+        & (across < model.panel_thickness_m + 0.03)
+        & (along > -0.085)
+        & (along < model.hinge_along_panel_m + 0.1)
+    )
+    points = points[~on_panel]
+
+    steps = int(round(model.sweep_limit_rad / model.sweep_step_rad))
+    yaws = np.arange(-steps, steps + 1) * model.sweep_step_rad
+    toward_latch = -x_panel
+    directions = np.stack([_rotate_z(toward_latch, yaw) for yaw in yaws])
+    centers = pivot[:2] + model.post_radius_m * directions[:, :2]
+    z_low = float(lever[2]) - model.capsule_half_height_m
+    z_high = float(lever[2]) + model.capsule_half_height_m
+    counts = count_in_vertical_capsules(
+        points, centers, z_low, z_high, model.capsule_radius_m, backend
+    )
+    best = int(np.argmax(counts))
+    if counts[best] < point_threshold:
+        raise LatchPostNotFound(
+            f"no latch post: the best of {len(yaws)} capsules held {int(counts[best])} points, "
+            f"fewer than the threshold {point_threshold}"
+        )
+    closed_direction = directions[best]
+    away = pivot - np.asarray(viewpoint_m, dtype=float)
+    x_frame = _away_normal(closed_direction, away)
+    open_angle = _signed_angle(closed_direction, toward_latch)
+
+    center = centers[best]
+    horizontal = points[:, :2] - center
+    in_post = (np.einsum("ij,ij->i", horizontal, horizontal) <= model.capsule_radius_m**2) & (
+        (points[:, 2] >= z_low) & (points[:, 2] <= z_high)
+    )
+    post_points = points[in_post]
+    recess_points = -1
+    if abs(math.degrees(open_angle)) > model.decide_angle_deg:
+        free_end_motion = toward_latch - closed_direction
+        push = float(np.dot(free_end_motion, x_frame)) > 0.0
+    else:
+        post_face = float(np.percentile((post_points - pivot) @ x_frame, 10))
+        recess_center = (
+            pivot
+            + 0.55 * model.post_radius_m * closed_direction
+            + (post_face + model.recess_depth_m) * x_frame
+        )
+        recess_points = int(
+            count_in_vertical_capsules(
+                np.asarray(points_m, dtype=float),
+                recess_center[None, :2],
+                z_low,
+                z_high,
+                model.recess_radius_m,
+                backend,
+            )[0]
+        )
+        push = recess_points >= point_threshold / 2
+
+    # which panel face the robot sees: the one that faced it when closed, or (a door swung
+    # far toward it) the other; the hinge axis lies on the face the door opens toward
+    sees_near_face = float(np.dot(-normal, _rotate_z(-x_frame, open_angle))) > 0.0
+    behind_face = model.panel_thickness_m if push == sees_near_face else 0.0
+    hinge = hinge_on_face + behind_face * normal
+
+    # the closed direction from the true hinge to the post's visible face, corrected for how far
+    # that face stands toward the approach side
+    face_depth = model.post_face_depth_m if push else 0.0
+    post_center = post_points[:, :2].mean(axis=0) if len(post_points) else center
+    to_post = post_center - hinge[:2]
+    correction = math.atan2(face_depth, model.post_radius_m)
+    sign = 1.0 if float(np.cross(np.append(to_post, 0.0), x_frame)[2]) > 0.0 else -1.0
+    closed_direction = _rotate_z(np.append(to_post, 0.0), sign * correction)
+    closed_direction /= np.linalg.norm(closed_direction)
+    x_frame = _away_normal(closed_direction, away)
+    open_angle = _signed_angle(closed_direction, toward_latch)
+
+    left = np.array([-x_frame[1], x_frame[0], 0.0])
+    hinge_side = "RIGHT" if float(np.dot(closed_direction, left)) > 0.0 else "LEFT"
+    door_type = f"{hinge_side}_{'PUSH' if push else 'PULL'}"
+    origin = np.array([hinge[0], hinge[1], ground_z_m])
+    return DoorFrameEstimate(
+        frame_from_x(origin, x_frame),
+        door_type,
+        hinge_side,
+        math.degrees(open_angle),
+        int(counts[best]),
+        recess_points,
+    )
