@@ -39,7 +39,7 @@ class PerceptionFeed:
         self.last_detections_time_s: float | None = None
         self.rejected: Counter[str] = Counter()
         self._detections: list[Any] = []
-        lc.subscribe(channels.DETECTIONS, self._decoded(detection_list_t, self._detections.append))
+        lc.subscribe(channels.DETECTIONS, self._decoded(detection_list_t, self._detection_list))
         lc.subscribe(channels.POINT_CLOUD, self._decoded(point_cloud_t, self._cloud))
 
     def _decoded(self, message_type: Any, handler: Callable[[Any], None]) -> Callable[..., None]:
@@ -52,6 +52,9 @@ class PerceptionFeed:
                 LOG.warning("dropped a %s message: %s", channel, error)
 
         return receive
+
+    def _detection_list(self, message: Any) -> None:
+        self._detections.append(message)
 
     def _cloud(self, message: Any) -> None:
         self.point_cloud = from_message(message)

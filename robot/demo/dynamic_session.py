@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping
+from typing import Any
 
 import lcm
 import pinocchio as pin
@@ -15,6 +17,7 @@ from robot.control.wholebody.controller_session import ControllerSession
 from robot.demo.robot_session import RobotSession
 from robot.estimation.estimator_process import EstimatorProcess
 from robot.model.robot_description import load_robot_description
+from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.sim_process import SimProcess
 from robot.sim.simulation import Simulation
 from robot.state.robot_frames import RobotFrames, from_state_message
@@ -48,6 +51,9 @@ class DynamicSession(RobotSession):
         seed: seeds the world's random draws.
         solver: the controller's QP solver, ``quadprog`` or ``osqp``.
         settle_s: sim time the controller balances alone before the host starts [s].
+        world_params: parameters of the world (``robot.model.worlds``).
+        camera_rate_hz: head camera captures per second of sim time; 0 renders none.
+        renderer_factory: builds the camera renderer for the world's model.
     """
 
     kind = "dynamic"
@@ -62,6 +68,9 @@ class DynamicSession(RobotSession):
         seed: int = 0,
         solver: str = "quadprog",
         settle_s: float = DEFAULT_SETTLE_S,
+        world_params: Mapping[str, Any] | None = None,
+        camera_rate_hz: float = 0.0,
+        renderer_factory: Callable[[Any], CameraRenderer] | None = None,
     ) -> None:
         if not settle_s >= 0.0:
             raise ValueError(f"settle time must not be negative, got {settle_s} s")
@@ -69,9 +78,10 @@ class DynamicSession(RobotSession):
         description = load_robot_description()
         self.sim_process = SimProcess(
             lc,
-            Simulation(world, seed, description=description),
+            Simulation(world, seed, description=description, **dict(world_params or {})),
             command_timeout_s=COMMAND_TIMEOUT_S,
-            camera_rate_hz=0.0,
+            camera_rate_hz=camera_rate_hz,
+            renderer_factory=renderer_factory,
         )
         self.estimator_process = EstimatorProcess(lc, description)
         self.controller_process = ControllerProcess(lc, description, solver=solver)

@@ -13,6 +13,7 @@ import shutil
 import sys
 
 from robot.scenario.behavior_scenario import BEHAVIOR_STACK, BehaviorScenario
+from robot.scenario.door_perception_scenario import DOOR_PERCEPTION_STACK, DoorPerceptionScenario
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_registry import SCENARIOS, scenario
@@ -134,6 +135,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if definition.stack == BEHAVIOR_STACK:
             result = BehaviorScenario(definition, params, strings, seed=args.seed).run()
+        elif definition.stack == DOOR_PERCEPTION_STACK:
+            result = DoorPerceptionScenario(definition, params, strings, seed=args.seed).run()
         else:
             result = ScenarioRunner(definition, params, seed=args.seed).run()
     except ScenarioError as error:
