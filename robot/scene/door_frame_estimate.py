@@ -10,8 +10,11 @@ seen from above: a left-hinged door opens positive when pushed, a right-hinged o
 The search (after IHMC's ``BehaviorTreeSceneDoorFrameExecutor``): a nominal hinge a fixed
 distance along the panel from the lever; a vertical capsule swept in yaw about it at the
 latch post's radius counts the cloud's points (the panel's own points removed) and the best
-yaw is the latch-side post, which does not move when the door opens. An open door (beyond
-``decide_angle_deg``) is push or pull by the sign of its angle; a closed one by a recess
+yaw is the latch-side post, which does not move when the door opens. When the door's header
+(the frame's top beam) is in view, a line fitted to it gives the closed panel's direction more
+precisely than the post's few points, and it stands in for a post that a door swung toward
+the robot hides (a post found off the header's line is taken for something else). An open door
+(beyond ``decide_angle_deg``) is push or pull by the sign of its angle; a closed one by a recess
 capsule: a push door's panel sits behind the frame's face, a pull door's is flush with it.
 """
 
@@ -49,6 +52,11 @@ class DoorModel:
         recess_radius_m: [m].
         decide_angle_deg: beyond this the open angle's sign decides push or pull [deg].
         default_face_offset_m: the panel face behind the lever when no face was fitted [m].
+        header_heights_m: the door header's face spans these heights above the ground [m].
+        header_reach_m: header points are looked for this far from the hinge [m].
+        header_min_points: fewer header points are no header [-].
+        header_agreement_deg: a latch post further than this off the header's line is not the
+            post (a door swung toward the robot hides it) [deg].
     """
 
     hinge_along_panel_m: float = 0.755
@@ -63,6 +71,10 @@ class DoorModel:
     recess_radius_m: float = 0.03
     decide_angle_deg: float = 7.0
     default_face_offset_m: float = 0.06
+    header_heights_m: tuple[float, float] = (2.07, 2.14)
+    header_reach_m: float = 1.3
+    header_min_points: int = 80
+    header_agreement_deg: float = 15.0
 
 
 class DoorFrameEstimate(NamedTuple):
@@ -158,12 +170,23 @@ def estimate_door_frame(
         points, centers, z_low, z_high, model.capsule_radius_m, backend
     )
     best = int(np.argmax(counts))
-    if counts[best] < point_threshold:
+    found_post = bool(counts[best] >= point_threshold)
+    header = _header_direction(points, pivot, ground_z_m, model)
+    if header is not None and float(np.dot(header, toward_latch)) < 0.0:
+        header = -header
+    if (
+        found_post
+        and header is not None
+        and abs(_signed_angle(header, directions[best])) > math.radians(model.header_agreement_deg)
+    ):
+        found_post = False  # what the sweep found is off the doorway's line: not the post
+    use_header = header is not None
+    if not found_post and header is None:
         raise LatchPostNotFound(
             f"no latch post: the best of {len(yaws)} capsules held {int(counts[best])} points, "
-            f"fewer than the threshold {point_threshold}"
+            f"fewer than the threshold {point_threshold}, and no door header in view"
         )
-    closed_direction = directions[best]
+    closed_direction = header if use_header and header is not None else directions[best]
     away = pivot - np.asarray(viewpoint_m, dtype=float)
     x_frame = _away_normal(closed_direction, away)
     open_angle = _signed_angle(closed_direction, toward_latch)
@@ -173,9 +196,14 @@ def estimate_door_frame(
     in_post = (np.einsum("ij,ij->i", horizontal, horizontal) <= model.capsule_radius_m**2) & (
         (points[:, 2] >= z_low) & (points[:, 2] <= z_high)
     )
-    post_points = points[in_post]
+    post_points = points[in_post] if found_post else points[:0]
     recess_points = -1
-    if abs(math.degrees(open_angle)) > model.decide_angle_deg:
+    closed = abs(math.degrees(open_angle)) <= model.decide_angle_deg
+    if closed and not len(post_points):
+        raise LatchPostNotFound(
+            "the door looks closed but its latch post is hidden: the recess check needs it"
+        )
+    if not closed:
         free_end_motion = toward_latch - closed_direction
         push = float(np.dot(free_end_motion, x_frame)) > 0.0
     else:
@@ -203,6 +231,8 @@ def estimate_door_frame(
     behind_face = model.panel_thickness_m if push == sees_near_face else 0.0
     hinge = hinge_on_face + behind_face * normal
 
+    if use_header and header is not None:
+        return _result(hinge, header, away, toward_latch, push, ground_z_m, counts[best], -1)
     # the closed direction from the true hinge to the post's visible face, corrected for how far
     # that face stands toward the approach side
     face_depth = model.post_face_depth_m if push else 0.0
@@ -212,9 +242,23 @@ def estimate_door_frame(
     sign = 1.0 if float(np.cross(np.append(to_post, 0.0), x_frame)[2]) > 0.0 else -1.0
     closed_direction = _rotate_z(np.append(to_post, 0.0), sign * correction)
     closed_direction /= np.linalg.norm(closed_direction)
+    return _result(
+        hinge, closed_direction, away, toward_latch, push, ground_z_m, counts[best], recess_points
+    )
+
+
+def _result(
+    hinge: FloatArray,
+    closed_direction: FloatArray,
+    away: FloatArray,
+    toward_latch: FloatArray,
+    push: bool,
+    ground_z_m: float,
+    post_points: int,
+    recess_points: int,
+) -> DoorFrameEstimate:
     x_frame = _away_normal(closed_direction, away)
     open_angle = _signed_angle(closed_direction, toward_latch)
-
     left = np.array([-x_frame[1], x_frame[0], 0.0])
     hinge_side = "RIGHT" if float(np.dot(closed_direction, left)) > 0.0 else "LEFT"
     door_type = f"{hinge_side}_{'PUSH' if push else 'PULL'}"
@@ -224,6 +268,30 @@ def estimate_door_frame(
         door_type,
         hinge_side,
         math.degrees(open_angle),
-        int(counts[best]),
+        int(post_points),
         recess_points,
     )
+
+
+def _header_direction(
+    points: FloatArray, pivot: FloatArray, ground_z_m: float, model: DoorModel
+) -> FloatArray | None:
+    """The door header's direction seen from above (a line fitted to its face), or None."""
+    low, high = model.header_heights_m
+    relative = points - pivot
+    near = (
+        (points[:, 2] >= ground_z_m + low)
+        & (points[:, 2] <= ground_z_m + high)
+        & (np.hypot(relative[:, 0], relative[:, 1]) <= model.header_reach_m)
+    )
+    flat = relative[near][:, :2]
+    for _ in range(3):
+        if len(flat) < model.header_min_points:
+            return None
+        center = flat.mean(axis=0)
+        _, singular, vt = np.linalg.svd(flat - center, full_matrices=False)
+        residual = (flat - center) @ np.array([-vt[0][1], vt[0][0]])
+        flat = flat[np.abs(residual) < 0.03]
+    if len(flat) < model.header_min_points or singular[1] > 0.2 * singular[0]:
+        return None
+    return np.array([vt[0][0], vt[0][1], 0.0])
