@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import logging
 import signal
-import struct
 import subprocess
 import time
 from collections.abc import Callable
@@ -12,7 +11,8 @@ from pathlib import Path
 from typing import Any
 
 from behaviors.fields.replica_role import ReplicaRole
-from lcmtypes import behavior_tree_t, channels, heartbeat_t
+from behaviors.sync.tree_message_sender import peek_sender
+from lcmtypes import channels, heartbeat_t
 from robot.logs.log_sidecar import LogSidecar, SeenProcess
 from robot.process.child_process import die_with_parent
 from robot.process.heartbeat_publisher import HeartbeatPublisher
@@ -21,8 +21,6 @@ LOG = logging.getLogger(__name__)
 SIDECAR_EVERY_S = 1.0
 LOOP_RATE_HZ = 10.0
 STOP_TIMEOUT_S = 4.0
-_TREE_FINGERPRINT = behavior_tree_t._get_packed_fingerprint()
-_TREE_SENDER = struct.Struct(">qqb")  # behavior_tree_t's first fields: utime, sender id, role
 
 
 class LogRecorder:
@@ -133,10 +131,10 @@ class LogRecorder:
             self.sidecar.processes.append(SeenProcess(*key, first_heard_s=self.wall_clock()))
 
     def _on_tree(self, channel: str, data: bytes) -> None:
-        # only the first fields are read: a whole tree decode per publication is not needed
-        if len(data) < 8 + _TREE_SENDER.size or data[:8] != _TREE_FINGERPRINT:
+        sender = peek_sender(data)
+        if sender is None:
             self.undecodable += 1
             return
-        _, sender_id, role = _TREE_SENDER.unpack_from(data, 8)
-        if role == ReplicaRole.ROBOT and sender_id not in self.sidecar.robot_ids:
+        sender_id, role = sender
+        if role is ReplicaRole.ROBOT and sender_id not in self.sidecar.robot_ids:
             self.sidecar.robot_ids.append(sender_id)

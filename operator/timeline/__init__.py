@@ -1,0 +1,1 @@
+"""The timeline of a recorded run: the robot's tree, state and camera at any time of a log."""

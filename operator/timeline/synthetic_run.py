@@ -1,0 +1,115 @@
+"""A synthetic recorded run for the timeline's benchmark and tests: a robot replica executing a
+library tree leaf by leaf (some leaves fail), an operator editing it, and robot state and
+camera images beside, written as a standard LCM event log."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import lcm
+
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.io import BehaviorFileLoader
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
+from behaviors.sync import tree_message_codec as codec
+from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes import camera_image_t, channels, robot_state_estimate_t
+
+RATE_HZ = 30
+START_US = 1_800_000_000_000_000
+LEAF_TICKS = 45
+"""Each leaf executes for 1.5 s."""
+
+
+def write_synthetic_run(
+    path: Path,
+    duration_s: float,
+    tree: str = "door/DoorTraversal.json",
+    edit_every_s: float = 7.0,
+    seed: int = 0,
+) -> None:
+    """Write the run: per tick (30 Hz) one robot BEHAVIOR_TREE publication and one ROBOT_STATE;
+    operator publications for three ticks after each edit and once a second; one 32x24
+    CAMERA_COLOR per second. The operator edits every
+    ``edit_every_s``: a field, a move, an insert or a delete, in turn."""
+    rng = random.Random(seed)
+    robot = TreeReplica(ReplicaRole.ROBOT, 0x5EED, now_s=0.0)
+    robot.replace_root(BehaviorFileLoader().load(tree).root)
+    operator = TreeReplica(ReplicaRole.OPERATOR, 0x0BE, now_s=0.0)
+    log = lcm.EventLog(str(path), "w", overwrite=True)
+    state = robot_state_estimate_t()
+    state.pelvis_pose.orientation.w = 1.0
+    image = camera_image_t()
+    image.camera_name, image.width, image.height, image.encoding = "head", 32, 24, "rgb8"
+    image.data_size = 32 * 24 * 3
+    edits = 0
+    running: ActionNodeState | None = None
+    for tick in range(round(duration_s * RATE_HZ)):
+        now_s = tick / RATE_HZ
+        utime = START_US + round(now_s * 1e6)
+        robot.now_s = operator.now_s = now_s
+        robot.apply_received(now_s)
+        running = _execute(robot, tick, running, rng)
+        robot_data = codec.encode(robot.publish(utime))
+        log.write_event(utime, channels.BEHAVIOR_TREE, robot_data)
+        operator.receive(codec.decode(robot_data))
+        operator.apply_received(now_s)
+        since_edit = tick % round(edit_every_s * RATE_HZ)
+        if tick and since_edit == 0 and operator.tree is not None:
+            _edit(operator, edits, rng)
+            edits += 1
+        if since_edit < 3 or tick % RATE_HZ == 0:  # idle, the operator's messages are not needed
+            operator_data = codec.encode(operator.publish(utime))
+            log.write_event(utime + 100, channels.BEHAVIOR_TREE, operator_data)
+            robot.receive(codec.decode(operator_data))
+        state.utime = utime
+        state.pelvis_pose.position.x = 0.01 * now_s
+        log.write_event(utime + 200, channels.ROBOT_STATE, state.encode())
+        if tick % RATE_HZ == 0:
+            image.utime = utime
+            image.data = bytes([tick % 256]) * image.data_size
+            log.write_event(utime + 300, channels.CAMERA_COLOR, image.encode())
+    log.close()
+
+
+def _execute(
+    robot: TreeReplica, tick: int, running: ActionNodeState | None, rng: random.Random
+) -> ActionNodeState | None:
+    if tick % LEAF_TICKS:
+        if running is not None:
+            running.elapsed_execution_time = (tick % LEAF_TICKS) / RATE_HZ
+        return running
+    if running is not None and running.id in robot.tree:  # type: ignore[operator]
+        running.is_executing = False
+        running.has_failed = rng.random() < 0.1
+    leaves = [leaf for leaf in robot.tree.leaves() if isinstance(leaf, ActionNodeState)]  # type: ignore[union-attr]
+    if not leaves:
+        return None
+    leaf = leaves[(tick // LEAF_TICKS) % len(leaves)]
+    leaf.is_executing = True
+    leaf.has_failed = False
+    return leaf
+
+
+def _edit(operator: TreeReplica, number: int, rng: random.Random) -> None:
+    tree = operator.tree
+    assert tree is not None
+    nodes = [state for state in tree if state is not tree.root]
+    groups = [state for state in tree if not state.definition.is_leaf]
+    kind = number % 4
+    if kind == 0 or len(nodes) < 10:
+        node = rng.choice(nodes)
+        operator.set_field(node.id, "notes", f"edit {number}")
+    elif kind == 1:
+        node = rng.choice([n for n in nodes if n.parent is not None and len(n.parent.children) > 1]
+                          or nodes)
+        assert node.parent is not None
+        operator.move(node.id, node.parent.id, 0)
+    elif kind == 2:
+        parent = rng.choice(groups)
+        operator.insert(WaitActionDefinition(name=f"inserted {number}"), parent.id, 0)
+    else:
+        leaf = rng.choice([n for n in nodes if not n.children])
+        operator.remove(leaf.id)

@@ -1,0 +1,128 @@
+"""The timeline engine: any time of a log -> the robot's tree as its replica held it, the
+latest robot state, camera image and plot values; stepping between events."""
+
+from __future__ import annotations
+
+import bisect
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import lcm
+from operator_ui.timeline.log_index import LogIndex, feed
+from operator_ui.timeline.timeline_event import EventKind, TimelineEvent
+from operator_ui.timeline.tree_keyframe import restore
+
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.sync import tree_message_codec as codec
+from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes import channels
+
+
+@dataclass
+class TimelineView:
+    """What the log shows at one time.
+
+    Attributes:
+        time_s: the time asked for, from the log's first event [s].
+        replica: an operator replica holding the robot's tree as published by then (read it,
+            do not edit it).
+        robot_state: the latest ROBOT_STATE at or before then, decoded, or None.
+        camera_image: the latest CAMERA_COLOR at or before then, decoded, or None.
+    """
+
+    time_s: float
+    replica: TreeReplica
+    robot_state: Any
+    camera_image: Any
+
+
+class Timeline:
+    """Answers questions about one indexed log.
+
+    Args:
+        index: the log's index.
+    """
+
+    def __init__(self, index: LogIndex) -> None:
+        self.index = index
+        self._log = lcm.EventLog(str(index.path), "r")
+        self._classes: dict[str, type] = {}
+
+    def tree_at(self, time_s: float) -> TreeReplica:
+        """The robot's tree after every tree publication at or before ``time_s``: the newest
+        keyframe before it, then the publications since."""
+        count = self.index.publications_until(time_s)
+        keyframe = self.index.keyframe_before(count - 1)
+        if keyframe is None:
+            replica, start = TreeReplica(ReplicaRole.OPERATOR), 0
+        else:
+            replica, start = restore(keyframe.data, keyframe.time_s), keyframe.publication + 1
+        times, publications = self.index.publication_times_s, self.index.publications
+        for number in range(start, count):
+            feed(replica, codec.decode(publications[number]), times[number])
+        return replica
+
+    def view(self, time_s: float) -> TimelineView:
+        """Everything the timeline shows at ``time_s``."""
+        return TimelineView(
+            time_s,
+            self.tree_at(time_s),
+            self.latest(channels.ROBOT_STATE, time_s),
+            self.latest(channels.CAMERA_COLOR, time_s),
+        )
+
+    def latest(self, channel: str, time_s: float) -> Any:
+        """The newest message of ``channel`` at or before ``time_s``, decoded; None if none."""
+        index = self.index.channels.get(channel)
+        if index is None:
+            return None
+        position = bisect.bisect_right(index.times_s, time_s)
+        if position == 0:
+            return None
+        return self._read(channel, index.offsets[position - 1])
+
+    def series(
+        self,
+        channel: str,
+        value: Callable[[Any], float],
+        start_s: float,
+        end_s: float,
+        max_points: int = 300,
+    ) -> tuple[list[float], list[float]]:
+        """(times, values) of ``value(message)`` for a channel between two times, evenly thinned
+        to at most ``max_points``: what a plot over that window draws."""
+        index = self.index.channels.get(channel)
+        if index is None:
+            return [], []
+        first = bisect.bisect_left(index.times_s, start_s)
+        last = bisect.bisect_right(index.times_s, end_s)
+        stride = max(1, -(-(last - first) // max_points))
+        picked = range(first, last, stride)
+        return (
+            [index.times_s[i] for i in picked],
+            [value(self._read(channel, index.offsets[i])) for i in picked],
+        )
+
+    def step(
+        self, time_s: float, forward: bool, kinds: frozenset[EventKind] = frozenset(EventKind)
+    ) -> TimelineEvent | None:
+        """The first event of one of ``kinds`` after ``time_s`` (or the last one before it)."""
+        events = [event for event in self.index.events if event.kind in kinds]
+        times = [event.time_s for event in events]
+        if forward:
+            position = bisect.bisect_right(times, time_s)
+            return events[position] if position < len(events) else None
+        position = bisect.bisect_left(times, time_s)
+        return events[position - 1] if position else None
+
+    def _read(self, channel: str, offset: int) -> Any:
+        self._log.seek(offset)
+        event = self._log.read_next_event()
+        cls = self._classes.get(channel)
+        if cls is None:
+            type_name = channels.CHANNEL_TYPES[channel]
+            cls = getattr(importlib.import_module(f"lcmtypes.{type_name}"), type_name)
+            self._classes[channel] = cls
+        return cls.decode(event.data)  # type: ignore[union-attr]
