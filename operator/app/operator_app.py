@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import dearpygui.dearpygui as dpg
+from operator_ui.app import window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
 from operator_ui.app.layout_files import LayoutFiles
@@ -21,6 +22,7 @@ from operator_ui.panels.inspector_panel import InspectorPanel
 from operator_ui.panels.menu_bar import MenuBar
 from operator_ui.panels.node_library_dialog import NodeLibraryDialog
 from operator_ui.panels.panel import Panel
+from operator_ui.panels.timeline_panel import TimelinePanel
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
@@ -85,6 +87,7 @@ class OperatorApp:
                 "`xvfb-run -a bin/operator ...`"
             )
         dpg.create_context()
+        window_tags.reserve()
         dpg.configure_app(
             manual_callback_management=True,
             docking=True,
@@ -94,10 +97,12 @@ class OperatorApp:
         width, height = VIEWPORT_SIZE
         dpg.create_viewport(title="Operator", width=width, height=height, x_pos=0, y_pos=0)
         self.tree_panel = BehaviorTreePanel(self.ui)
+        self.timeline_panel = TimelinePanel(self.ui)
         self.panels = [
             self.tree_panel,
             ExecutionToolbar(self.ui),
             InspectorPanel(self.ui),
+            self.timeline_panel,
         ]
         self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
         self.library_dialog = NodeLibraryDialog(self.ui)

@@ -42,6 +42,19 @@ def parser() -> argparse.ArgumentParser:
         help=f"with --snapshot: run this long first (default {DEFAULT_SNAPSHOT_AFTER_S:g} s)",
     )
     top.add_argument(
+        "--log",
+        type=Path,
+        metavar="FILE",
+        help="open a recorded LCM log in the timeline panel (bin/record)",
+    )
+    top.add_argument(
+        "--log-at",
+        type=float,
+        metavar="SECONDS",
+        default=0.0,
+        help="with --log: show the log at this time from its start",
+    )
+    top.add_argument(
         "--select",
         metavar="NODE_PATH",
         help="select this node once the tree is here (e.g. '/Approach door/Head up')",
@@ -74,10 +87,17 @@ def main(argv: list[str] | None = None) -> int:
     except NoDisplayError as error:
         print(f"operator: {error}", file=sys.stderr)
         return 2
+    if args.log is not None and not args.log.is_file():
+        app.teardown()
+        print(f"operator: --log {args.log}: no such file", file=sys.stderr)
+        return 2
     stopping: list[bool] = []
     signal.signal(signal.SIGTERM, lambda *_: stopping.append(True))
     signal.signal(signal.SIGINT, lambda *_: stopping.append(True))
     try:
+        if args.log is not None:
+            app.timeline_panel.open(args.log)
+            app.timeline_panel.seek(args.log_at)
         if args.select:
             app.select_when_synced(args.select)
         if args.snapshot is not None:

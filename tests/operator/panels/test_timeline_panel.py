@@ -1,0 +1,77 @@
+"""The timeline panel on a synthetic run: open, scrub, step; it shows the timeline's tree."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+from types import SimpleNamespace
+
+import dearpygui.dearpygui as dpg
+import pytest
+from operator_ui.app.view_state import ViewState
+from operator_ui.panels.timeline_panel import TimelinePanel, outline
+from operator_ui.timeline.synthetic_run import write_synthetic_run
+from operator_ui.timeline.timeline_event import EventKind
+
+
+@pytest.fixture(scope="module")
+def run_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("panel") / "run.lcmlog"
+    write_synthetic_run(path, 12.0, edit_every_s=2.0)
+    return path
+
+
+@pytest.fixture
+def panel() -> Iterator[TimelinePanel]:
+    dpg.create_context()  # items work without a viewport
+    panel = TimelinePanel(SimpleNamespace(view=ViewState()))  # type: ignore[arg-type]
+    panel.build()
+    try:
+        yield panel
+    finally:
+        dpg.destroy_context()
+
+
+def test_opening_and_scrubbing_shows_the_tree_at_that_time(
+    panel: TimelinePanel, run_log: Path
+) -> None:
+    dpg.set_value("timeline-file", str(run_log))
+    dpg.get_item_callback("timeline-open")()
+    dpg.get_item_callback("timeline-time")("timeline-time", 6.5)
+    panel.draw()
+
+    shown = panel.state()
+    assert shown["time_s"] == 6.5
+    replica = panel.timeline.tree_at(6.5)
+    assert shown["tree"] == outline(replica)
+    assert shown["tree"][0] == "door/DoorTraversal.json  [DoorTraversal]"
+    assert len(shown["tree"]) == len(replica.tree) + 1
+    condition = "      Is robot close to panel  [ConditionNode]"
+    assert any(line.startswith(condition) for line in shown["tree"])
+    assert "run.lcmlog: 6.50 of" in shown["status"]
+    assert shown["robot"].startswith("pelvis at (0.065, 0.000, 0.000) m; camera 32x24 at 6.00 s")
+    assert panel.ui.view.message.endswith("open")
+
+
+def test_step_buttons_go_to_the_next_and_previous_event(
+    panel: TimelinePanel, run_log: Path
+) -> None:
+    panel.open(run_log)
+    next_edit = dpg.get_item_callback(f"timeline-next-{EventKind.EDIT.name}")
+    next_edit(0, None, (EventKind.EDIT, True))
+    panel.draw()
+    first_edit = panel.time_s
+    assert first_edit > 0 and "edit" in panel.state()["event"]
+
+    dpg.get_item_callback(f"timeline-previous-{EventKind.LEAF_START.name}")(
+        0, None, (EventKind.LEAF_START, False)
+    )
+    panel.draw()
+    assert panel.time_s < first_edit and "leaf start" in panel.state()["event"]
+
+
+def test_a_bad_file_is_reported_and_nothing_opens(panel: TimelinePanel, tmp_path: Path) -> None:
+    dpg.set_value("timeline-file", str(tmp_path / "missing.lcmlog"))
+    dpg.get_item_callback("timeline-open")()
+    assert panel.timeline is None
+    assert panel.ui.view.message_is_error and "no log file" in panel.ui.view.message
