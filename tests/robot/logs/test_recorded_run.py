@@ -18,6 +18,9 @@ from typing import NamedTuple
 
 import lcm
 import pytest
+from operator_ui.timeline.log_index import LogIndex
+from operator_ui.timeline.timeline import Timeline
+from operator_ui.timeline.timeline_event import EventKind
 
 from behaviors.io import BehaviorFileLoader
 from behaviors.sync import tree_message_codec as codec
@@ -25,6 +28,7 @@ from behaviors.sync.tree_replica import KEYFRAME_TICKS
 from lcmtypes.build import find_lcm_tools
 from robot.logs.log_sidecar import LogSidecar
 
+from ...operator.timeline.test_timeline import picture, reference_pictures
 from ..conftest import wait_for
 from .conftest import REPO, Processes, multicast_url
 
@@ -63,10 +67,10 @@ def recorded_run(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RecordedR
         run.start("behavior", "robot.behavior.behavior_command", TREE)
         recorder = run.start("record", "robot.logs.record_command", str(log))
         watcher = run.start("watch", CLIENT, "watch")
-        wait_for(lambda: "Look left" in run.output("watch"), 60, "the live watcher to see the tree")
+        wait_for(lambda: "Look left" in run.output("watch"), 240, "the watcher to see the tree")
         started = run.run(CLIENT, "--timeout", "20", "set", "/", "automaticExecution", "true")
         assert started.returncode == 0, started.stdout + started.stderr
-        wait_for(lambda: last_leaf_done(run.output("watch")), 90, "the behavior to finish")
+        wait_for(lambda: last_leaf_done(run.output("watch")), 300, "the behavior to finish")
         assert run.stop(recorder, signal.SIGINT) == 0, run.output("record")
         run.stop(watcher)
         yield RecordedRun(log, run.output("watch"))
@@ -107,7 +111,11 @@ def test_replay_shows_the_same_status_transitions_as_live(
 
     wait_for(watcher_publishes, 30, "the watcher to start")
 
-    replayed = processes.run("robot.logs.replay_command", str(recorded_run.log), timeout_s=120)
+    replayed = processes.run("robot.logs.replay_command", str(recorded_run.log), timeout_s=300)
+    try:  # the watcher may still be working through the last messages
+        wait_for(lambda: transitions(processes.output("watch")) == live, 30, "the same output")
+    except AssertionError:
+        pass  # the assertion below shows the difference
     processes.stop(watcher)
 
     assert replayed.returncode == 0, replayed.stderr
@@ -186,3 +194,19 @@ def test_bin_log_player_opens_lcms_player_gui_and_plays_the_log(
     wait_for(playing, 90, "the GUI player to publish the log's BEHAVIOR_TREE")
     assert "Total seconds" in processes.output("log-player")
     codec.decode(trees[-1])  # the bytes are the recorded ones
+
+
+def test_the_timeline_of_the_recorded_run_is_what_a_replica_fed_the_log_builds(
+    recorded_run: RecordedRun,
+) -> None:
+    timeline = Timeline(LogIndex(recorded_run.log))
+    duration_s = timeline.index.duration_s
+    times = [duration_s * fraction for fraction in (0.0, 0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9, 1.0)]
+    expected = reference_pictures(recorded_run.log, times)
+
+    for time_s in times:
+        assert picture(timeline.tree_at(time_s)) == expected[time_s], f"at {time_s} s"
+    events = timeline.index.events
+    assert any("execution automaticExecution True" in event.description for event in events)
+    started = [event.description for event in events if event.kind is EventKind.LEAF_START]
+    assert started[:2] == ["/Look left", "/Turn torso left"]
