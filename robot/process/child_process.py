@@ -6,6 +6,8 @@ import ctypes
 import signal
 
 PR_SET_PDEATHSIG = 1
+# looked up here, in the parent: between fork and exec the child only calls it
+_PRCTL = ctypes.CDLL(None, use_errno=True).prctl
 
 
 def die_with_parent() -> None:
@@ -14,5 +16,4 @@ def die_with_parent() -> None:
     A supervisor that is itself killed with SIGKILL gets no chance to stop its children; the
     kernel does it instead.
     """
-    libc = ctypes.CDLL(None, use_errno=True)
-    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    _PRCTL(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
