@@ -28,10 +28,15 @@ class LayoutFiles:
     def __init__(self, path: Path | None = None, default: Path = DEFAULT_LAYOUT) -> None:
         self.path = path or user_layout_path()
         self.default = default
+        self.fresh = False
 
     def prepare(self) -> Path:
-        """The file to start from: the user's, made from the default when there is none."""
-        if not self.path.is_file():
+        """The file to start from: the user's, made from the default when there is none.
+
+        ``fresh`` says whether it was just made (the app then brings the default tabs forward).
+        """
+        self.fresh = not self.path.is_file()
+        if self.fresh:
             self.reset()
         return self.path
 

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import dearpygui.dearpygui as dpg
+from operator_ui.app import window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
 from operator_ui.app.layout_files import LayoutFiles
@@ -16,16 +17,28 @@ from operator_ui.app.message_inbox import MessageInbox
 from operator_ui.app.snapshot_writer import SCREENSHOT, write_state
 from operator_ui.client.behavior_client import BehaviorClient
 from operator_ui.panels.behavior_tree_panel import BehaviorTreePanel
+from operator_ui.panels.camera_panel import CameraPanel
 from operator_ui.panels.execution_toolbar import ExecutionToolbar
 from operator_ui.panels.inspector_panel import InspectorPanel
+from operator_ui.panels.logs_panel import LogsPanel
 from operator_ui.panels.menu_bar import MenuBar
 from operator_ui.panels.node_library_dialog import NodeLibraryDialog
 from operator_ui.panels.panel import Panel
+from operator_ui.panels.plots_panel import PlotsPanel
+from operator_ui.panels.scene_panel import ScenePanel
+from operator_ui.panels.system_panel import SystemPanel
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
 
 VIEWPORT_SIZE = (1600, 900)
+DEFAULT_TABS = (
+    window_tags.CAMERA,
+    window_tags.PLOTS,
+    window_tags.INSPECTOR,
+    window_tags.BEHAVIOR_TREE,
+)
+"""The tab of each dock brought forward in the default layout."""
 LAYOUT_SAVE_PERIOD_S = 2.0
 RESET_FLUSH_S = 1.0
 DRAIN_LIMIT = 5000
@@ -98,6 +111,11 @@ class OperatorApp:
             self.tree_panel,
             ExecutionToolbar(self.ui),
             InspectorPanel(self.ui),
+            CameraPanel(self.ui),
+            PlotsPanel(self.ui),
+            LogsPanel(self.ui),
+            SystemPanel(self.ui),
+            ScenePanel(self.ui),
         ]
         self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
         self.library_dialog = NodeLibraryDialog(self.ui)
@@ -108,6 +126,10 @@ class OperatorApp:
         dpg.setup_dearpygui()
         dpg.show_viewport()
         self._built = True
+        if self.layout.fresh:
+            dpg.render_dearpygui_frame()  # docking happens on the first frame
+            for tag in DEFAULT_TABS:
+                dpg.focus_item(tag)
 
     def teardown(self) -> None:
         """Save the layout and destroy the UI (the replica stays)."""
@@ -213,8 +235,7 @@ class OperatorApp:
                 panel.title: {
                     "tag": panel.tag,
                     "shown": panel.shown(),
-                    "pos": list(dpg.get_item_pos(panel.tag)),
-                    "size": list(dpg.get_item_rect_size(panel.tag)),
+                    "visible": bool(dpg.get_item_state(panel.tag).get("visible")),
                 }
                 for panel in self.panels
             },

@@ -12,6 +12,7 @@ import dearpygui.dearpygui as dpg
 import lcm
 import pytest
 from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
+from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
 from operator_ui.app.snapshot_writer import SCREENSHOT, STATE
 
@@ -22,6 +23,14 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes import (
+    camera_image_t,
+    channels,
+    controller_status_t,
+    detection_list_t,
+    detection_t,
+    heartbeat_t,
+)
 from tests.operator.conftest import run_scenario
 
 TREE = "look/LookAround.json"
@@ -237,3 +246,60 @@ def test_a_restarted_app_keeps_the_saved_layout(display: str, tmp_path: Path) ->
     floating = "[Window][###102]\nPos=700,300\nSize=300,200\nCollapsed=0"
     path.write_text(default.replace(window_section(default, 102), floating))
     run_scenario(__file__, "restored_layout", tmp_path)
+
+
+def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced(), robot)
+    beat = heartbeat_t()
+    beat.process_name, beat.hostname, beat.pid = "controller", "robot-host", 42
+    beat.rate_hz, beat.expected_rate_hz, beat.health = 498.0, 500.0, 0
+    lc.publish(channels.HEARTBEAT, beat.encode())
+    image = camera_image_t()
+    image.camera_name, image.width, image.height, image.encoding = "head", 8, 6, "rgb8"
+    image.data = bytes([255, 0, 0] * 48)
+    image.data_size, image.utime = len(image.data), 7
+    lc.publish(channels.CAMERA_COLOR, image.encode())
+    detections = detection_list_t()
+    detections.utime, detections.image_width, detections.image_height = 7, 8, 6
+    door = detection_t()
+    door.class_name, door.confidence = "door_panel", 0.9
+    door.x_min, door.y_min, door.x_max, door.y_max = 1.0, 1.0, 5.0, 4.0
+    detections.detections, detections.num_detections = [door], 1
+    lc.publish(channels.DETECTIONS, detections.encode())
+    for mode, rejected in ((0, 0), (1, 2)):
+        status = controller_status_t()
+        status.mode, status.mode_reason = mode, "fall: pelvis at 0.41 m" if mode else ""
+        status.commands_rejected, status.last_rejection = rejected, "CONTROLLER_ARM: NaN"
+        status.qp_solve_time_s = 0.0002
+        lc.publish(channels.CONTROLLER_STATUS, status.encode())
+        deadline = time.monotonic() + HISTORY_STEP_S * 2
+        while time.monotonic() < deadline:
+            app.step()
+    robot.scene.put("DoorFrame", object_type="DOOR_FRAME", door_type="LEFT_PUSH")
+    assert robot.replica.tree is not None
+    robot.replica.tree.find("/Look left").log("WARN", "neck slow", 1.5)
+    run_until(app, lambda: "DoorFrame" in app.state()["ScenePanel"]["objects"], robot)
+    run_until(
+        app, lambda: any("neck slow" in line for line in app.state()["LogsPanel"]["lines"]), robot
+    )
+    state = app.state()
+    system = state["SystemPanel"]["processes"]
+    assert [(row["process"], row["state"], row["health"]) for row in system] == [
+        ("controller", "alive", "ok")
+    ]
+    camera = state["CameraPanel"]
+    assert camera["image_size"] == [8, 6] and camera["mean_intensity"] == pytest.approx(1 / 3)
+    assert camera["detections"] == [{"class": "door_panel", "box": [1.0, 1.0, 5.0, 4.0]}]
+    lines = state["LogsPanel"]["lines"]
+    assert any("Look left: neck slow" in line for line in lines)
+    assert any("mode DAMPING: fall: pelvis at 0.41 m" in line for line in lines)
+    assert any("refused 2 command(s): CONTROLLER_ARM: NaN" in line for line in lines)
+    assert "LEFT_PUSH" in state["ScenePanel"]["objects"]["DoorFrame"]["text"]
+    enter("scene-frozen-DoorFrame", True)
+    run_until(app, lambda: robot.scene.objects["DoorFrame"].frozen, robot)
+    assert state["PlotsPanel"]["qp/QP solve"] >= 1
+
+
+def test_system_camera_logs_scene_and_plots_panels(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "other_panels", tmp_path)

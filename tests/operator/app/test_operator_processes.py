@@ -51,13 +51,13 @@ def stop(process: subprocess.Popen[str]) -> None:
 
 
 @pytest.fixture
-def robot(url: str, display: str) -> Iterator[None]:
+def robot(url: str, display: str) -> Iterator[list[subprocess.Popen[str]]]:
     processes = [
         start(url, display, "robot.kinematic.kinematic_robot_process"),
         start(url, display, "robot.behavior.behavior_command", "door/DoorTraversal.json"),
     ]
     try:
-        yield
+        yield processes
     finally:
         for process in processes:
             stop(process)
@@ -101,7 +101,7 @@ def snapshot(url: str, display: str, folder: Path, after_s: float) -> dict[str, 
 
 
 def test_the_app_shows_the_robots_tree_and_a_client_edit(
-    url: str, display: str, robot: None, tmp_path: Path
+    url: str, display: str, robot: list[subprocess.Popen[str]], tmp_path: Path
 ) -> None:
     edit = client(url, "set", HEAD_UP, "pitchInDegrees", "17.5")
     assert edit.returncode == 0, edit.stdout + edit.stderr
@@ -117,7 +117,7 @@ def test_the_app_shows_the_robots_tree_and_a_client_edit(
 
 
 def test_killing_the_app_leaves_the_robot_running_and_a_new_app_sees_it(
-    url: str, display: str, robot: None, tmp_path: Path
+    url: str, display: str, robot: list[subprocess.Popen[str]], tmp_path: Path
 ) -> None:
     assert client(url, "set", "/", "automaticExecution", "true").returncode == 0
     app = start(
