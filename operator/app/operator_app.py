@@ -27,13 +27,15 @@ from operator_ui.panels.panel import Panel
 from operator_ui.panels.plots_panel import PlotsPanel
 from operator_ui.panels.scene_panel import ScenePanel
 from operator_ui.panels.system_panel import SystemPanel
+from operator_ui.panels.twin_panel import TwinPanel
+from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
 
 VIEWPORT_SIZE = (1600, 900)
 DEFAULT_TABS = (
-    window_tags.CAMERA,
+    window_tags.TWIN,
     window_tags.PLOTS,
     window_tags.INSPECTOR,
     window_tags.BEHAVIOR_TREE,
@@ -106,6 +108,7 @@ class OperatorApp:
         )
         width, height = VIEWPORT_SIZE
         dpg.create_viewport(title="Operator", width=width, height=height, x_pos=0, y_pos=0)
+        self.twin = TwinRenderer()
         self.tree_panel = BehaviorTreePanel(self.ui)
         self.panels = [
             self.tree_panel,
@@ -116,6 +119,7 @@ class OperatorApp:
             LogsPanel(self.ui),
             SystemPanel(self.ui),
             ScenePanel(self.ui),
+            TwinPanel(self.ui, self.twin),
         ]
         self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
         self.library_dialog = NodeLibraryDialog(self.ui)
@@ -137,6 +141,7 @@ class OperatorApp:
             self.save_layout()
             dpg.destroy_context()
             self._built = False
+            self.twin.close()
 
     def save_layout(self) -> None:
         """Write the current docking layout to the user's file."""
@@ -155,6 +160,7 @@ class OperatorApp:
             self.step()
         dpg.destroy_context()  # it writes the current layout; the default replaces it next
         self._built = False
+        self.twin.close()
         self.layout.reset()
         self.restart()
 

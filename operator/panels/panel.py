@@ -20,7 +20,7 @@ class Panel(abc.ABC):
         ui: the app context.
     """
 
-    tag: ClassVar[int]
+    tag: ClassVar[str]
     title: ClassVar[str]
 
     def __init__(self, ui: AppContext) -> None:

@@ -30,6 +30,7 @@ from lcmtypes import (
     detection_list_t,
     detection_t,
     heartbeat_t,
+    robot_state_estimate_t,
 )
 from tests.operator.conftest import run_scenario
 
@@ -276,6 +277,13 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
         deadline = time.monotonic() + HISTORY_STEP_S * 2
         while time.monotonic() < deadline:
             app.step()
+    state_message = robot_state_estimate_t()
+    state_message.utime = 5
+    state_message.pelvis_pose.position.x, state_message.pelvis_pose.position.z = 0.5, 0.9
+    state_message.pelvis_pose.orientation.w = 1.0
+    state_message.joint_names, state_message.position = ["neck_yaw"], [0.3]
+    state_message.velocity, state_message.num_joints = [0.0], 1
+    lc.publish(channels.ROBOT_STATE, state_message.encode())
     robot.scene.put("DoorFrame", object_type="DOOR_FRAME", door_type="LEFT_PUSH")
     assert robot.replica.tree is not None
     robot.replica.tree.find("/Look left").log("WARN", "neck slow", 1.5)
@@ -299,7 +307,11 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     enter("scene-frozen-DoorFrame", True)
     run_until(app, lambda: robot.scene.objects["DoorFrame"].frozen, robot)
     assert state["PlotsPanel"]["qp/QP solve"] >= 1
+    run_until(app, lambda: "robot at (0.50, 0.00) m" in app.state()["TwinPanel"]["status"], robot)
+    run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.01, robot)
+    twin = app.state()["TwinPanel"]
+    assert twin["error"] == "" and twin["frames_rendered"] >= 1
 
 
-def test_system_camera_logs_scene_and_plots_panels(display: str, tmp_path: Path) -> None:
+def test_system_camera_logs_scene_plots_and_twin_panels(display: str, tmp_path: Path) -> None:
     run_scenario(__file__, "other_panels", tmp_path)

@@ -1,0 +1,149 @@
+"""Renders the twin with MuJoCo on its own thread (EGL), and never touches Dear PyGui."""
+
+from __future__ import annotations
+
+import threading
+import time
+from typing import Any
+
+import mujoco
+import numpy as np
+from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose
+
+from robot.model.worlds import build_world
+
+MARKER_RADIUS_M = 0.05
+
+
+class TwinRenderer:
+    """A render thread that draws the latest pose when it changes and hands out the image.
+
+    MuJoCo's renderer fails on the UI thread (EGL_BAD_ACCESS, see DESIGN §12), so the model,
+    data and renderer live on this thread only. ``show`` and ``frame`` are the only calls
+    from other threads; both go through one lock.
+
+    Args:
+        width_px: image width [px].
+        height_px: image height [px].
+    """
+
+    def __init__(self, width_px: int = 480, height_px: int = 320) -> None:
+        self.width_px, self.height_px = width_px, height_px
+        self._lock = threading.Lock()
+        self._wanted: tuple[RobotPose | None, OrbitCamera, tuple[Marker, ...]] = (
+            None,
+            OrbitCamera(),
+            (),
+        )
+        self._wanted_version = 0
+        self._changed = threading.Event()
+        self._image: np.ndarray | None = None
+        self._image_version = 0
+        self.error = ""
+        self.frames_rendered = 0
+        self.render_time_s = 0.0
+        self._stopping = False
+        self._thread = threading.Thread(target=self._run, name="twin-renderer", daemon=True)
+
+    def show(
+        self, pose: RobotPose | None, camera: OrbitCamera, markers: tuple[Marker, ...]
+    ) -> None:
+        """Ask for a frame of this pose, camera and markers (the thread renders on change)."""
+        if not self._thread.is_alive() and not self._stopping and not self.error:
+            self._thread.start()  # first use: after the UI is up
+        with self._lock:
+            if (pose, camera, markers) == self._wanted:
+                return
+            self._wanted = (pose, camera, markers)
+            self._wanted_version += 1
+        self._changed.set()
+
+    def frame(self, after_version: int) -> tuple[np.ndarray, int] | None:
+        """The newest image (height x width x 3, uint8) if newer than ``after_version``."""
+        with self._lock:
+            if self._image is None or self._image_version <= after_version:
+                return None
+            return self._image, self._image_version
+
+    def close(self) -> None:
+        """Stop the thread."""
+        self._stopping = True
+        self._changed.set()
+        if self._thread.is_alive():
+            self._thread.join(5)
+
+    def _run(self) -> None:
+        try:
+            model = mujoco.MjModel.from_xml_string(build_world("flat"))
+            model.vis.global_.offwidth = max(model.vis.global_.offwidth, self.width_px)
+            model.vis.global_.offheight = max(model.vis.global_.offheight, self.height_px)
+            data = mujoco.MjData(model)
+            renderer = mujoco.Renderer(model, height=self.height_px, width=self.width_px)
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+        except Exception as error:  # noqa: BLE001 - no GL here: the panel says why
+            self.error = f"the twin cannot render: {type(error).__name__}: {error}"
+            return
+        addresses = {
+            model.joint(index).name: int(model.jnt_qposadr[index]) for index in range(model.njnt)
+        }
+        rendered_version = -1
+        while not self._stopping:
+            self._changed.wait(0.5)
+            self._changed.clear()
+            with self._lock:
+                pose, camera, markers = self._wanted
+                version = self._wanted_version
+            if version == rendered_version or self._stopping:
+                continue
+            start_s = time.perf_counter()
+            image = self._render(model, data, renderer, addresses, pose, camera, markers)
+            with self._lock:
+                self._image, self._image_version = image, version
+            rendered_version = version
+            self.frames_rendered += 1
+            self.render_time_s = time.perf_counter() - start_s
+        renderer.close()
+
+    @staticmethod
+    def _render(
+        model: Any,
+        data: Any,
+        renderer: Any,
+        addresses: dict[str, int],
+        pose: RobotPose | None,
+        camera: OrbitCamera,
+        markers: tuple[Marker, ...],
+    ) -> np.ndarray:
+        if pose is not None:
+            base = addresses["floating_base"]
+            data.qpos[base : base + 3] = pose.pelvis_position
+            data.qpos[base + 3 : base + 7] = pose.pelvis_orientation
+            for name, angle in pose.joint_positions.items():
+                address = addresses.get(name)
+                if address is not None:
+                    data.qpos[address] = angle
+        mujoco.mj_kinematics(model, data)
+        view = mujoco.MjvCamera()
+        view.type = mujoco.mjtCamera.mjCAMERA_FREE
+        view.azimuth, view.elevation, view.distance = (
+            camera.azimuth_deg,
+            camera.elevation_deg,
+            camera.distance_m,
+        )
+        view.lookat[:] = camera.lookat
+        renderer.update_scene(data, camera=view)
+        scene = renderer.scene
+        for marker in markers:
+            if scene.ngeom >= scene.maxgeom:
+                break
+            mujoco.mjv_initGeom(
+                scene.geoms[scene.ngeom],
+                mujoco.mjtGeom.mjGEOM_SPHERE,
+                np.array([MARKER_RADIUS_M, 0.0, 0.0]),
+                np.array(marker.position, dtype=float),
+                np.eye(3).ravel(),
+                np.array(marker.rgba, dtype=np.float32),
+            )
+            scene.ngeom += 1
+        return renderer.render().copy()
