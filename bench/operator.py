@@ -51,17 +51,18 @@ def percentile(values: list[float], fraction: float) -> float:
     return ordered[min(len(ordered) - 1, int(fraction * len(ordered)))]
 
 
-def run_empty() -> dict[str, float]:
+def run_empty(layout: Path) -> dict[str, float]:
     import dearpygui.dearpygui as dpg
     from operator_ui.app.layout_files import DEFAULT_LAYOUT
     from operator_ui.app.operator_app import VIEWPORT_SIZE
 
+    shutil.copyfile(DEFAULT_LAYOUT, layout)  # Dear PyGui writes its init file back on exit
     dpg.create_context()
     dpg.configure_app(
         manual_callback_management=True,
         docking=True,
         docking_space=True,
-        init_file=str(DEFAULT_LAYOUT),
+        init_file=str(layout),
     )
     dpg.create_viewport(title="empty", width=VIEWPORT_SIZE[0], height=VIEWPORT_SIZE[1], vsync=False)
     dpg.setup_dearpygui()
@@ -138,10 +139,9 @@ def run_tree(nodes: int, layout: Path) -> dict[str, float]:
 
 
 def child(case: str) -> dict[str, float]:
-    if case == "empty":
-        return run_empty()
     with tempfile.TemporaryDirectory() as folder:
-        return run_tree(int(case), Path(folder) / "layout.ini")
+        layout = Path(folder) / "layout.ini"
+        return run_empty(layout) if case == "empty" else run_tree(int(case), layout)
 
 
 def run_case(case: str, env: dict[str, str]) -> dict[str, float]:

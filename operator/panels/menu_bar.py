@@ -157,7 +157,7 @@ class MenuBar:
     def _show(self, tag: str) -> None:
         dpg.configure_item(tag, show=True)
 
-    def _show_panel(self, sender: int | str, shown: bool, tag: str) -> None:
+    def _show_panel(self, sender: int | str, shown: bool, tag: int) -> None:
         dpg.configure_item(tag, show=shown)
 
     def _reset_layout(self) -> None:

@@ -20,7 +20,7 @@ class Panel(abc.ABC):
         ui: the app context.
     """
 
-    tag: ClassVar[str]
+    tag: ClassVar[int]
     title: ClassVar[str]
 
     def __init__(self, ui: AppContext) -> None:

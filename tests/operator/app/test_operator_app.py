@@ -11,6 +11,7 @@ from pathlib import Path
 import dearpygui.dearpygui as dpg
 import lcm
 import pytest
+from operator_ui.app import window_tags
 from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
 from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
@@ -225,7 +226,9 @@ def layouts(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     for _ in range(3):
         app.step()
     app.save_layout()
-    assert "DockId=0x00000031" in window_section(path.read_text(), 102)  # docked on the right
+    assert "DockId=0x00000031" in window_section(
+        path.read_text(), window_tags.INSPECTOR
+    )  # docked on the right
     app.ui.view.reset_layout_requested = True
     app.step()
     assert restarts == [True]
@@ -236,7 +239,7 @@ def restored_layout(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     for _ in range(3):
         app.step()
     app.save_layout()
-    restored = window_section((tmp_path / "layout.ini").read_text(), 102)
+    restored = window_section((tmp_path / "layout.ini").read_text(), window_tags.INSPECTOR)
     assert "Pos=700,300" in restored and "DockId" not in restored, restored
 
 
@@ -244,8 +247,8 @@ def test_a_restarted_app_keeps_the_saved_layout(display: str, tmp_path: Path) ->
     path = tmp_path / "layout.ini"
     # the operator dragged the inspector out of its dock: a floating window at 700,300
     default = DEFAULT_LAYOUT.read_text()
-    floating = "[Window][###102]\nPos=700,300\nSize=300,200\nCollapsed=0"
-    path.write_text(default.replace(window_section(default, 102), floating))
+    floating = f"[Window][###{window_tags.INSPECTOR}]\nPos=700,300\nSize=300,200\nCollapsed=0"
+    path.write_text(default.replace(window_section(default, window_tags.INSPECTOR), floating))
     run_scenario(__file__, "restored_layout", tmp_path)
 
 
