@@ -1,4 +1,4 @@
-"""The app's one edge for LCM channels besides the replica's: decode, check, count, keep latest."""
+"""The app's one LCM edge besides the replica's: decode, check, count, keep latest; publish."""
 
 from __future__ import annotations
 
@@ -78,6 +78,11 @@ class MessageInbox:
         for name in self.names:
             self.records[name] = ChannelRecord()
         self._raw: dict[str, bytes] = {}
+
+    def publish(self, channel: str, message: Any) -> None:
+        """Send a message (teleoperation's footsteps): the app's only publication besides
+        the replica's."""
+        self.lc.publish(channel, message.encode())
 
     def close(self) -> None:
         """Stop receiving."""

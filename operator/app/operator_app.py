@@ -27,6 +27,7 @@ from operator_ui.panels.panel import Panel
 from operator_ui.panels.plots_panel import PlotsPanel
 from operator_ui.panels.scene_panel import ScenePanel
 from operator_ui.panels.system_panel import SystemPanel
+from operator_ui.panels.teleop_panel import TeleopPanel
 from operator_ui.panels.twin_panel import TwinPanel
 from operator_ui.twin.twin_renderer import TwinRenderer
 
@@ -35,6 +36,7 @@ from behaviors.io.behavior_library import BehaviorLibrary
 
 VIEWPORT_SIZE = (1600, 900)
 DEFAULT_TABS = (
+    window_tags.EXECUTION,
     window_tags.TWIN,
     window_tags.PLOTS,
     window_tags.INSPECTOR,
@@ -120,6 +122,7 @@ class OperatorApp:
             SystemPanel(self.ui),
             ScenePanel(self.ui),
             TwinPanel(self.ui, self.twin),
+            TeleopPanel(self.ui),
         ]
         self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
         self.library_dialog = NodeLibraryDialog(self.ui)

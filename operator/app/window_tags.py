@@ -19,6 +19,7 @@ PLOTS = BASE + 106
 SCENE = BASE + 107
 CAMERA = BASE + 108
 TWIN = BASE + 109
+TELEOP = BASE + 110
 """Windows; the committed seed layout (``default_layout.ini``) docks each by these numbers."""
 
 MENU_BAR = "menu-bar"

@@ -16,6 +16,7 @@ from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
 from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
 from operator_ui.app.snapshot_writer import SCREENSHOT, STATE
+from operator_ui.teleop.keyboard_walk import WalkDirection
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
@@ -30,6 +31,7 @@ from lcmtypes import (
     controller_status_t,
     detection_list_t,
     detection_t,
+    footstep_list_t,
     heartbeat_t,
     robot_state_estimate_t,
 )
@@ -315,6 +317,28 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     twin = app.state()["TwinPanel"]
     assert twin["error"] == "" and twin["frames_rendered"] >= 1
 
+    sent: list[footstep_list_t] = []
+    lc.subscribe(
+        channels.CONTROLLER_FOOTSTEPS, lambda _c, data: sent.append(footstep_list_t.decode(data))
+    )
+    app.step()
+    assert app.state()["TeleopPanel"]["status"] == "arm keyboard walking first"
+    dpg.set_value("teleop-armed", True)
+    app.step()
+    assert app.state()["TeleopPanel"]["status"] == "armed: hold a key to walk"
+    teleop = next(panel for panel in app.panels if type(panel).__name__ == "TeleopPanel")
+    teleop.walk(WalkDirection(forward=1), app.inbox.latest(channels.ROBOT_STATE))  # W held
+    teleop.walk(WalkDirection(), app.inbox.latest(channels.ROBOT_STATE))  # W released
+    app.step()
+    assert [message.num_footsteps for message in sent] == [2, 0]
+    assert sent[0].footsteps[1].sole_pose.position.x == pytest.approx(0.7)
+    robot.replica.set_execution("automaticExecution", True)
+    run_until(
+        app, lambda: "automatic execution is on" in app.state()["TeleopPanel"]["status"], robot
+    )
 
-def test_system_camera_logs_scene_plots_and_twin_panels(display: str, tmp_path: Path) -> None:
+
+def test_system_camera_logs_scene_plots_twin_and_teleop_panels(
+    display: str, tmp_path: Path
+) -> None:
     run_scenario(__file__, "other_panels", tmp_path)

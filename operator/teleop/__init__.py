@@ -1,0 +1,1 @@
+"""Keyboard teleoperation: walking a few footsteps at a time toward the pressed direction."""
