@@ -296,6 +296,8 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     run_until(
         app, lambda: any("neck slow" in line for line in app.state()["LogsPanel"]["lines"]), robot
     )
+    lc.publish(channels.HEARTBEAT, beat.encode())  # fresh: this host may be slow
+    app.step()
     state = app.state()
     system = state["SystemPanel"]["processes"]
     assert [(row["process"], row["state"], row["health"]) for row in system] == [
