@@ -1,11 +1,12 @@
 """Operator app frame time for trees of 50, 500 and 2000 nodes with live sync, against an empty
 viewport measured in the same run.
 
-Each case runs in its own process (Dear PyGui allows one context per process here) under the
+Each case runs in its own process (a fresh Dear PyGui context and twin thread) under the
 display in DISPLAY, or a private Xvfb started for the run. The app runs every panel; a robot
 replica in the same process on memq:// executes its leaves one after another (each tick one
 leaf's status changes), so every frame merges live status. The frame time is the app's whole
-local work: draw every panel, render, run callbacks. The 3D twin is not built yet.
+local work: draw every panel, render, run callbacks. A ROBOT_STATE that moves every frame keeps
+the 3D twin's render thread busy; its rate is the frames it finished per second of the run.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ SIZES = (50, 500, 2000)
 FRAMES = 90
 WARMUP_FRAMES = 10
 TARGET_MS = 16.0
+TWIN_TARGET_HZ = 10.0
 
 
 def tree_of(nodes: int) -> Any:
@@ -103,7 +105,14 @@ def run_tree(nodes: int, layout: Path) -> dict[str, float]:
     leaves = robot.tree.leaves()
     app.ui.view.selected_id = leaves[0].id
 
+    from lcmtypes import channels, robot_state_estimate_t
+
     def robot_step(frame: int) -> None:
+        state = robot_state_estimate_t()  # the robot moves a little every frame: the twin redraws
+        state.utime = frame
+        state.pelvis_pose.position.x, state.pelvis_pose.position.z = 0.001 * frame, 0.9
+        state.pelvis_pose.orientation.w = 1.0
+        lc.publish(channels.ROBOT_STATE, state.encode())
         current, following = leaves[frame % len(leaves)], leaves[(frame + 1) % len(leaves)]
         current.is_executing = False
         following.is_executing = True
@@ -123,10 +132,12 @@ def run_tree(nodes: int, layout: Path) -> dict[str, float]:
         app.step()
         frame += 1
     app.frame_times_s.clear()
+    twin_start, start_s = app.twin.frames_rendered, time.monotonic()
     for _ in range(FRAMES):
         robot_step(frame)
         app.step()
         frame += 1
+    twin_hz = (app.twin.frames_rendered - twin_start) / (time.monotonic() - start_s)
     times = list(app.frame_times_s)
     shown = len(app.state()["BehaviorTreePanel"]["rows"])
     app.teardown()
@@ -135,6 +146,8 @@ def run_tree(nodes: int, layout: Path) -> dict[str, float]:
         "rows_shown": shown,
         "median_ms": 1e3 * statistics.median(times),
         "p99_ms": 1e3 * percentile(times, 0.99),
+        "twin_hz": twin_hz,
+        "twin_render_ms": 1e3 * app.twin.render_time_s,
     }
 
 
@@ -193,16 +206,18 @@ def main() -> int:
             server.terminate()
             server.wait()
     if args.json:
-        print(json.dumps({"empty": empty, "trees": results, "target_ms": TARGET_MS}))
+        targets = {"median_ms_at_500": TARGET_MS, "twin_hz": TWIN_TARGET_HZ}
+        print(json.dumps({"empty": empty, "trees": results, "targets": targets}))
         return 0
     print(f"empty viewport: median {empty['median_ms']:.1f} ms, p99 {empty['p99_ms']:.1f} ms")
     for size, result in results.items():
         print(
             f"{result['nodes']:5d} nodes ({result['rows_shown']} rows): median "
             f"{result['median_ms']:.1f} ms ({result['median_ms'] / empty['median_ms']:.2f}x "
-            f"empty), p99 {result['p99_ms']:.1f} ms; target <= {TARGET_MS:g} ms median at 500"
+            f"empty), p99 {result['p99_ms']:.1f} ms; twin {result['twin_hz']:.1f} Hz "
+            f"({result['twin_render_ms']:.0f} ms a frame)"
         )
-    print("3D twin: not built yet (no twin rate to report)")
+    print(f"targets: <= {TARGET_MS:g} ms median at 500 nodes, twin >= {TWIN_TARGET_HZ:g} Hz")
     return 0
 
 
