@@ -116,7 +116,7 @@ def test_the_tree_its_status_and_edits_both_ways(display: str, tmp_path: Path) -
 def tree_and_edits(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     robot = Robot(lc)
     run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
-    assert app.state()["connection"]["state"] == "connected"
+    run_until(app, lambda: app.state()["connection"]["state"] == "connected", robot)
     tree = robot.replica.tree
     assert tree is not None
     look_left, look_right = tree.find("/Look left"), tree.find("/Look right")
