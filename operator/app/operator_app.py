@@ -17,17 +17,33 @@ from operator_ui.app.message_inbox import MessageInbox
 from operator_ui.app.snapshot_writer import SCREENSHOT, write_state
 from operator_ui.client.behavior_client import BehaviorClient
 from operator_ui.panels.behavior_tree_panel import BehaviorTreePanel
+from operator_ui.panels.camera_panel import CameraPanel
 from operator_ui.panels.execution_toolbar import ExecutionToolbar
 from operator_ui.panels.inspector_panel import InspectorPanel
+from operator_ui.panels.logs_panel import LogsPanel
 from operator_ui.panels.menu_bar import MenuBar
 from operator_ui.panels.node_library_dialog import NodeLibraryDialog
 from operator_ui.panels.panel import Panel
+from operator_ui.panels.plots_panel import PlotsPanel
+from operator_ui.panels.scene_panel import ScenePanel
+from operator_ui.panels.system_panel import SystemPanel
+from operator_ui.panels.teleop_panel import TeleopPanel
+from operator_ui.panels.twin_panel import TwinPanel
 from operator_ui.panels.timeline_panel import TimelinePanel
+from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
 
 VIEWPORT_SIZE = (1600, 900)
+DEFAULT_TABS = (
+    window_tags.EXECUTION,
+    window_tags.TWIN,
+    window_tags.PLOTS,
+    window_tags.INSPECTOR,
+    window_tags.BEHAVIOR_TREE,
+)
+"""The tab of each dock brought forward in the default layout."""
 LAYOUT_SAVE_PERIOD_S = 2.0
 RESET_FLUSH_S = 1.0
 DRAIN_LIMIT = 5000
@@ -87,7 +103,6 @@ class OperatorApp:
                 "`xvfb-run -a bin/operator ...`"
             )
         dpg.create_context()
-        window_tags.reserve()
         dpg.configure_app(
             manual_callback_management=True,
             docking=True,
@@ -96,12 +111,20 @@ class OperatorApp:
         )
         width, height = VIEWPORT_SIZE
         dpg.create_viewport(title="Operator", width=width, height=height, x_pos=0, y_pos=0)
+        self.twin = TwinRenderer()
         self.tree_panel = BehaviorTreePanel(self.ui)
         self.timeline_panel = TimelinePanel(self.ui)
         self.panels = [
             self.tree_panel,
             ExecutionToolbar(self.ui),
             InspectorPanel(self.ui),
+            CameraPanel(self.ui),
+            PlotsPanel(self.ui),
+            LogsPanel(self.ui),
+            SystemPanel(self.ui),
+            ScenePanel(self.ui),
+            TwinPanel(self.ui, self.twin),
+            TeleopPanel(self.ui),
             self.timeline_panel,
         ]
         self.menu = MenuBar(self.ui, self.panels, self.tree_panel.mark_saved)
@@ -113,6 +136,10 @@ class OperatorApp:
         dpg.setup_dearpygui()
         dpg.show_viewport()
         self._built = True
+        if self.layout.fresh:
+            dpg.render_dearpygui_frame()  # docking happens on the first frame
+            for tag in DEFAULT_TABS:
+                dpg.focus_item(tag)
 
     def teardown(self) -> None:
         """Save the layout and destroy the UI (the replica stays)."""
@@ -120,6 +147,7 @@ class OperatorApp:
             self.save_layout()
             dpg.destroy_context()
             self._built = False
+            self.twin.close()
 
     def save_layout(self) -> None:
         """Write the current docking layout to the user's file."""
@@ -138,6 +166,7 @@ class OperatorApp:
             self.step()
         dpg.destroy_context()  # it writes the current layout; the default replaces it next
         self._built = False
+        self.twin.close()
         self.layout.reset()
         self.restart()
 
@@ -218,8 +247,7 @@ class OperatorApp:
                 panel.title: {
                     "tag": panel.tag,
                     "shown": panel.shown(),
-                    "pos": list(dpg.get_item_pos(panel.tag)),
-                    "size": list(dpg.get_item_rect_size(panel.tag)),
+                    "visible": bool(dpg.get_item_state(panel.tag).get("visible")),
                 }
                 for panel in self.panels
             },
