@@ -42,3 +42,20 @@ def contact_force_map(jacobian: FloatArray, basis: FloatArray) -> FloatArray:
     points = jacobian.shape[0] // 3
     per_point = jacobian.reshape(points, 3, -1)
     return np.einsum("pkv,kb->vpb", per_point, basis).reshape(jacobian.shape[1], -1)
+
+
+def sole_wrench_basis(corners_in_sole: FloatArray, friction_coefficient: float) -> FloatArray:
+    """The 6 x 4p wrenches, at the sole origin and in sole axes, of a foot's multipliers.
+
+    Column ``4 p + b`` is corner p's basis vector b: its force, then its moment
+    ``corner x force``, so that ``J_sole^T R W`` is ``contact_force_map`` of the corners.
+
+    Args:
+        corners_in_sole: p x 3 corner positions in the sole frame [m].
+        friction_coefficient: Coulomb friction, already reduced by any safety margin [-].
+    """
+    basis = _local_basis(friction_coefficient)
+    points = len(corners_in_sole)
+    forces = np.tile(basis, (1, points))
+    arms = np.repeat(np.asarray(corners_in_sole, dtype=float), BASIS_PER_POINT, axis=0).T
+    return np.concatenate([forces, np.cross(arms, forces, axis=0)])

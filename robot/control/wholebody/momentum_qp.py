@@ -29,6 +29,8 @@ class QpProblem(NamedTuple):
         equality_vector: b_eq, 6.
         lower: per-variable lower bounds (-inf for none).
         upper: per-variable upper bounds (+inf for none).
+        dense_size: the variables after the first ``dense_size`` have a diagonal Hessian
+            block and no Hessian coupling to any other; None when nothing is known.
     """
 
     hessian: FloatArray
@@ -37,6 +39,7 @@ class QpProblem(NamedTuple):
     equality_vector: FloatArray
     lower: FloatArray
     upper: FloatArray
+    dense_size: int | None = None
 
 
 class MomentumObjective(NamedTuple):
@@ -97,35 +100,38 @@ def build_qp(
     nv = mass_matrix.shape[0]
     n_rho = contact_force_map.shape[1]
     n = nv + n_rho
-    rows = [centroidal_matrix, *(task.jacobian for task in motion_tasks)]
-    targets = [
-        momentum.desired_rate - centroidal_drift,
-        *(task.desired_acceleration - task.drift for task in motion_tasks),
-    ]
+    stacked = np.concatenate([centroidal_matrix, *(task.jacobian for task in motion_tasks)])
+    target = np.concatenate(
+        [
+            momentum.desired_rate - centroidal_drift,
+            *(task.desired_acceleration - task.drift for task in motion_tasks),
+        ]
+    )
     weights = np.concatenate([momentum.weights, *(task.weights for task in motion_tasks)])
-    stacked = np.vstack(rows)
-    target = np.concatenate(targets)
     weighted = stacked * weights[:, np.newaxis]
     hessian = np.zeros((n, n))
-    hessian[:nv, :nv] = stacked.T @ weighted
+    hessian[:nv, :nv] = weighted.T @ stacked
     gradient = np.zeros(n)
-    gradient[:nv] = -(weighted.T @ target)
+    gradient[:nv] = -(target @ weighted)
     diagonal = np.full(n, regularization.rho)
     diagonal[:nv] = regularization.joint_acceleration
     # each joint task selects distinct joints, so plain fancy indexing adds correctly
     for task in joint_tasks:
         diagonal[task.indices] += task.weights
         gradient[task.indices] -= task.weights * task.desired_acceleration
-    hessian[np.diag_indices(n)] += diagonal
+    hessian.flat[:: n + 1] += diagonal
     # floating-base rows of M qdd + h = J_c^T B rho
-    equality_matrix = np.hstack([mass_matrix[:6], -contact_force_map[:6]])
+    equality_matrix = np.empty((6, n))
+    equality_matrix[:, :nv] = mass_matrix[:6]
+    np.negative(contact_force_map[:6], out=equality_matrix[:, nv:])
     equality_vector = -nonlinear_effects[:6]
-    lower = np.full(n, -np.inf)
+    lower = np.empty(n)
     upper = np.full(n, np.inf)
+    lower[:6] = -np.inf
     lower[6:nv] = joint_acceleration_lower
     upper[6:nv] = joint_acceleration_upper
     lower[nv:] = rho_min
-    return QpProblem(hessian, gradient, equality_matrix, equality_vector, lower, upper)
+    return QpProblem(hessian, gradient, equality_matrix, equality_vector, lower, upper, nv)
 
 
 def joint_torques(

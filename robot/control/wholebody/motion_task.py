@@ -77,18 +77,19 @@ def pose_feedback(
         desired_velocity: the target's velocity (zero when None).
         feed_forward: the target's acceleration (zero when None).
     """
-    target_velocity = np.zeros(6) if desired_velocity is None else desired_velocity
-    position_error = desired.translation - actual.translation
-    rotation_error = actual.rotation @ pin.log3(actual.rotation.T @ desired.rotation)
-    velocity_error = target_velocity - velocity
-    acceleration = np.concatenate(
-        [
-            linear_gains.kp * position_error + linear_gains.kd * velocity_error[:3],
-            angular_gains.kp * rotation_error + angular_gains.kd * velocity_error[3:],
-        ]
+    velocity_error = -velocity if desired_velocity is None else desired_velocity - velocity
+    rotation = actual.rotation
+    acceleration = np.empty(6)
+    acceleration[:3] = (
+        linear_gains.kp * (desired.translation - actual.translation)
+        + linear_gains.kd * velocity_error[:3]
+    )
+    acceleration[3:] = (
+        angular_gains.kp * (rotation @ pin.log3(rotation.T @ desired.rotation))
+        + angular_gains.kd * velocity_error[3:]
     )
     if feed_forward is not None:
-        acceleration = acceleration + feed_forward
+        acceleration += feed_forward
     return acceleration
 
 
@@ -100,6 +101,10 @@ def orientation_feedback(
     desired_angular_velocity: FloatArray | None = None,
 ) -> FloatArray:
     """The angular acceleration (world axes) turning rotation ``actual`` to ``desired``."""
-    target = np.zeros(3) if desired_angular_velocity is None else desired_angular_velocity
+    velocity_error = (
+        -angular_velocity
+        if desired_angular_velocity is None
+        else desired_angular_velocity - angular_velocity
+    )
     error = actual @ pin.log3(actual.T @ desired)
-    return np.asarray(gains.kp * error + gains.kd * (target - angular_velocity), dtype=float)
+    return np.asarray(gains.kp * error + gains.kd * velocity_error, dtype=float)

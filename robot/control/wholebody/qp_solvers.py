@@ -10,6 +10,7 @@ import numpy.typing as npt
 import osqp
 import quadprog
 import scipy.sparse as sparse
+from scipy.linalg import lapack
 
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.momentum_qp import QpProblem
@@ -27,13 +28,24 @@ class QpSolver(abc.ABC):
         """The minimizer of the problem."""
 
 
+class _Reduced(NamedTuple):
+    # x = T x_r + t after solving the equality rows for their first m variables
+    transform: FloatArray
+    offset: FloatArray
+    inverse_factor: FloatArray
+    gradient: FloatArray
+
+
 class QuadprogSolver(QpSolver):
     """Goldfarb-Idnani dual active set (quadprog): exact, needs a positive definite Hessian.
 
-    Finite bounds become one-sided inequality rows. Most bounds are far from active, so a
-    solve first keeps only the bounds that were active or violated before; if the answer
-    breaks any other bound, those join and it solves again. The problem is strictly convex, so
-    an answer that meets every bound is the minimizer of the full problem.
+    The equality rows are solved for their first variables (the floating base's
+    accelerations, under the base's invertible inertia), which leaves quadprog a smaller problem
+    with no equality rows; its Hessian is factored here with LAPACK, much faster than quadprog's
+    own factorization. Finite bounds become one-sided inequality rows. Most bounds are far from
+    active, so a solve first keeps only the bounds that were active or violated before; if the
+    answer breaks any other bound, those join and it solves again. The problem is strictly
+    convex, so an answer that meets every bound is the minimizer of the full problem.
 
     Args:
         tolerance: how far past a bound a kept-out bound may be before it joins [-].
@@ -44,21 +56,28 @@ class QuadprogSolver(QpSolver):
     def __init__(self, tolerance: float = 1e-9) -> None:
         self.tolerance = tolerance
         self._working: npt.NDArray[np.bool_] | None = None
+        self._finite: npt.NDArray[np.bool_] | None = None
+        self._sign = np.zeros(0)
+        self._variable = np.zeros(0, dtype=np.int64)
 
     def solve(self, problem: QpProblem) -> FloatArray:
         """The exact minimizer."""
-        n = problem.hessian.shape[0]
+        reduced = self._reduce(problem)
         # rows of the bounds: +x >= lower, -x >= -upper, for every finite one
-        sign = np.concatenate([np.ones(n), -np.ones(n)])
-        variable = np.concatenate([np.arange(n), np.arange(n)])
         value = np.concatenate([problem.lower, -problem.upper])
         finite = np.isfinite(value)
-        sign, variable, value = sign[finite], variable[finite], value[finite]
+        if self._finite is None or not np.array_equal(finite, self._finite):
+            n = len(problem.lower)
+            self._finite = finite
+            self._sign = np.concatenate([np.ones(n), -np.ones(n)])[finite]
+            self._variable = np.concatenate([np.arange(n), np.arange(n)])[finite]
+            self._working = None
+        sign, variable, value = self._sign, self._variable, value[finite]
         working = self._working
-        if working is None or len(working) != len(value):
+        if working is None:
             working = np.ones(len(value), dtype=bool)
         for _ in range(4):
-            solution = self._solve(problem, sign[working], variable[working], value[working])
+            solution = self._solve(reduced, sign[working], variable[working], value[working])
             slack = sign * solution[variable] - value
             violated = slack < -self.tolerance
             if not np.any(violated & ~working):
@@ -66,36 +85,62 @@ class QuadprogSolver(QpSolver):
             working = working | violated
         else:
             working = np.ones(len(value), dtype=bool)
-            solution = self._solve(problem, sign, variable, value)
+            solution = self._solve(reduced, sign, variable, value)
             slack = sign * solution[variable] - value
         # next tick starts from the bounds that are active now
         self._working = slack < 1e-6 * np.maximum(1.0, np.abs(value))
         return solution
 
+    def _reduce(self, problem: QpProblem) -> _Reduced:
+        hessian, gradient = problem.hessian, problem.gradient
+        m, n = problem.equality_matrix.shape
+        # A_p x_p + A_r x_r = b  gives  x_p = P x_r + t_p
+        right = np.empty((m, n - m + 1))
+        right[:, :-1] = problem.equality_matrix[:, m:]
+        right[:, -1] = problem.equality_vector
+        _, _, solved, info = lapack.dgesv(problem.equality_matrix[:, :m], right)
+        if info != 0:
+            self._working = None
+            raise QpFailedError("quadprog: the equality rows are singular in their first columns")
+        pivot_map, pivot_offset = -solved[:, :-1], solved[:, -1]
+        coupling = hessian[:m, m:] + hessian[:m, :m] @ pivot_map
+        reduced_hessian = hessian[m:, m:] + hessian[m:, :m] @ pivot_map + pivot_map.T @ coupling
+        shifted = gradient + hessian[:, :m] @ pivot_offset
+        reduced_gradient = shifted[m:] + pivot_map.T @ shifted[:m]
+        # R^-1 (upper triangular) of H_r = R^T R, which quadprog takes in place of H_r
+        factor, info = lapack.dpotrf(reduced_hessian, lower=0, clean=1)
+        if info != 0:
+            self._working = None
+            raise QpFailedError("quadprog: the Hessian is not positive definite")
+        inverse_factor = lapack.dtrtri(factor, lower=0)[0]
+        transform = np.zeros((n, n - m))
+        transform[:m] = pivot_map
+        transform[m:].flat[:: n - m + 1] = 1.0
+        offset = np.zeros(n)
+        offset[:m] = pivot_offset
+        return _Reduced(transform, offset, inverse_factor, reduced_gradient)
+
     def _solve(
         self,
-        problem: QpProblem,
+        reduced: _Reduced,
         sign: FloatArray,
         variable: npt.NDArray[np.int64],
         value: FloatArray,
     ) -> FloatArray:
-        n = problem.hessian.shape[0]
-        rows = np.zeros((len(value), n))
-        rows[np.arange(len(value)), variable] = sign
-        constraints = np.vstack([problem.equality_matrix, rows])
-        bounds = np.concatenate([problem.equality_vector, value])
+        # each bound row on x, written on x_r: sign T[i] x_r >= value - sign t[i]
+        rows = sign[:, np.newaxis] * reduced.transform[variable]
+        bounds = value - sign * reduced.offset[variable]
+        if len(bounds) == 0:
+            # quadprog needs at least one row: one that always holds
+            rows, bounds = np.zeros((1, rows.shape[1])), np.array([-1.0])
         try:
-            solution = quadprog.solve_qp(
-                problem.hessian,
-                -problem.gradient,
-                constraints.T,
-                bounds,
-                problem.equality_matrix.shape[0],
+            reduced_solution = quadprog.solve_qp(
+                reduced.inverse_factor, -reduced.gradient, rows.T, bounds, 0, True
             )[0]
         except ValueError as error:
             self._working = None
             raise QpFailedError(f"quadprog: {error}") from error
-        return np.asarray(solution, dtype=float)
+        return np.asarray(reduced.transform @ reduced_solution + reduced.offset, dtype=float)
 
 
 class _OsqpPattern(NamedTuple):

@@ -11,9 +11,13 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from robot.control.wholebody.body_part_targets import BodyPartTargets, standing_targets
+from robot.control.wholebody.body_part_targets import (
+    BodyPartTargets,
+    PoseTarget,
+    standing_targets,
+)
 from robot.control.wholebody.capture_point_planner import CapturePointReference
-from robot.control.wholebody.contact_basis import contact_force_map, friction_basis
+from robot.control.wholebody.contact_basis import sole_wrench_basis
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.controller_parameters import ControllerParameters
 from robot.control.wholebody.momentum_qp import (
@@ -25,6 +29,7 @@ from robot.control.wholebody.momentum_qp import (
 from robot.control.wholebody.motion_task import (
     JointTask,
     MotionTask,
+    PdGains,
     critically_damped,
     orientation_feedback,
     pose_feedback,
@@ -40,6 +45,7 @@ from robot.state.robot_frames import yaw_of
 FloatArray = npt.NDArray[np.float64]
 
 HAND_GROUPS = ("left_hand", "right_gripper")
+SOLE_FRAMES = {side: f"{side.lower()}_sole" for side in SIDES}
 JOINT_WEIGHT_GROUPS = {
     "left_arm": "arm_joint_weight",
     "right_arm": "arm_joint_weight",
@@ -54,6 +60,23 @@ JOINT_WEIGHT_GROUPS = {
 
 # joints driven by a task-space target keep this fraction of their joint-space weight
 FREED_JOINT_WEIGHT_SCALE = 0.01
+
+
+class _TaskConstants(NamedTuple):
+    # the weights and gains of one parameter set, built once instead of every tick
+    momentum_weights: FloatArray
+    support_weights: FloatArray
+    swing_weights: FloatArray
+    swing_gains: PdGains
+    pelvis_weights: FloatArray
+    pelvis_gains: PdGains
+    chest_weights: FloatArray
+    chest_gains: PdGains
+    palm_weights: FloatArray
+    palm_gains: PdGains
+    joint_gains: PdGains
+    joint_weights: FloatArray
+    sole_wrenches: dict[str, FloatArray]
 
 
 class TickTiming(NamedTuple):
@@ -148,17 +171,56 @@ class WholeBodyController:
         self._joint_groups = {
             group: np.array(description.joint_indices(group)) for group in JOINT_WEIGHT_GROUPS
         }
-        self._joint_weights = {
-            group: np.full(
-                len(indices), float(getattr(self.parameters, JOINT_WEIGHT_GROUPS[group]))
-            )
+        # one joint task over every weighted joint; the groups are disjoint
+        self._task_joints = np.concatenate(list(self._joint_groups.values()))
+        self._task_velocities = 6 + self._task_joints
+        self._group_masks = {
+            group: np.isin(self._task_joints, indices)
             for group, indices in self._joint_groups.items()
         }
-        self._velocity_indices = {group: 6 + i for group, i in self._joint_groups.items()}
+        self._constants_of: ControllerParameters | None = None
+        self._constants = self._task_constants()
         self._position_lower = np.asarray(description.position_lower, dtype=float)
         self._position_upper = np.asarray(description.position_upper, dtype=float)
         self._last_time_s: float | None = None
         self.icp_error_m = 0.0
+
+    def _task_constants(self) -> _TaskConstants:
+        p = self.parameters
+        if self._constants_of is p:
+            return self._constants
+        joint_weights = np.zeros(len(self._task_joints))
+        for group, mask in self._group_masks.items():
+            joint_weights[mask] = float(getattr(p, JOINT_WEIGHT_GROUPS[group]))
+        swing_gains = critically_damped(p.swing_kp)
+        self._constants = _TaskConstants(
+            momentum_weights=np.array(
+                [p.momentum_linear_weight_xy] * 2
+                + [p.momentum_linear_weight_z]
+                + [p.momentum_angular_weight] * 3
+            ),
+            support_weights=np.array(
+                [p.support_foot_linear_weight] * 3 + [p.support_foot_angular_weight] * 3
+            ),
+            swing_weights=np.array(
+                [p.swing_foot_linear_weight] * 3 + [p.swing_foot_angular_weight] * 3
+            ),
+            swing_gains=swing_gains,
+            pelvis_weights=np.full(3, p.pelvis_orientation_weight),
+            pelvis_gains=critically_damped(p.pelvis_orientation_kp),
+            chest_weights=np.full(3, p.chest_orientation_weight),
+            chest_gains=critically_damped(p.chest_orientation_kp),
+            palm_weights=np.array([p.palm_linear_weight] * 3 + [p.palm_angular_weight] * 3),
+            palm_gains=critically_damped(p.palm_kp),
+            joint_gains=critically_damped(p.joint_kp),
+            joint_weights=joint_weights,
+            sole_wrenches={
+                side: sole_wrench_basis(self.model.corners_in_sole[side], p.friction_coefficient)
+                for side in SIDES
+            },
+        )
+        self._constants_of = p
+        return self._constants
 
     # -------------------------------------------------------------------------------- tick
 
@@ -178,7 +240,7 @@ class WholeBodyController:
         model.update(state.q, state.v)
         model_s = self._clock()
 
-        soles = {side: model.pose(f"{side.lower()}_sole") for side in SIDES}
+        soles = {side: model.pose(SOLE_FRAMES[side]) for side in SIDES}
         walking = self.walking.update(now_s, dt_s, soles, state.contacts, self.icp_error_m)
         support = walking.support_sides
         # a foot under a single-foot command is lifted once its trajectory has started
@@ -188,14 +250,11 @@ class WholeBodyController:
         if lifted is not None:
             support = tuple(side for side in support if side != lifted)
 
-        maps, polygon = [], []
-        for side in support:
-            points, jacobian = model.contact_points(side)
-            basis = friction_basis(soles[side].rotation, p.friction_coefficient)
-            maps.append(contact_force_map(jacobian, basis))
-            polygon.append(points[:, :2])
-        force_map = np.hstack(maps)
-        support_hull = convex_hull(np.vstack(polygon))
+        wrenches = self._task_constants().sole_wrenches
+        maps = [model.contact_force_map(side, wrenches[side]) for side in support]
+        force_map = maps[0] if len(maps) == 1 else np.hstack(maps)
+        corners = [model.corner_positions(side)[:, :2] for side in support]
+        support_hull = convex_hull(corners[0] if len(corners) == 1 else np.vstack(corners))
         hull = shrink(support_hull, p.cmp_margin_m)
 
         balance = self._balance(walking, soles, support, targets, hull)
@@ -313,27 +372,16 @@ class WholeBodyController:
         mass = model.total_mass_kg
         rate = np.zeros(6)
         rate[:2] = mass * self.omega_per_s**2 * (model.com_position_m[:2] - balance.cmp_xy)
-        ground_z = float(np.mean([soles[side].translation[2] for side in support]))
-        pelvis = model.pose("pelvis")
-        pelvis_velocity = model.velocity("pelvis")
+        ground_z = sum(float(soles[side].translation[2]) for side in support) / len(support)
+        pelvis_z = float(model.pose("pelvis").translation[2])
+        pelvis_velocity_z = float(model.velocity("pelvis")[2])
         height_m = self.standing_pelvis_height_m + targets.pelvis_offset.translation[2]
         # the momentum rate is the net force, gravity included: zero when holding still
         rate[2] = mass * (
-            p.height_kp * (ground_z + height_m - pelvis.translation[2])
-            - p.height_kd * pelvis_velocity[2]
+            p.height_kp * (ground_z + height_m - pelvis_z) - p.height_kd * pelvis_velocity_z
         )
         rate[3:] = -p.angular_momentum_damping * model.centroidal_momentum[3:]
-        weights = np.array(
-            [
-                p.momentum_linear_weight_xy,
-                p.momentum_linear_weight_xy,
-                p.momentum_linear_weight_z,
-                p.momentum_angular_weight,
-                p.momentum_angular_weight,
-                p.momentum_angular_weight,
-            ]
-        )
-        return MomentumObjective(rate, weights)
+        return MomentumObjective(rate, self._task_constants().momentum_weights)
 
     # --------------------------------------------------------------------------- motion tasks
 
@@ -357,60 +405,42 @@ class WholeBodyController:
         lifted: str | None,
     ) -> list[MotionTask]:
         p = self.parameters
+        c = self._task_constants()
         model = self.model
         tasks = []
-        support_weights = np.array(
-            [p.support_foot_linear_weight] * 3 + [p.support_foot_angular_weight] * 3
-        )
         for side in support:
-            frame = f"{side.lower()}_sole"
+            frame = SOLE_FRAMES[side]
             acceleration = -p.support_foot_damping * model.velocity(frame)
-            tasks.append(self._frame_task(frame, frame, acceleration, support_weights))
-        swing_gains = critically_damped(p.swing_kp)
-        swing_weights = np.array(
-            [p.swing_foot_linear_weight] * 3 + [p.swing_foot_angular_weight] * 3
-        )
+            tasks.append(self._frame_task(frame, frame, acceleration, c.support_weights))
         if walking.swing is not None and walking.swing_side is not None:
-            frame = f"{walking.swing_side.lower()}_sole"
+            frame = SOLE_FRAMES[walking.swing_side]
             acceleration = pose_feedback(
                 walking.swing.pose,
                 soles[walking.swing_side],
                 model.velocity(frame),
-                swing_gains,
-                swing_gains,
+                c.swing_gains,
+                c.swing_gains,
                 walking.swing.velocity,
                 walking.swing.acceleration,
             )
-            tasks.append(self._frame_task(frame, frame, acceleration, swing_weights))
+            tasks.append(self._frame_task(frame, frame, acceleration, c.swing_weights))
         if lifted is not None and targets.lifted_foot_target is not None:
-            frame = f"{lifted.lower()}_sole"
+            frame = SOLE_FRAMES[lifted]
             target = targets.lifted_foot_target
             acceleration = pose_feedback(
                 target.pose,
                 soles[lifted],
                 model.velocity(frame),
-                swing_gains,
-                swing_gains,
+                c.swing_gains,
+                c.swing_gains,
                 target.velocity,
             )
-            tasks.append(self._frame_task(frame, frame, acceleration, swing_weights))
+            tasks.append(self._frame_task(frame, frame, acceleration, c.swing_weights))
 
         heading = self._heading(walking, soles)
-        pelvis_desired = heading @ targets.pelvis_offset.rotation
-        pelvis = model.pose("pelvis")
-        jacobian = model.jacobian("pelvis")
         tasks.append(
-            MotionTask(
-                "pelvis",
-                jacobian[3:],
-                orientation_feedback(
-                    pelvis_desired,
-                    pelvis.rotation,
-                    model.velocity("pelvis")[3:],
-                    critically_damped(p.pelvis_orientation_kp),
-                ),
-                model.drift("pelvis")[3:],
-                np.full(3, p.pelvis_orientation_weight),
+            self._orientation_task(
+                "pelvis", heading @ targets.pelvis_offset.rotation, c.pelvis_gains, c.pelvis_weights
             )
         )
         # a spine under joint targets turns the chest with it; otherwise the chest is held
@@ -419,49 +449,57 @@ class WholeBodyController:
                 heading if targets.chest_orientation is None else targets.chest_orientation
             )
             tasks.append(
-                MotionTask(
-                    "chest",
-                    model.jacobian("chest")[3:],
-                    orientation_feedback(
-                        chest_desired,
-                        model.pose("chest").rotation,
-                        model.velocity("chest")[3:],
-                        critically_damped(p.chest_orientation_kp),
-                    ),
-                    model.drift("chest")[3:],
-                    np.full(3, p.chest_orientation_weight),
-                )
+                self._orientation_task("chest", chest_desired, c.chest_gains, c.chest_weights)
             )
-        palm_gains = critically_damped(p.palm_kp)
-        palm_weights = np.array([p.palm_linear_weight] * 3 + [p.palm_angular_weight] * 3)
         for side, target in targets.palms.items():
-            frame = f"{side.lower()}_palm"
-            control = targets.palm_control_frames.get(side, pin.SE3.Identity())
-            actual = model.pose(frame) * control
-            velocity = model.velocity(frame)
-            # the control frame's origin moves with the palm's angular velocity too
-            offset = actual.translation - model.pose(frame).translation
-            velocity = velocity.copy()
-            velocity[:3] += np.cross(velocity[3:], offset)
-            acceleration = pose_feedback(
-                target.pose, actual, velocity, palm_gains, palm_gains, target.velocity
-            )
-            jacobian = model.jacobian(frame).copy()
-            jacobian[:3] -= pin.skew(offset) @ jacobian[3:]
-            drift = model.drift(frame)
-            weights = palm_weights
-            axes = targets.palm_axis_weights.get(side)
-            if axes is not None:
-                # rows along the trajectory frame's axes, each with its own weight
-                rotation = axes.frame_rotation.T
-                jacobian = np.vstack([rotation @ jacobian[:3], rotation @ jacobian[3:]])
-                acceleration = np.concatenate(
-                    [rotation @ acceleration[:3], rotation @ acceleration[3:]]
-                )
-                drift = np.concatenate([rotation @ drift[:3], rotation @ drift[3:]])
-                weights = palm_weights * np.concatenate([axes.position, axes.orientation])
-            tasks.append(MotionTask(frame, jacobian, acceleration, drift, weights))
+            tasks.append(self._palm_task(side, target, targets, c))
         return tasks
+
+    def _orientation_task(
+        self, frame: str, desired: FloatArray, gains: PdGains, weights: FloatArray
+    ) -> MotionTask:
+        model = self.model
+        return MotionTask(
+            frame,
+            model.jacobian(frame)[3:],
+            orientation_feedback(
+                desired, model.pose(frame).rotation, model.velocity(frame)[3:], gains
+            ),
+            model.drift(frame)[3:],
+            weights,
+        )
+
+    def _palm_task(
+        self, side: str, target: PoseTarget, targets: BodyPartTargets, c: _TaskConstants
+    ) -> MotionTask:
+        model = self.model
+        frame = f"{side.lower()}_palm"
+        control = targets.palm_control_frames.get(side, pin.SE3.Identity())
+        palm = model.pose(frame)
+        actual = palm * control
+        velocity = model.velocity(frame)
+        # the control frame's origin moves with the palm's angular velocity too
+        offset = actual.translation - palm.translation
+        velocity = velocity.copy()
+        velocity[:3] += np.cross(velocity[3:], offset)
+        acceleration = pose_feedback(
+            target.pose, actual, velocity, c.palm_gains, c.palm_gains, target.velocity
+        )
+        jacobian = model.jacobian(frame).copy()
+        jacobian[:3] -= pin.skew(offset) @ jacobian[3:]
+        drift = model.drift(frame)
+        weights = c.palm_weights
+        axes = targets.palm_axis_weights.get(side)
+        if axes is not None:
+            # rows along the trajectory frame's axes, each with its own weight
+            rotation = axes.frame_rotation.T
+            jacobian = np.vstack([rotation @ jacobian[:3], rotation @ jacobian[3:]])
+            acceleration = np.concatenate(
+                [rotation @ acceleration[:3], rotation @ acceleration[3:]]
+            )
+            drift = np.concatenate([rotation @ drift[:3], rotation @ drift[3:]])
+            weights = c.palm_weights * np.concatenate([axes.position, axes.orientation])
+        return MotionTask(frame, jacobian, acceleration, drift, weights)
 
     def _heading(self, walking: WalkingTargets, soles: dict[str, pin.SE3]) -> FloatArray:
         # the pelvis and chest face between the feet; mid-swing, between support and the
@@ -472,25 +510,24 @@ class WholeBodyController:
         return np.asarray(self._mid_feet(feet).rotation, dtype=float)
 
     def _joint_tasks(self, state: RobotState, targets: BodyPartTargets) -> list[JointTask]:
-        p = self.parameters
-        gains = critically_damped(p.joint_kp)
-        q, v = state.q[7:], state.v[6:]
-        tasks = []
-        freed = {f"{side.lower()}_arm" for side in targets.palms}
+        c = self._task_constants()
+        gains = c.joint_gains
+        joints = self._task_joints
+        q, v = state.q[7:][joints], state.v[6:][joints]
+        desired = gains.kp * (targets.joint_positions[joints] - q) + gains.kd * (
+            targets.joint_velocities[joints] - v
+        )
+        weights = c.joint_weights
+        freed = [f"{side.lower()}_arm" for side in targets.palms]
         if targets.chest_orientation is not None:
-            freed.add("spine")
-        for group, indices in self._joint_groups.items():
-            weights = self._joint_weights[group]
-            if group in freed:
-                # a task-space target drives these joints; joint space only damps them
-                desired = -gains.kd * v[indices]
-                weights = weights * FREED_JOINT_WEIGHT_SCALE
-            else:
-                desired = gains.kp * (targets.joint_positions[indices] - q[indices]) + gains.kd * (
-                    targets.joint_velocities[indices] - v[indices]
-                )
-            tasks.append(JointTask(group, self._velocity_indices[group], desired, weights))
-        return tasks
+            freed.append("spine")
+        if freed:
+            # a task-space target drives these joints; joint space only damps them
+            mask = np.logical_or.reduce([self._group_masks[group] for group in freed])
+            desired[mask] = -gains.kd * v[mask]
+            weights = weights.copy()
+            weights[mask] *= FREED_JOINT_WEIGHT_SCALE
+        return [JointTask("joints", self._task_velocities, desired, weights)]
 
 
 __all__ = ["QpFailedError", "TickResult", "TickTiming", "WholeBodyController"]

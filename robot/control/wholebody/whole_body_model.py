@@ -47,13 +47,14 @@ class WholeBodyModel:
         self.data = self.model.createData()
         self.nv = int(self.model.nv)
         self.total_mass_kg = float(pin.computeTotalMass(self.model))
-        self._zero_v = np.zeros(self.nv)
+        self._weight_n = self.total_mass_kg * np.array(self.model.gravity.linear)
         self._lower_triangle = np.tril_indices(self.nv, -1)
         self.frame_ids = {name: self._frame_id(mjcf) for name, mjcf in TASK_FRAMES.items()}
         self.contact_frame_ids = {
             side: [self._frame_id(site) for site in description.sole_contact_sites[side]]
             for side in SIDES
         }
+        self.corners_in_sole = {side: self._corners_in_sole(side) for side in SIDES}
         self.q = pin.neutral(self.model)
         self.v = np.zeros(self.nv)
         self.mass_matrix = np.zeros((self.nv, self.nv))
@@ -71,26 +72,54 @@ class WholeBodyModel:
             raise ControllerError(f"frame {name!r} is not in the pinocchio model")
         return int(self.model.getFrameId(name))
 
+    def _corners_in_sole(self, side: str) -> FloatArray:
+        # the sole corners ride on the sole's body: fixed offsets in the sole frame
+        sole = self.model.frames[self.frame_ids[f"{side.lower()}_sole"]]
+        corners = []
+        for i in self.contact_frame_ids[side]:
+            corner = self.model.frames[i]
+            if corner.parentJoint != sole.parentJoint:
+                raise ControllerError(
+                    f"sole corner {corner.name!r} is not on the body of {sole.name!r}"
+                )
+            corners.append(sole.placement.actInv(corner.placement).translation)
+        offsets = np.array(corners)
+        offsets.setflags(write=False)
+        return offsets
+
     def update(self, q: FloatArray, v: FloatArray) -> None:
-        """Recomputes everything at configuration ``q`` (pinocchio order) and velocity ``v``."""
+        """Recomputes everything at configuration ``q`` (pinocchio order) and velocity ``v``.
+
+        One pass of pinocchio's ``computeAllTerms`` gives every quantity: its forward pass
+        leaves the joint accelerations of zero ``qdd`` in ``data.a`` (the frame drifts), and
+        the floating base's row of the nonlinear terms is the total wrench the body needs,
+        from which the centroidal drift follows without a second kinematics pass.
+        """
         model, data = self.model, self.data
         self.q, self.v = q, v
         self._memo = {}
         pin.computeAllTerms(model, data, q, v)
+        pin.updateFramePlacements(model, data)
         # crba fills the upper triangle only
         mass = np.array(data.M)
         mass[self._lower_triangle] = mass.T[self._lower_triangle]
         self.mass_matrix = mass
         self.nonlinear_effects = np.array(data.nle)
         self.centroidal_matrix = np.array(data.Ag)
-        # second-order kinematics with zero acceleration: the drift terms J-dot v
-        pin.forwardKinematics(model, data, q, v, self._zero_v)
-        pin.updateFramePlacements(model, data)
-        pin.computeCentroidalMomentumTimeVariation(model, data, q, v, self._zero_v)
-        self.centroidal_drift = data.dhg.vector.copy()
         self.centroidal_momentum = data.hg.vector.copy()
         self.com_position_m = np.array(data.com[0], copy=True)
         self.com_velocity_m_per_s = self.centroidal_momentum[:3] / self.total_mass_kg
+        self.centroidal_drift = self._centroidal_drift()
+
+    def _centroidal_drift(self) -> FloatArray:
+        # h[:6] is, in the base frame, the wrench that makes the body move at zero qdd against
+        # gravity: moved to the CoM in world axes, less the weight, it is A-dot v
+        data = self.data
+        base_wrench = data.oMi[1].act(pin.Force(self.nonlinear_effects[:6]))
+        at_com = pin.SE3(np.eye(3), self.com_position_m).actInv(base_wrench)
+        drift = np.array(at_com.vector)
+        drift[:3] += self._weight_n
+        return drift
 
     def pose(self, task_frame: str) -> pin.SE3:
         """The world pose of a task frame (``TASK_FRAMES``)."""
@@ -130,6 +159,25 @@ class WholeBodyModel:
             )
             self._memo[key] = np.concatenate([acceleration.linear, acceleration.angular])
         return self._memo[key]
+
+    def corner_positions(self, side: str) -> FloatArray:
+        """The world positions (4 x 3) of a foot's sole corners, from the sole's pose."""
+        sole = self.data.oMf[self.frame_ids[f"{side.lower()}_sole"]]
+        return np.asarray(sole.translation + self.corners_in_sole[side] @ sole.rotation.T)
+
+    def contact_force_map(self, side: str, wrench_basis_in_sole: FloatArray) -> FloatArray:
+        """``J^T W``: the generalized forces (nv x k) of a foot's contact multipliers.
+
+        Args:
+            side: ``LEFT`` or ``RIGHT``.
+            wrench_basis_in_sole: 6 x k, each multiplier's force and moment at the sole frame's
+                origin in sole axes (``contact_basis.sole_wrench_basis``).
+        """
+        frame = f"{side.lower()}_sole"
+        rotation = self.data.oMf[self.frame_ids[frame]].rotation
+        # both halves of every wrench turned to world axes in one product
+        in_world = (rotation @ wrench_basis_in_sole.reshape(2, 3, -1)).reshape(6, -1)
+        return np.asarray(self.jacobian(frame).T @ in_world)
 
     def contact_points(self, side: str) -> tuple[FloatArray, FloatArray]:
         """The sole corners of a foot: positions (4 x 3) and stacked linear Jacobians (12 x nv)."""

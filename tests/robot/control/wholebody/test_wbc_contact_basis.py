@@ -13,6 +13,7 @@ from robot.control.wholebody.contact_basis import (
     BASIS_PER_POINT,
     contact_force_map,
     friction_basis,
+    sole_wrench_basis,
 )
 
 _ROTATIONS = [
@@ -81,3 +82,15 @@ def test_force_map_columns_follow_points_then_basis_vectors() -> None:
     force_map = contact_force_map(jacobian, basis)
     np.testing.assert_array_equal(force_map[:, :4], 0.0)
     np.testing.assert_allclose(force_map[2, 4:], basis[2])
+
+
+def test_the_sole_wrench_basis_is_each_corners_force_and_its_moment_about_the_origin() -> None:
+    corners = np.array([[0.12, 0.05, 0.0], [-0.12, -0.05, 0.01]])
+    wrenches = sole_wrench_basis(corners, 0.5)
+    basis = friction_basis(np.eye(3), 0.5)
+    assert wrenches.shape == (6, 2 * BASIS_PER_POINT)
+    for p, corner in enumerate(corners):
+        for b in range(BASIS_PER_POINT):
+            column = wrenches[:, BASIS_PER_POINT * p + b]
+            np.testing.assert_allclose(column[:3], basis[:, b], atol=1e-15)
+            np.testing.assert_allclose(column[3:], np.cross(corner, basis[:, b]), atol=1e-15)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import quadprog
 
 from robot.control.wholebody.contact_basis import contact_force_map, friction_basis
 from robot.control.wholebody.controller_errors import QpFailedError
@@ -226,3 +227,30 @@ def test_make_solver_builds_each_known_solver() -> None:
 def test_an_unknown_solver_name_lists_the_known_ones() -> None:
     with pytest.raises(ValueError, match=r"unknown QP solver 'nope'; known: quadprog, osqp"):
         make_solver("nope")
+
+
+def test_the_reduced_quadprog_solve_is_the_minimizer_of_the_full_problem(
+    description, standing_q: np.ndarray
+) -> None:
+    # quadprog straight on the whole problem: every equality row and every finite bound
+    model = WholeBodyModel(description)
+    rng = np.random.default_rng(5)
+    model.update(standing_q, 0.05 * rng.standard_normal(model.nv))
+    problem = _problem(
+        model, momentum_rate=np.array([40.0, -30.0, 60.0, 2.0, -1.0, 0.5]), rho_min=20.0
+    )
+    n = problem.hessian.shape[0]
+    finite_lower, finite_upper = np.isfinite(problem.lower), np.isfinite(problem.upper)
+    rows = np.vstack(
+        [problem.equality_matrix, np.eye(n)[finite_lower], -np.eye(n)[finite_upper]]
+    )
+    bounds = np.concatenate(
+        [problem.equality_vector, problem.lower[finite_lower], -problem.upper[finite_upper]]
+    )
+    full = quadprog.solve_qp(problem.hessian, -problem.gradient, rows.T, bounds, 6)[0]
+    solver = QuadprogSolver()
+    reduced = solver.solve(problem)
+    assert np.sum(reduced[model.nv :] < 20.0 + 1e-9) > 0  # some bounds bind
+    np.testing.assert_allclose(reduced, full, rtol=0.0, atol=1e-8)
+    # and again from the working set the first solve left
+    np.testing.assert_allclose(solver.solve(problem), full, rtol=0.0, atol=1e-8)

@@ -7,6 +7,11 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from robot.control.wholebody.contact_basis import (
+    contact_force_map,
+    friction_basis,
+    sole_wrench_basis,
+)
 from robot.control.wholebody.whole_body_model import (
     GRAVITY_M_PER_S2,
     TASK_FRAMES,
@@ -198,3 +203,28 @@ def test_the_contact_jacobian_maps_v_to_the_corner_velocities(
     np.testing.assert_allclose(
         jacobian @ v, ((after - before) / (2 * _STEP)).reshape(-1), atol=1e-6
     )
+
+
+@pytest.mark.parametrize("side", SIDES)
+def test_the_corner_positions_from_the_sole_pose_are_the_corner_sites(
+    model: WholeBodyModel, state: tuple[np.ndarray, np.ndarray], side: str
+) -> None:
+    q, v = state
+    model.update(q, v)
+    positions, _ = model.contact_points(side)
+    np.testing.assert_allclose(model.corner_positions(side), positions, atol=1e-12)
+
+
+@pytest.mark.parametrize("side", SIDES)
+def test_the_force_map_from_the_sole_wrench_basis_is_the_corner_jacobians_times_the_basis(
+    model: WholeBodyModel, state: tuple[np.ndarray, np.ndarray], side: str
+) -> None:
+    q, v = state
+    model.update(q, v)
+    _, jacobian = model.contact_points(side)
+    rotation = model.pose(f"{side.lower()}_sole").rotation
+    expected = contact_force_map(jacobian, friction_basis(rotation, 0.7))
+    wrenches = sole_wrench_basis(model.corners_in_sole[side], 0.7)
+    force_map = model.contact_force_map(side, wrenches)
+    assert force_map.shape == (model.nv, 16)
+    np.testing.assert_allclose(force_map, expected, atol=1e-12)
