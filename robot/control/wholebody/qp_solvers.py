@@ -146,14 +146,18 @@ class QuadprogSolver(QpSolver):
 class _OsqpPattern(NamedTuple):
     # coordinates of the stored entries, in CSC order (by column, then row)
     size: int
+    dense_size: int
     hessian_rows: npt.NDArray[np.int64]
     hessian_cols: npt.NDArray[np.int64]
     constraint_rows: npt.NDArray[np.int64]
     constraint_cols: npt.NDArray[np.int64]
 
 
-def _pattern(n: int, m_eq: int) -> _OsqpPattern:
-    hessian_rows, hessian_cols = np.triu_indices(n)
+def _pattern(n: int, m_eq: int, dense_size: int) -> _OsqpPattern:
+    # the Hessian's dense upper triangle, then the diagonal of its uncoupled variables
+    dense_rows, dense_cols = np.triu_indices(dense_size)
+    hessian_rows = np.concatenate([dense_rows, np.arange(dense_size, n)])
+    hessian_cols = np.concatenate([dense_cols, np.arange(dense_size, n)])
     # the equality rows are dense; the bounds are the identity below them
     eq_rows, eq_cols = np.indices((m_eq, n)).reshape(2, -1)
     constraint_rows = np.concatenate([eq_rows, m_eq + np.arange(n)])
@@ -162,6 +166,7 @@ def _pattern(n: int, m_eq: int) -> _OsqpPattern:
     c_order = np.lexsort((constraint_rows, constraint_cols))
     return _OsqpPattern(
         n,
+        dense_size,
         hessian_rows[h_order],
         hessian_cols[h_order],
         constraint_rows[c_order],
@@ -172,7 +177,8 @@ def _pattern(n: int, m_eq: int) -> _OsqpPattern:
 class OsqpSolver(QpSolver):
     """ADMM (OSQP), warm-started from the previous tick while the problem keeps its size.
 
-    The sparsity pattern is fixed per problem size (dense Hessian triangle, dense equality rows,
+    The sparsity pattern is fixed per problem size (the Hessian's dense triangle and the
+    diagonal of the variables ``QpProblem.dense_size`` says are uncoupled, dense equality rows,
     identity bounds), so a tick only updates values and the factorization is reused.
 
     Args:
@@ -209,9 +215,10 @@ class OsqpSolver(QpSolver):
     ) -> FloatArray:
         n = problem.hessian.shape[0]
         m_eq = problem.equality_matrix.shape[0]
+        dense_size = n if problem.dense_size is None else problem.dense_size
         pattern = self._pattern
-        if pattern is None or pattern.size != n:
-            pattern = _pattern(n, m_eq)
+        if pattern is None or pattern.size != n or pattern.dense_size != dense_size:
+            pattern = _pattern(n, m_eq, dense_size)
             self._solver = osqp.OSQP()
             self._solver.setup(
                 P=sparse.csc_matrix(
