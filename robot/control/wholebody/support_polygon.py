@@ -15,7 +15,7 @@ def convex_hull(points_xy: FloatArray) -> FloatArray:
 
     Plain Python floats: for the handful of sole corners this is far cheaper than numpy.
     """
-    points = sorted({(round(float(x), 9), round(float(y), 9)) for x, y in points_xy})
+    points = sorted({(round(x, 9), round(y, 9)) for x, y in np.asarray(points_xy).tolist()})
     if len(points) < 3:
         return np.array(points, dtype=float).reshape(-1, 2)
 
@@ -43,7 +43,7 @@ def shrink(hull: FloatArray, margin_m: float) -> FloatArray:
     count = len(hull)
     if count < 3 or margin_m <= 0.0:
         return np.asarray(hull, dtype=float)
-    vertices = [(float(x), float(y)) for x, y in hull]
+    vertices = [(x, y) for x, y in np.asarray(hull, dtype=float).tolist()]
     lines = []  # inward unit normal and offset of each edge, moved in by the margin
     for i in range(count):
         (x0, y0), (x1, y1) = vertices[i], vertices[(i + 1) % count]
@@ -71,7 +71,7 @@ def project_into(hull: FloatArray, point_xy: FloatArray) -> FloatArray:
     if count < 3:
         return np.asarray(hull.mean(axis=0)) if count else point
     px, py = float(point[0]), float(point[1])
-    vertices = [(float(x), float(y)) for x, y in hull]
+    vertices = [(x, y) for x, y in np.asarray(hull, dtype=float).tolist()]
     best: tuple[float, float, float] | None = None
     inside = True
     for i in range(count):

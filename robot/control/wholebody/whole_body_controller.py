@@ -168,6 +168,8 @@ class WholeBodyController:
         gripper = set(description.joint_group("right_gripper"))
         hand_names = [n for n in description.actuator_joint_names if n in hand_joints]
         self._gripper_among_hands = np.array([n in gripper for n in hand_names], dtype=bool)
+        self._hand_joints = self._actuated[self.hand_actuators]
+        self._hand_effort = self._effort[self.hand_actuators]
         self._joint_groups = {
             group: np.array(description.joint_indices(group)) for group in JOINT_WEIGHT_GROUPS
         }
@@ -280,7 +282,9 @@ class WholeBodyController:
         solution = self.solver.solve(problem)
         solve_s = self._clock()
         generalized = joint_torques(solution, model.mass_matrix, model.nonlinear_effects, force_map)
-        torques = np.clip(generalized[6:][self._actuated], -self._effort, self._effort)
+        torques = generalized[6:][self._actuated]
+        np.minimum(torques, self._effort, out=torques)
+        np.maximum(torques, -self._effort, out=torques)
         torques[self.hand_actuators] = self._hand_torques(state, targets)
         end_s = self._clock()
         timing = TickTiming(
@@ -301,22 +305,27 @@ class WholeBodyController:
         upper = 2.0 * (self._position_upper - q - v * horizon_s) / horizon_s**2
         lower = 2.0 * (self._position_lower - q - v * horizon_s) / horizon_s**2
         limit = p.joint_acceleration_limit
-        upper = np.clip(upper, -limit, limit)
-        lower = np.clip(lower, -limit, limit)
+        for bound in (upper, lower):
+            np.minimum(bound, limit, out=bound)
+            np.maximum(bound, -limit, out=bound)
         return np.minimum(lower, upper), np.maximum(lower, upper)
 
     def _hand_torques(self, state: RobotState, targets: BodyPartTargets) -> FloatArray:
         # light fingers are driven by joint PD rather than through the QP
         p = self.parameters
-        joints = self._actuated[self.hand_actuators]
+        joints = self._hand_joints
         torques = p.hand_kp_nm_per_rad * (
             targets.joint_positions[joints] - state.q[7:][joints]
         ) + p.hand_kd_nm_s_per_rad * (targets.joint_velocities[joints] - state.v[6:][joints])
-        limits = self._effort[self.hand_actuators].copy()
-        limits[self._gripper_among_hands] = np.minimum(
-            limits[self._gripper_among_hands], targets.gripper_force_limit_n
-        )
-        return np.asarray(np.clip(torques, -limits, limits), dtype=float)
+        limits = self._hand_effort
+        if targets.gripper_force_limit_n < math.inf:
+            limits = limits.copy()
+            limits[self._gripper_among_hands] = np.minimum(
+                limits[self._gripper_among_hands], targets.gripper_force_limit_n
+            )
+        np.minimum(torques, limits, out=torques)
+        np.maximum(torques, -limits, out=torques)
+        return torques
 
     # ------------------------------------------------------------------------------ balance
 
@@ -355,7 +364,7 @@ class WholeBodyController:
             rest = self._rest_xy(soles, support, targets)
             reference = CapturePointReference(rest, np.zeros(2), rest.copy())
         error = icp - reference.icp_xy
-        self.icp_error_m = float(np.linalg.norm(error))
+        self.icp_error_m = math.hypot(float(error[0]), float(error[1]))
         cmp_xy = reference.cmp_xy + self.parameters.cmp_feedback_gain * error
         cmp_xy = project_into(hull, cmp_xy)
         return BalanceState(icp, reference, cmp_xy)
@@ -462,9 +471,7 @@ class WholeBodyController:
         return MotionTask(
             frame,
             model.jacobian(frame)[3:],
-            orientation_feedback(
-                desired, model.pose(frame).rotation, model.velocity(frame)[3:], gains
-            ),
+            orientation_feedback(desired, model.rotation(frame), model.velocity(frame)[3:], gains),
             model.drift(frame)[3:],
             weights,
         )

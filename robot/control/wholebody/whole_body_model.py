@@ -48,7 +48,7 @@ class WholeBodyModel:
         self.nv = int(self.model.nv)
         self.total_mass_kg = float(pin.computeTotalMass(self.model))
         self._weight_n = self.total_mass_kg * np.array(self.model.gravity.linear)
-        self._lower_triangle = np.tril_indices(self.nv, -1)
+        self._below_diagonal = np.tri(self.nv, k=-1, dtype=bool)
         self.frame_ids = {name: self._frame_id(mjcf) for name, mjcf in TASK_FRAMES.items()}
         self.contact_frame_ids = {
             side: [self._frame_id(site) for site in description.sole_contact_sites[side]]
@@ -102,7 +102,7 @@ class WholeBodyModel:
         pin.updateFramePlacements(model, data)
         # crba fills the upper triangle only
         mass = np.array(data.M)
-        mass[self._lower_triangle] = mass.T[self._lower_triangle]
+        np.copyto(mass, mass.T, where=self._below_diagonal)
         self.mass_matrix = mass
         self.nonlinear_effects = np.array(data.nle)
         self.centroidal_matrix = np.array(data.Ag)
@@ -122,8 +122,15 @@ class WholeBodyModel:
         return drift
 
     def pose(self, task_frame: str) -> pin.SE3:
-        """The world pose of a task frame (``TASK_FRAMES``)."""
+        """The world pose of a task frame (``TASK_FRAMES``); a copy, the caller's to keep."""
         return pin.SE3(self.data.oMf[self.frame_ids[task_frame]])
+
+    def rotation(self, task_frame: str) -> FloatArray:
+        """The world orientation of a task frame, shared like ``jacobian``'s arrays."""
+        key = ("rotation", task_frame)
+        if key not in self._memo:
+            self._memo[key] = np.array(self.data.oMf[self.frame_ids[task_frame]].rotation)
+        return self._memo[key]
 
     def jacobian(self, task_frame: str) -> FloatArray:
         """The 6 x nv Jacobian of a task frame: linear then angular velocity in world axes.
@@ -147,7 +154,7 @@ class WholeBodyModel:
             twist = pin.getFrameVelocity(
                 self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
             )
-            self._memo[key] = np.concatenate([twist.linear, twist.angular])
+            self._memo[key] = np.array(twist.vector)  # linear, then angular
         return self._memo[key]
 
     def drift(self, task_frame: str) -> FloatArray:
@@ -157,7 +164,7 @@ class WholeBodyModel:
             acceleration = pin.getFrameClassicalAcceleration(
                 self.model, self.data, self.frame_ids[task_frame], pin.LOCAL_WORLD_ALIGNED
             )
-            self._memo[key] = np.concatenate([acceleration.linear, acceleration.angular])
+            self._memo[key] = np.array(acceleration.vector)  # linear, then angular
         return self._memo[key]
 
     def corner_positions(self, side: str) -> FloatArray:
