@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import numpy as np
@@ -32,7 +33,7 @@ ROBOT_FRAME_NAMES = (
 
 def yaw_of(rotation: FloatArray) -> float:
     """The heading of a rotation: the angle of its x axis projected on the ground [rad]."""
-    return float(np.arctan2(rotation[1, 0], rotation[0, 0]))
+    return math.atan2(float(rotation[1, 0]), float(rotation[0, 0]))
 
 
 def z_up(pose: pin.SE3) -> pin.SE3:

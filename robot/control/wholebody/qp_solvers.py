@@ -66,7 +66,8 @@ class QuadprogSolver(QpSolver):
         # rows of the bounds: +x >= lower, -x >= -upper, for every finite one
         value = np.concatenate([problem.lower, -problem.upper])
         finite = np.isfinite(value)
-        if self._finite is None or not np.array_equal(finite, self._finite):
+        known = self._finite
+        if known is None or len(finite) != len(known) or (finite != known).any():
             n = len(problem.lower)
             self._finite = finite
             self._sign = np.concatenate([np.ones(n), -np.ones(n)])[finite]
@@ -80,7 +81,7 @@ class QuadprogSolver(QpSolver):
             solution = self._solve(reduced, sign[working], variable[working], value[working])
             slack = sign * solution[variable] - value
             violated = slack < -self.tolerance
-            if not np.any(violated & ~working):
+            if not (violated & ~working).any():
                 break
             working = working | violated
         else:

@@ -342,11 +342,15 @@ class WholeBodyController:
         return np.asarray(mid.act(targets.pelvis_offset.translation)[:2], dtype=float)
 
     @staticmethod
-    def _mid_feet(soles: dict[str, pin.SE3]) -> pin.SE3:
+    def _mid_feet_rotation(soles: dict[str, pin.SE3]) -> FloatArray:
         yaw_left, yaw_right = yaw_of(soles["LEFT"].rotation), yaw_of(soles["RIGHT"].rotation)
         yaw = yaw_left + 0.5 * math.remainder(yaw_right - yaw_left, 2.0 * math.pi)
+        cos, sin = math.cos(yaw), math.sin(yaw)
+        return np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
+
+    def _mid_feet(self, soles: dict[str, pin.SE3]) -> pin.SE3:
         middle = 0.5 * (soles["LEFT"].translation + soles["RIGHT"].translation)
-        return pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, yaw), middle)
+        return pin.SE3(self._mid_feet_rotation(soles), middle)
 
     def _balance(
         self,
@@ -514,7 +518,7 @@ class WholeBodyController:
         feet = dict(soles)
         if walking.swing is not None and walking.swing_side is not None:
             feet[walking.swing_side] = walking.swing.pose
-        return np.asarray(self._mid_feet(feet).rotation, dtype=float)
+        return self._mid_feet_rotation(feet)
 
     def _joint_tasks(self, state: RobotState, targets: BodyPartTargets) -> list[JointTask]:
         c = self._task_constants()

@@ -113,12 +113,15 @@ class WholeBodyModel:
 
     def _centroidal_drift(self) -> FloatArray:
         # h[:6] is, in the base frame, the wrench that makes the body move at zero qdd against
-        # gravity: moved to the CoM in world axes, less the weight, it is A-dot v
-        data = self.data
-        base_wrench = data.oMi[1].act(pin.Force(self.nonlinear_effects[:6]))
-        at_com = pin.SE3(np.eye(3), self.com_position_m).actInv(base_wrench)
-        drift = np.array(at_com.vector)
-        drift[:3] += self._weight_n
+        # gravity: turned to world axes and moved to the CoM, less the weight, it is A-dot v
+        base = self.data.oMi[1]
+        rotation = base.rotation
+        force = rotation @ self.nonlinear_effects[:3]
+        drift = np.empty(6)
+        drift[:3] = force + self._weight_n
+        drift[3:] = rotation @ self.nonlinear_effects[3:6] + pin.skew(
+            base.translation - self.com_position_m
+        ) @ force
         return drift
 
     def pose(self, task_frame: str) -> pin.SE3:
@@ -169,8 +172,9 @@ class WholeBodyModel:
 
     def corner_positions(self, side: str) -> FloatArray:
         """The world positions (4 x 3) of a foot's sole corners, from the sole's pose."""
-        sole = self.data.oMf[self.frame_ids[f"{side.lower()}_sole"]]
-        return np.asarray(sole.translation + self.corners_in_sole[side] @ sole.rotation.T)
+        frame = f"{side.lower()}_sole"
+        translation = self.data.oMf[self.frame_ids[frame]].translation
+        return np.asarray(translation + self.corners_in_sole[side] @ self.rotation(frame).T)
 
     def contact_force_map(self, side: str, wrench_basis_in_sole: FloatArray) -> FloatArray:
         """``J^T W``: the generalized forces (nv x k) of a foot's contact multipliers.
@@ -181,7 +185,7 @@ class WholeBodyModel:
                 origin in sole axes (``contact_basis.sole_wrench_basis``).
         """
         frame = f"{side.lower()}_sole"
-        rotation = self.data.oMf[self.frame_ids[frame]].rotation
+        rotation = self.rotation(frame)
         # both halves of every wrench turned to world axes in one product
         in_world = (rotation @ wrench_basis_in_sole.reshape(2, 3, -1)).reshape(6, -1)
         return np.asarray(self.jacobian(frame).T @ in_world)
