@@ -18,6 +18,8 @@ import sys
 import time
 from pathlib import Path
 
+from figures import Figure, print_table
+
 from lcmtypes import channels
 from robot.control.wholebody.controller_session import ControllerSession
 from robot.estimation.state_estimator import StateEstimator
@@ -78,15 +80,38 @@ def real_time_factor() -> float:
     return float(json.loads(lines[-1])["metrics"]["real_time_factor"])
 
 
+def figures(rows: dict[str, dict[str, float]], factor: float) -> list[Figure]:
+    """The issue's targets: the quadprog tick against the MuJoCo step, the stack's speed."""
+    row = rows["quadprog"]
+    step_ms = row["physics_step_median_ms"]
+    baseline = f"MuJoCo step median {step_ms:.3f} ms"
+    return [
+        Figure("controller tick median (quadprog)", row["total_median_ms"], "ms", 0.5,
+               row["total_median_ms"] / step_ms, 3.5, baseline),
+        Figure("controller tick p99 (quadprog)", row["total_p99_ms"], "ms", 1.0,
+               row["total_p99_ms"] / step_ms, 7.0, baseline),
+        Figure("controller tick median (osqp)", rows["osqp"]["total_median_ms"], "ms", None,
+               rows["osqp"]["total_median_ms"] / rows["osqp"]["physics_step_median_ms"], None,
+               f"MuJoCo step median {rows['osqp']['physics_step_median_ms']:.3f} ms"),
+        Figure("lockstep 3-process real-time factor", factor, "x", 1.0, higher_is_better=True),
+    ]
+
+
+def run(no_stack: bool = False) -> tuple[dict[str, dict[str, float]], float]:
+    """Both solvers' rows and the full stack's real-time factor (NaN when skipped)."""
+    rows = {solver: measure(solver) for solver in ("quadprog", "osqp")}
+    return rows, math.nan if no_stack else real_time_factor()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(prog="bench controller", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="one JSON object")
     parser.add_argument("--no-stack", action="store_true", help="skip the full-stack run")
     args = parser.parse_args()
-    rows = {solver: measure(solver) for solver in ("quadprog", "osqp")}
-    factor = math.nan if args.no_stack else real_time_factor()
+    rows, factor = run(args.no_stack)
     if args.json:
-        print(json.dumps({"solvers": rows, "full_stack_real_time_factor": factor}))
+        print(json.dumps({"solvers": rows, "full_stack_real_time_factor": factor,
+                          "figures": [f.as_json() for f in figures(rows, factor)]}))
         return
     print(f"{'stage':<18} {'quadprog med':>12} {'p99':>7} {'osqp med':>9} {'p99':>7}  [ms]")
     for stage in STAGES:
@@ -100,6 +125,8 @@ def main() -> None:
               f"{ratio:.1f}; fell: {bool(row['fell'])}")
     print(f"full stack (sim + estimator + controller processes, lockstep) real-time factor: "
           f"{factor:.2f}")
+    print()
+    print_table(figures(rows, factor))
 
 
 if __name__ == "__main__":

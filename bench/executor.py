@@ -12,6 +12,8 @@ import json
 import statistics
 import time
 
+from figures import Figure, print_table
+
 from behaviors.fields.modification_stamper import ModificationStamper
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.action_node_state import ActionNodeState
@@ -76,20 +78,37 @@ def measure(leaves: int) -> dict[str, float]:
     }
 
 
+def figures(rows: dict[int, dict[str, float]]) -> list[Figure]:
+    """The issue's target: the 500-leaf tick, absolute and against the bare loop."""
+    row = rows[500]
+    return [
+        Figure("executor tick median, 500 leaves", row["median_ms"], "ms", 0.3,
+               row["median_ms"] / row["baseline_median_ms"], 0.7,
+               f"bare loop over the tree {row['baseline_median_ms']:.3f} ms"),
+    ]
+
+
+def run() -> dict[int, dict[str, float]]:
+    """One row per tree size."""
+    return {leaves: measure(leaves) for leaves in SIZES}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(prog="bench executor", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="one JSON object per row")
     args = parser.parse_args()
-    if not args.json:
-        print(f"{'leaves':>6} {'median ms':>10} {'p99 ms':>8} {'bare loop ms':>13} {'ratio':>6}")
-    for leaves in SIZES:
-        row = measure(leaves)
-        if args.json:
+    rows = run()
+    if args.json:
+        for leaves, row in rows.items():
             print(json.dumps({"leaves": leaves, **{k: round(v, 4) for k, v in row.items()}}))
-            continue
+        return
+    print(f"{'leaves':>6} {'median ms':>10} {'p99 ms':>8} {'bare loop ms':>13} {'ratio':>6}")
+    for leaves, row in rows.items():
         print(f"{leaves:>6} {row['median_ms']:>10.3f} {row['p99_ms']:>8.3f} "
               f"{row['baseline_median_ms']:>13.3f} "
               f"{row['median_ms'] / row['baseline_median_ms']:>6.1f}")
+    print()
+    print_table(figures(rows))
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ import json
 import random
 import time
 
+from figures import Figure, print_table
+
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.registry.node_registry import NODE_TYPES
@@ -71,33 +73,62 @@ def measure(nodes: int, fraction: float, everything: bool) -> dict[str, float]:
     return {"bytes_per_tick": total_bytes / TICKS, "cpu_ms_per_tick": 1000 * total_cpu_s / TICKS}
 
 
+def row_of(nodes: int, fraction: float) -> dict[str, float]:
+    """One row: the delta protocol and the full snapshot on the same tree and edits."""
+    delta = measure(nodes, fraction, everything=False)
+    full = measure(nodes, fraction, everything=True)
+    return {
+        "nodes": nodes,
+        "edited_fraction": fraction,
+        "bytes_per_tick": round(delta["bytes_per_tick"]),
+        "cpu_ms_per_tick": round(delta["cpu_ms_per_tick"], 3),
+        "full_snapshot_bytes_per_tick": round(full["bytes_per_tick"]),
+        "full_snapshot_cpu_ms_per_tick": round(full["cpu_ms_per_tick"], 3),
+    }
+
+
+def run() -> list[dict[str, float]]:
+    """Every row: each size, idle and edited."""
+    return [row_of(nodes, fraction) for nodes in SIZES for fraction in FRACTIONS]
+
+
+def figures(rows: list[dict[str, float]]) -> list[Figure]:
+    """The issue's targets at 2000 nodes: idle and 1% edited, against the full snapshot."""
+    result = []
+    for row in rows:
+        if row["nodes"] != 2000:
+            continue
+        full_ms = row["full_snapshot_cpu_ms_per_tick"]
+        baseline = f"full snapshot {full_ms:.3f} ms"
+        if row["edited_fraction"] == 0.0:
+            result.append(Figure("sync CPU per tick, 2000 nodes idle", row["cpu_ms_per_tick"],
+                                 "ms", 1.0, row["cpu_ms_per_tick"] / full_ms, 0.006, baseline))
+        else:
+            result.append(Figure("sync CPU per tick, 2000 nodes 1% edited",
+                                 row["cpu_ms_per_tick"], "ms", 2.0,
+                                 row["cpu_ms_per_tick"] / full_ms, None, baseline))
+    return result
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(prog="bench sync", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="one JSON object per row")
     args = parser.parse_args()
-    if not args.json:
-        print(f"{'nodes':>6} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} {'ratio':>6} "
-              f"{'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
-    for nodes in SIZES:
-        for fraction in FRACTIONS:
-            delta = measure(nodes, fraction, everything=False)
-            full = measure(nodes, fraction, everything=True)
-            row = {
-                "nodes": nodes,
-                "edited_fraction": fraction,
-                "bytes_per_tick": round(delta["bytes_per_tick"]),
-                "cpu_ms_per_tick": round(delta["cpu_ms_per_tick"], 3),
-                "full_snapshot_bytes_per_tick": round(full["bytes_per_tick"]),
-                "full_snapshot_cpu_ms_per_tick": round(full["cpu_ms_per_tick"], 3),
-            }
-            if args.json:
-                print(json.dumps(row))
-                continue
-            print(f"{nodes:>6} {fraction:>7.0%} {row['bytes_per_tick']:>11} "
-                  f"{row['full_snapshot_bytes_per_tick']:>11} "
-                  f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.2f} "
-                  f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
-                  f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.2f}")
+    rows = run()
+    if args.json:
+        for row in rows:
+            print(json.dumps(row))
+        return
+    print(f"{'nodes':>6} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} {'ratio':>6} "
+          f"{'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
+    for row in rows:
+        print(f"{row['nodes']:>6} {row['edited_fraction']:>7.0%} {row['bytes_per_tick']:>11} "
+              f"{row['full_snapshot_bytes_per_tick']:>11} "
+              f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.2f} "
+              f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
+              f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.2f}")
+    print()
+    print_table(figures(rows))
 
 
 if __name__ == "__main__":

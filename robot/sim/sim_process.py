@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 import signal
 import sys
@@ -15,6 +16,7 @@ from lcmtypes import channels, joint_command_t, sim_control_t
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.sim.camera_renderer import CameraRenderer, DepthNoise
+from robot.sim.deadline_monitor import DeadlineMonitor, DeadlineReport
 from robot.sim.sim_errors import SimulationError
 from robot.sim.simulation import Simulation
 
@@ -40,8 +42,9 @@ class SimProcess:
     whose utime equals that stamp, applies it and steps; without one it counts a timeout and steps
     under the command it holds (zero torque before the first). A command for another tick is
     stale: counted and dropped. With ``realtime`` it never waits: every command is applied as it
-    arrives and ``run`` paces the steps to the wall clock. SIM_CONTROL resets, pauses, resumes and
-    pushes; while paused nothing is published but the heartbeat.
+    arrives and ``run`` paces the steps to the wall clock, and ``deadlines`` counts every tick
+    whose command did not arrive within one period of its sensors. SIM_CONTROL resets, pauses,
+    resumes and pushes; while paused nothing is published but the heartbeat.
 
     Args:
         lc: the LCM handle.
@@ -90,6 +93,7 @@ class SimProcess:
         self._awaited_utime: int | None = None
         self._answered = False
         self._resets = 0
+        self.deadlines = DeadlineMonitor(simulation.timestep_s)
         lc.subscribe(channels.JOINT_COMMAND, self._on_command)
         lc.subscribe(channels.SIM_CONTROL, self._on_control)
 
@@ -122,7 +126,9 @@ class SimProcess:
         command = self._decode(joint_command_t, channel, data)
         if command is None:
             return
-        if not self.realtime:
+        if self.realtime:
+            self.deadlines.answered(command.utime, self._monotonic())
+        else:
             if command.utime != self._awaited_utime or self._answered:
                 self.stale_commands += 1
                 LOG.warning(
@@ -198,6 +204,8 @@ class SimProcess:
         sim = self.sim
         utime = sim.utime
         self.lc.publish(channels.SIM_SENSORS, sim.sensors_message(utime).encode())
+        if self.realtime:
+            self.deadlines.published(utime, self._monotonic())
         self.lc.publish(channels.GROUND_TRUTH, sim.ground_truth_message(utime).encode())
         period = self.camera_period_ticks
         if self.renderer is not None and period and sim.tick % period == 0:
@@ -277,12 +285,27 @@ class SimProcess:
             deadline_s += period_s
             if self._monotonic() - deadline_s > MAX_LAG_S:
                 deadline_s = self._monotonic() + period_s
+        self.deadlines.resolve_all(self._monotonic())
 
     def close(self) -> None:
         """Frees the renderer."""
         if self.renderer is not None:
             self.renderer.close()
             self.renderer = None
+
+
+def deadline_summary(report: DeadlineReport) -> dict[str, float]:
+    """The miss count and rate and the latency distribution [ms] of a real-time run."""
+    summary: dict[str, float] = {
+        "ticks": report.ticks,
+        "misses": report.misses,
+        "miss_rate": report.miss_rate,
+        "answered": len(report.latencies_s),
+    }
+    for label, fraction in (("p50", 0.5), ("p90", 0.9), ("p99", 0.99), ("p999", 0.999)):
+        summary[f"latency_{label}_ms"] = 1e3 * report.percentile_s(fraction)
+    summary["latency_max_ms"] = 1e3 * max(report.latencies_s, default=float("nan"))
+    return summary
 
 
 def _parse_params(pairs: list[str]) -> dict[str, Any]:
@@ -319,6 +342,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--depth-sigma-quadratic", type=float, default=0.002, help="[1/m]")
     parser.add_argument("--depth-dropout", type=float, default=0.01, help="probability [-]")
     parser.add_argument("--duration", type=float, help="stop at this simulation time [s]")
+    parser.add_argument(
+        "--deadline-report",
+        type=str,
+        metavar="FILE",
+        help="with --realtime: write the missed deadlines and latencies as JSON at exit",
+    )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format=f"{PROCESS_NAME}: %(message)s")
     try:
@@ -377,6 +406,17 @@ def main(argv: list[str] | None = None) -> int:
         f"{process.stale_commands} stale",
         flush=True,
     )
+    if args.realtime:
+        summary = deadline_summary(process.deadlines.report())
+        print(
+            f"{PROCESS_NAME}: {summary['misses']} of {summary['ticks']} ticks missed the "
+            f"{1e3 * simulation.timestep_s:g} ms deadline; latency p50 "
+            f"{summary['latency_p50_ms']:.3f} ms, p99 {summary['latency_p99_ms']:.3f} ms",
+            flush=True,
+        )
+        if args.deadline_report:
+            with open(args.deadline_report, "w", encoding="utf-8") as file:
+                json.dump(summary, file)
     return 0
 
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 
 import lcm
 import pytest
@@ -171,9 +173,48 @@ def test_realtime_applies_commands_without_waiting(
     assert process.commands_applied == 1 and process.command_timeouts == 0
 
 
-def test_main_runs_a_short_lockstep_session(monkeypatch: pytest.MonkeyPatch) -> None:
+class _SteppedClock:
+    """A wall clock that moves ``step_s`` each time it is read."""
+
+    def __init__(self, step_s: float) -> None:
+        self.now_s, self.step_s = 100.0, step_s
+
+    def __call__(self) -> float:
+        self.now_s += self.step_s
+        return self.now_s
+
+
+@pytest.mark.parametrize("answer", [True, False], ids=["answered", "silent"])
+def test_realtime_counts_every_tick_whose_command_missed_the_period(
+    lc: lcm.LCM, sim: Simulation, standing_hold, answer: bool
+) -> None:
+    sim.reset()
+    # each clock read moves 0.3 ms: an answer handled at once is well inside the 2 ms period
+    clock = _SteppedClock(0.0003)
+    process = SimProcess(lc, sim, realtime=True, monotonic=clock)
+    _ScriptedController(lc, sim, standing_hold, answer=answer)
+    assert process.run_ticks(20) == 20
+    clock.step_s = 0.01
+    process.deadlines.resolve_all(clock())
+    report = process.deadlines.report()
+    assert report.ticks == 20
+    if answer:
+        assert report.misses == 0 and len(report.latencies_s) == 20
+        assert max(report.latencies_s) < 0.002
+    else:
+        assert report.misses == 20 and report.latencies_s == ()
+
+
+def test_main_runs_a_short_lockstep_session(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     monkeypatch.setenv("LCM_DEFAULT_URL", "memq://")
     argv = ["--world", "door", "--param", "hinge=RIGHT", "--camera-rate", "0"]
     assert main(argv + ["--duration", "0.01", "--command-timeout", "0.001"]) == 0
+    report = tmp_path / "deadlines.json"
+    assert main(argv + ["--duration", "0.01", "--realtime", "--deadline-report", str(report)]) == 0
+    summary = json.loads(report.read_text())
+    # nobody answers; the last ticks, not yet due at exit, are left out
+    assert summary["ticks"] >= 2 and summary["misses"] == summary["ticks"]
     assert main(["--param", "nokey"]) == 2
     assert main(["--world", "door", "--param", "hinge=UP"]) == 2
