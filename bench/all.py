@@ -1,6 +1,6 @@
 """Every benchmark in one run, and one table: each figure, its target and its same-run ratio.
 
-Runs ``bench controller``, ``bench executor`` and ``bench sync`` in this process, one after
+Runs ``bench controller``, ``bench realtime``, ``bench executor`` and ``bench sync`` one after
 the other, each measuring its own baseline in the same run.
 """
 
@@ -10,6 +10,7 @@ import argparse
 
 import controller
 import executor
+import realtime
 import sync
 from figures import Figure, print_table
 
@@ -17,10 +18,15 @@ from figures import Figure, print_table
 def main() -> None:
     parser = argparse.ArgumentParser(prog="bench all", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="one JSON list of the figures")
-    parser.add_argument("--no-stack", action="store_true", help="skip the full-stack run")
+    parser.add_argument("--no-stack", action="store_true",
+                        help="skip the full-stack runs (lockstep and real time)")
+    parser.add_argument("--realtime-duration", type=float, default=realtime.DEFAULT_DURATION_S,
+                        help="wall time of the real-time run [s]")
     args = parser.parse_args()
     rows: list[Figure] = []
     rows += controller.figures(*controller.run(args.no_stack))
+    if not args.no_stack:
+        rows += realtime.figures(realtime.run(args.realtime_duration))
     rows += executor.figures(executor.run())
     rows += sync.figures(sync.run())
     print_table(rows, as_json=args.json)

@@ -85,6 +85,9 @@ def figures(rows: dict[str, dict[str, float]], factor: float) -> list[Figure]:
     row = rows["quadprog"]
     step_ms = row["physics_step_median_ms"]
     baseline = f"MuJoCo step median {step_ms:.3f} ms"
+    stack = [] if math.isnan(factor) else [
+        Figure("lockstep 3-process real-time factor", factor, "x", 1.0, higher_is_better=True)
+    ]
     return [
         Figure("controller tick median (quadprog)", row["total_median_ms"], "ms", 0.5,
                row["total_median_ms"] / step_ms, 3.5, baseline),
@@ -93,7 +96,7 @@ def figures(rows: dict[str, dict[str, float]], factor: float) -> list[Figure]:
         Figure("controller tick median (osqp)", rows["osqp"]["total_median_ms"], "ms", None,
                rows["osqp"]["total_median_ms"] / rows["osqp"]["physics_step_median_ms"], None,
                f"MuJoCo step median {rows['osqp']['physics_step_median_ms']:.3f} ms"),
-        Figure("lockstep 3-process real-time factor", factor, "x", 1.0, higher_is_better=True),
+        *stack,
     ]
 
 
