@@ -51,6 +51,15 @@ class Figure(NamedTuple):
         return {**self._asdict(), "met": self.met}
 
 
+def fitted_exponent(sizes: Sequence[float], costs: Sequence[float]) -> float:
+    """The slope of log(cost) against log(size), least squares: cost grows as size^slope."""
+    xs = [math.log(size) for size in sizes]
+    ys = [math.log(cost) for cost in costs]
+    mean_x, mean_y = sum(xs) / len(xs), sum(ys) / len(ys)
+    spread = sum((x - mean_x) ** 2 for x in xs)
+    return sum((x - mean_x) * (y - mean_y) for x, y in zip(xs, ys)) / spread
+
+
 def _number(value: float | None) -> str:
     if value is None:
         return "-"
