@@ -1,9 +1,11 @@
 """Replication cost per tick: bytes and CPU, idle and with edits, against a full snapshot.
 
-For trees of 50, 500 and 2000 nodes, an operator replica publishes every tick and the robot
-replica decodes and merges what it sends. Measured per tick: the message size, and the CPU time
-of publishing + encoding on the sender plus decoding + merging + topology on the receiver. The
-baseline, measured in the same run on the same trees, sends every node in full every tick.
+For trees of 50, 500, 2000 and 10 000 nodes, an operator replica publishes every tick and the
+robot replica decodes and merges what it sends; one more row has ten operators at 2000 nodes.
+Measured per tick: the message size, and the CPU time of publishing + encoding on the senders
+plus decoding + merging + topology on the receiver. The baseline, measured in the same run on
+the same trees, sends every node in full every tick (over fewer ticks on the big trees). The
+fitted exponent says how the idle cost grows with the tree.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import json
 import random
 import time
 
-from figures import Figure, print_table
+from figures import Figure, fitted_exponent, print_table
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
@@ -21,9 +23,12 @@ from behaviors.registry.node_registry import NODE_TYPES
 from behaviors.sync import tree_message_codec as codec
 from behaviors.sync.tree_replica import TreeReplica
 
-SIZES = (50, 500, 2000)
+SIZES = (50, 500, 2000, 10_000)
 FRACTIONS = (0.0, 0.01)
 TICKS = 60
+# full snapshots of big trees take long: about this many nodes' worth of ticks
+FULL_SNAPSHOT_NODE_TICKS = 30_000
+MANY_OPERATORS = 10
 
 
 def random_tree(nodes: int, seed: int) -> NodeDefinition:
@@ -42,43 +47,59 @@ def random_tree(nodes: int, seed: int) -> NodeDefinition:
     return root
 
 
-def measure(nodes: int, fraction: float, everything: bool) -> dict[str, float]:
-    """One row: average bytes and CPU per tick over TICKS ticks after the first exchange."""
+def measure(
+    nodes: int, fraction: float, everything: bool, operators: int = 1, ticks: int = TICKS
+) -> dict[str, float]:
+    """One row: average bytes and CPU per tick over ``ticks`` ticks after the first exchange.
+
+    Every operator edits ``fraction`` of the nodes per tick; bytes are per operator message.
+    """
     robot = TreeReplica(ReplicaRole.ROBOT)
     robot.replace_root(random_tree(nodes, seed=nodes))
-    operator = TreeReplica(ReplicaRole.OPERATOR)
-    for tick in range(3):  # join: the operator gets the whole tree, then they agree
-        for sender, receiver in ((robot, operator), (operator, robot)):
-            receiver.receive(codec.decode(codec.encode(sender.publish(tick))))
-            receiver.apply_received(tick / 30)
-    assert operator.tree is not None and len(operator.tree) == nodes
+    peers = [TreeReplica(ReplicaRole.OPERATOR) for _ in range(operators)]
+    for tick in range(3):  # join: each operator gets the whole tree, then they agree
+        for operator in peers:
+            for sender, receiver in ((robot, operator), (operator, robot)):
+                receiver.receive(codec.decode(codec.encode(sender.publish(tick))))
+                receiver.apply_received(tick / 30)
     rng = random.Random(1)
-    ids = [state.id for state in operator.tree]
+    for operator in peers:
+        assert operator.tree is not None and len(operator.tree) == nodes
+    ids = [state.id for state in robot.tree or ()]
     owed = 0.0
     total_bytes, total_cpu_s = 0, 0.0
-    for tick in range(3, 3 + TICKS):
+    for tick in range(3, 3 + ticks):
         owed += fraction * nodes
-        for _ in range(int(owed)):
-            definition = operator.node(rng.choice(ids)).definition
-            definition.notes = f"edit {tick} {rng.random():.6f}"
+        for operator in peers:
+            for _ in range(int(owed)):
+                definition = operator.node(rng.choice(ids)).definition
+                definition.notes = f"edit {tick} {rng.random():.6f}"
         owed -= int(owed)
         start = time.process_time()
-        data = codec.encode(operator.publish(tick, everything=everything))
-        robot.receive(codec.decode(data))
+        for operator in peers:
+            data = codec.encode(operator.publish(tick, everything=everything))
+            robot.receive(codec.decode(data))
+            total_bytes += len(data)
         robot.apply_received(tick / 30)
         total_cpu_s += time.process_time() - start
-        total_bytes += len(data)
-        operator.receive(codec.decode(codec.encode(robot.publish(tick))))  # keep both in step
-        operator.apply_received(tick / 30)
-    return {"bytes_per_tick": total_bytes / TICKS, "cpu_ms_per_tick": 1000 * total_cpu_s / TICKS}
+        reply = codec.encode(robot.publish(tick))
+        for operator in peers:  # keep everyone in step
+            operator.receive(codec.decode(reply))
+            operator.apply_received(tick / 30)
+    return {
+        "bytes_per_tick": total_bytes / (ticks * operators),
+        "cpu_ms_per_tick": 1000 * total_cpu_s / ticks,
+    }
 
 
-def row_of(nodes: int, fraction: float) -> dict[str, float]:
+def row_of(nodes: int, fraction: float, operators: int = 1) -> dict[str, float]:
     """One row: the delta protocol and the full snapshot on the same tree and edits."""
-    delta = measure(nodes, fraction, everything=False)
-    full = measure(nodes, fraction, everything=True)
+    delta = measure(nodes, fraction, everything=False, operators=operators)
+    full_ticks = max(3, min(TICKS, FULL_SNAPSHOT_NODE_TICKS // nodes))
+    full = measure(nodes, fraction, everything=True, operators=operators, ticks=full_ticks)
     return {
         "nodes": nodes,
+        "operators": operators,
         "edited_fraction": fraction,
         "bytes_per_tick": round(delta["bytes_per_tick"]),
         "cpu_ms_per_tick": round(delta["cpu_ms_per_tick"], 3),
@@ -88,15 +109,16 @@ def row_of(nodes: int, fraction: float) -> dict[str, float]:
 
 
 def run() -> list[dict[str, float]]:
-    """Every row: each size, idle and edited."""
-    return [row_of(nodes, fraction) for nodes in SIZES for fraction in FRACTIONS]
+    """Every row: each size, idle and edited, then ten operators at 2000 nodes idle."""
+    rows = [row_of(nodes, fraction) for nodes in SIZES for fraction in FRACTIONS]
+    return [*rows, row_of(2000, 0.0, MANY_OPERATORS)]
 
 
 def figures(rows: list[dict[str, float]]) -> list[Figure]:
     """The issue's targets at 2000 nodes: idle and 1% edited, against the full snapshot."""
     result = []
     for row in rows:
-        if row["nodes"] != 2000:
+        if row["nodes"] != 2000 or row["operators"] != 1:
             continue
         full_ms = row["full_snapshot_cpu_ms_per_tick"]
         baseline = f"full snapshot {full_ms:.3f} ms"
@@ -107,6 +129,10 @@ def figures(rows: list[dict[str, float]]) -> list[Figure]:
             result.append(Figure("sync CPU per tick, 2000 nodes 1% edited",
                                  row["cpu_ms_per_tick"], "ms", 2.0,
                                  row["cpu_ms_per_tick"] / full_ms, None, baseline))
+    idle = [row for row in rows if row["edited_fraction"] == 0.0 and row["operators"] == 1]
+    result.append(Figure("sync idle CPU growth with nodes (fitted exponent)",
+                         fitted_exponent([r["nodes"] for r in idle],
+                                         [r["cpu_ms_per_tick"] for r in idle]), "", None))
     return result
 
 
@@ -119,10 +145,11 @@ def main() -> None:
         for row in rows:
             print(json.dumps(row))
         return
-    print(f"{'nodes':>6} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} {'ratio':>6} "
-          f"{'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
+    print(f"{'nodes':>6} {'ops':>4} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} "
+          f"{'ratio':>6} {'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
     for row in rows:
-        print(f"{row['nodes']:>6} {row['edited_fraction']:>7.0%} {row['bytes_per_tick']:>11} "
+        print(f"{row['nodes']:>6} {row['operators']:>4} {row['edited_fraction']:>7.0%} "
+              f"{row['bytes_per_tick']:>11} "
               f"{row['full_snapshot_bytes_per_tick']:>11} "
               f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.2f} "
               f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
