@@ -1,13 +1,12 @@
-"""Real time: the paced sim, estimator, controller and a walking behavior, as on a robot.
+"""Real time: the paced sim, estimator, controller, perception and a walking behavior.
 
-``bin/sim --realtime`` paces the physics to the wall clock and never waits, like hardware; the
-estimator, the controller and ``bin/behavior`` (walking ``walk/WalkSquare.json`` on repeat of
-its own automatic execution) run beside it as separate processes on loopback multicast inside a
-private network namespace. The sim counts every tick whose joint command did not come within
-the 2 ms period of its sensors (sensors published to command received, through estimator and
-controller). Printed: the miss rate, that latency's distribution and each process's share of
-one CPU over the run. There is no perception process in the project yet, so none runs and the
-sim renders no cameras.
+``bin/sim --realtime`` paces the physics to the wall clock and never waits, like hardware, and
+renders the head camera at 10 Hz for perception; the estimator, the controller, perception and
+``bin/behavior`` (walking ``walk/WalkSquare.json`` under its own automatic execution) run beside
+it as separate processes on loopback multicast inside a private network namespace. The sim
+counts every tick whose joint command did not come within the 2 ms period of its sensors
+(sensors published to command received, through estimator and controller). Printed: the miss
+rate, that latency's distribution and each process's share of one CPU over the run.
 """
 
 from __future__ import annotations
@@ -31,6 +30,7 @@ DEFAULT_DURATION_S = 60.0
 CHILDREN = (
     ("estimator", ["robot.estimation.estimator_process"]),
     ("controller", ["robot.control.wholebody.controller_process"]),
+    ("perception", ["robot.perception.perception_process"]),
     ("behavior", ["robot.behavior.behavior_command", "walk/WalkSquare.json"]),
 )
 
@@ -50,6 +50,7 @@ def _isolated(argv: list[str]) -> list[str]:
 def measure(duration_s: float) -> dict[str, object]:
     """Runs the stack for ``duration_s`` of wall time; the sim's report and CPU shares."""
     env = {**os.environ, "LCM_DEFAULT_URL": URL, "PYTHONUNBUFFERED": "1"}
+    env.setdefault("MUJOCO_GL", "egl")
     with tempfile.TemporaryDirectory(prefix="bench-realtime-") as folder:
         logs = Path(folder)
         report_path = logs / "deadlines.json"
@@ -73,8 +74,8 @@ def measure(duration_s: float) -> dict[str, object]:
                         raise RuntimeError(f"{name} did not start: "
                                            f"{(logs / f'{name}.log').read_text()[-2000:]}")
                     time.sleep(0.05)
-            start("sim", ["robot.sim.sim_process", "--realtime", "--camera-rate", "0",
-                          "--duration", str(duration_s), "--deadline-report", str(report_path)])
+            start("sim", ["robot.sim.sim_process", "--realtime", "--duration", str(duration_s),
+                          "--deadline-report", str(report_path)])
             cpu_start = {name: _cpu_s(child.pid) for name, child in children.items()}
             wall_start_s = time.monotonic()
             children["sim"].wait(timeout=duration_s + 120.0)
@@ -141,8 +142,9 @@ def main() -> None:
     print("latency, sensors published -> command received [ms]: "
           + ", ".join(f"{label} {result[f'latency_{label}_ms']:.3f}"
                       for label in ("p50", "p90", "p99", "p999", "max")))
-    print("CPU share of one core: " + ", ".join(
-        f"{name} {100 * share:.0f} %" for name, share in result["cpu_share"].items()))  # type: ignore
+    shares = result["cpu_share"].items()  # type: ignore[attr-defined]
+    print("CPU share of one core: " + ", ".join(f"{name} {100 * share:.0f} %"
+                                                for name, share in shares))
     print()
     print_table(figures(result))
 
