@@ -34,7 +34,16 @@ MessageT = TypeVar("MessageT", bound=LcmMessage)
 
 
 class DecodeError(ValueError):
-    """Bytes that are not a valid encoding of the expected message type."""
+    """Bytes that are not a valid encoding of the expected message type.
+
+    Attributes:
+        reason: a short, stable key for counting: ``too-short``, ``wrong-type``,
+            ``unknown-fingerprint``, ``truncated``, ``malformed`` or ``trailing-bytes``.
+    """
+
+    def __init__(self, message: str, reason: str = "malformed") -> None:
+        super().__init__(message)
+        self.reason = reason
 
 
 def _import_generated() -> dict[str, type[Any]]:
@@ -79,7 +88,9 @@ def decode(message_type: type[MessageT], data: bytes) -> MessageT:
     name = message_type.__name__
     expected = message_type._get_packed_fingerprint()
     if len(data) < len(expected):
-        raise DecodeError(f"{name}: {len(data)} bytes is shorter than the 8-byte fingerprint")
+        raise DecodeError(
+            f"{name}: {len(data)} bytes is shorter than the 8-byte fingerprint", "too-short"
+        )
     found = bytes(data[: len(expected)])
     if found != expected:
         others = types_of_fingerprint(found)
@@ -88,22 +99,30 @@ def decode(message_type: type[MessageT], data: bytes) -> MessageT:
         )
         raise DecodeError(
             f"{name}: got {what}, expected fingerprint 0x{expected.hex()} "
-            "(wrong channel, or a sender built from another version of the .lcm file?)"
+            "(wrong channel, or a sender built from another version of the .lcm file?)",
+            "wrong-type" if others else "unknown-fingerprint",
         )
     reader = _StrictReader(data)
     try:
         message = message_type.decode(reader)
     except _BadRead as error:
-        raise DecodeError(f"{name}: {error} in a buffer of {len(data)} bytes") from None
+        raise DecodeError(
+            f"{name}: {error} in a buffer of {len(data)} bytes", error.reason
+        ) from None
     except (struct.error, ValueError) as error:
         raise DecodeError(f"{name}: malformed ({error})") from error
     if reader.tell() != len(data):
-        raise DecodeError(f"{name}: {len(data) - reader.tell()} trailing bytes after the message")
+        raise DecodeError(
+            f"{name}: {len(data) - reader.tell()} trailing bytes after the message",
+            "trailing-bytes",
+        )
     return message  # type: ignore[no-any-return]
 
 
 class _BadRead(Exception):
-    pass
+    def __init__(self, message: str, reason: str) -> None:
+        super().__init__(message)
+        self.reason = reason
 
 
 class _StrictReader(io.BytesIO):
@@ -111,10 +130,12 @@ class _StrictReader(io.BytesIO):
     def read(self, size: int | None = -1, /) -> bytes:
         offset = self.tell()
         if size is None or size < 0:
-            raise _BadRead(f"malformed, negative length {size} at byte {offset}")
+            raise _BadRead(f"malformed, negative length {size} at byte {offset}", "malformed")
         chunk = super().read(size)
         if len(chunk) < size:
-            raise _BadRead(f"truncated, needed {size} bytes at byte {offset}, {len(chunk)} left")
+            raise _BadRead(
+                f"truncated, needed {size} bytes at byte {offset}, {len(chunk)} left", "truncated"
+            )
         return chunk
 
 

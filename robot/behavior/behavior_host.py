@@ -12,6 +12,7 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
@@ -30,29 +31,30 @@ class BehaviorHost:
     Each tick merges what operators sent, runs the tree (``RootExecutor``), and publishes the
     tree and the behavior scene. AI2R nodes take goto requests from AI2R_COMMAND and publish
     their status through the outbox. Leaf types whose executor is not built yet fail when
-    started, saying so; the scene stays empty until perception fills it.
+    started, saying so; the scene stays empty until perception fills it. Every subscription goes
+    through one guarded edge, whose drop counts the heartbeat reports.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle (or the process's guarded edge).
         root: the tree to host.
         rate_hz: sync rate.
     """
 
     def __init__(self, lc: Any, root: NodeDefinition, rate_hz: float = SYNC_RATE_HZ) -> None:
-        self.clock = RobotClock(lc)
+        self.edge = GuardedEdge.of(lc)
+        self.clock = RobotClock(self.edge)
         self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
         self.replica.replace_root(root)
         self.scene = SceneReplica(self.replica)
-        self.link = ReplicaLink(lc, self.replica, self.clock.now_s, self.scene)
+        self.link = ReplicaLink(self.edge, self.replica, self.clock.now_s, self.scene)
         self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
         self.executor: RootExecutor | None = None
         self.context = ExecutionContext(scene=self.scene)
         self.robot_frames = RobotFrames(load_robot_description())
-        self.feedback = ControllerFeedback(lc, on_state=self._update_frames)
-        self.ai2r_inbox = AI2RCommandInbox(lc)
-        self.lc = lc
+        self.feedback = ControllerFeedback(self.edge, on_state=self._update_frames)
+        self.ai2r_inbox = AI2RCommandInbox(self.edge)
         self.progress: list[tuple[float, str, str]] = []
-        self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
+        self.heartbeat = HeartbeatPublisher(self.edge, "behavior", rate_hz)
         self.stopped = False
 
     def _update_frames(self, state: Any) -> None:
@@ -72,7 +74,7 @@ class BehaviorHost:
         self.ai2r_inbox.fill(self.context)
         self.executor.tick(self.context)
         for channel, message in self.context.outbox:
-            self.lc.publish(channel, message.encode())
+            self.edge.publish(channel, message)
         self.context.outbox.clear()
         for event, leaf in self.executor.events:
             path = tree.path_of(leaf) if leaf.id in tree else leaf.name
@@ -98,6 +100,3 @@ class BehaviorHost:
         while not self.stopped and (end_s is None or time.monotonic() < end_s):
             snapshot = self.loop.step()
             self.heartbeat.iteration(time.monotonic(), snapshot.utime)
-            rejection = self.replica.statistics.last_rejection
-            if rejection and rejection != self.heartbeat.last_error:
-                self.heartbeat.error(rejection)

@@ -4,18 +4,15 @@ from __future__ import annotations
 
 import argparse
 import logging
-import os
 import signal
 import sys
 import time
 from collections.abc import Callable
 from typing import Any
 
-import lcm
-
-import lcmtypes
 from lcmtypes import channels
-from lcmtypes.channels import DEFAULT_LCM_URL
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.kinematic.kinematic_robot import KinematicRobot
 from robot.model.robot_description import RobotDescription, load_robot_description
 from robot.process.heartbeat_publisher import HeartbeatPublisher
@@ -46,10 +43,11 @@ class KinematicRobotProcess:
 
     Every tick advances robot time by one period (robot time starts at 0) and publishes
     ROBOT_STATE, CONTROLLER_STATUS, TASK_STATUS (every tick, as task_status_t documents) and the
-    FOOTSTEP_STATUS events of the tick; the HEARTBEAT goes out at 2 Hz.
+    FOOTSTEP_STATUS events of the tick; the HEARTBEAT goes out at 2 Hz. Commands come through
+    the guarded edge, which counts and drops what does not decode or check.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle, or the process's guarded edge.
         description: the robot description; loaded from the default MJCF when None.
         rate_hz: ticks per second of robot time, paced to the wall clock by ``run``.
         monotonic: the wall clock used for pacing and the heartbeat [s].
@@ -64,26 +62,22 @@ class KinematicRobotProcess:
     ) -> None:
         if not rate_hz > 0.0:
             raise ValueError(f"rate must be positive, got {rate_hz} Hz")
-        self.lc = lc
+        self.edge = GuardedEdge.of(lc)
         self.rate_hz = rate_hz
         self.robot = KinematicRobot(description or load_robot_description(), now_s=0.0)
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, rate_hz)
+        self.heartbeat = HeartbeatPublisher(self.edge, PROCESS_NAME, rate_hz)
         self.ticks = 0
-        self.decode_errors = 0
         self.stopped = False
         self._monotonic = monotonic
         for channel in COMMAND_CHANNELS:
-            lc.subscribe(channel, self._on_command)
+            self.edge.subscribe(channel, self._on_command)
 
-    def _on_command(self, channel: str, data: bytes) -> None:
-        message_type = getattr(lcmtypes, channels.CHANNEL_TYPES[channel])
-        try:
-            message = message_type.decode(data)
-        except ValueError as error:
-            self.decode_errors += 1
-            LOG.warning("dropped a %s message (%d so far): %s", channel, self.decode_errors, error)
-            self.heartbeat.error(f"undecodable {channel} message: {error}")
-            return
+    @property
+    def decode_errors(self) -> int:
+        """Commands the guarded edge dropped before they reached the robot."""
+        return self.edge.rejections.total
+
+    def _on_command(self, channel: str, message: Any) -> None:
         outcome = self.robot.command(channel, message)
         if not outcome.accepted:
             LOG.warning(
@@ -97,7 +91,7 @@ class KinematicRobotProcess:
     def handle_pending(self) -> int:
         """Handles every message already received, without waiting; returns how many."""
         handled = 0
-        while self.lc.handle_timeout(0) > 0:
+        while self.edge.handle_timeout(0) > 0:
             handled += 1
         return handled
 
@@ -105,11 +99,11 @@ class KinematicRobotProcess:
         """Advances robot time by one period, steps the robot and publishes its outputs."""
         self.ticks += 1
         self.robot.step(self.ticks / self.rate_hz)
-        self.lc.publish(channels.ROBOT_STATE, self.robot.state_message().encode())
-        self.lc.publish(channels.CONTROLLER_STATUS, self.robot.controller_status_message().encode())
-        self.lc.publish(channels.TASK_STATUS, self.robot.task_status_message().encode())
+        self.edge.publish(channels.ROBOT_STATE, self.robot.state_message())
+        self.edge.publish(channels.CONTROLLER_STATUS, self.robot.controller_status_message())
+        self.edge.publish(channels.TASK_STATUS, self.robot.task_status_message())
         for event in self.robot.take_footstep_events():
-            self.lc.publish(channels.FOOTSTEP_STATUS, event.encode())
+            self.edge.publish(channels.FOOTSTEP_STATUS, event)
         self.heartbeat.iteration(self._monotonic(), int(round(self.robot.now_s * 1e6)))
 
     def stop(self) -> None:
@@ -129,7 +123,7 @@ class KinematicRobotProcess:
             remaining_s = deadline_s - self._monotonic()
             while remaining_s > 0.0 and not self.stopped:
                 try:
-                    self.lc.handle_timeout(max(1, int(remaining_s * 1000)))
+                    self.edge.handle_timeout(max(1, int(remaining_s * 1000)))
                 except OSError:
                     # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
                     if self.stopped:
@@ -149,15 +143,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=float, help="stop after this many seconds")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format=f"{PROCESS_NAME}: %(message)s")
-    url = os.environ.get("LCM_DEFAULT_URL", DEFAULT_LCM_URL)
+    url = lcm_url()
     try:
-        lc = lcm.LCM(url)
-    except RuntimeError as error:
-        print(
-            f"{PROCESS_NAME}: cannot open LCM at {url}: {error} (multicast needs a route: "
-            "ip route add 239.0.0.0/8 dev lo)",
-            file=sys.stderr,
-        )
+        lc = open_lcm(url)
+    except LcmUnavailableError as error:
+        print(f"{PROCESS_NAME}: {error}", file=sys.stderr)
         return 1
     process = KinematicRobotProcess(lc, rate_hz=args.rate)
     signal.signal(signal.SIGTERM, lambda *_: process.stop())
@@ -168,7 +158,11 @@ def main(argv: list[str] | None = None) -> int:
         flush=True,
     )
     process.run(args.duration)
-    print(f"{PROCESS_NAME}: stopped after {process.ticks} ticks", flush=True)
+    print(
+        f"{PROCESS_NAME}: stopped after {process.ticks} ticks, {process.decode_errors} bad "
+        f"messages ({process.edge.rejections.summary() or 'none'})",
+        flush=True,
+    )
     return 0
 
 

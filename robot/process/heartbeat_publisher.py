@@ -1,4 +1,4 @@
-"""The 2 Hz HEARTBEAT every process publishes: name, pid, rate achieved, health, last error."""
+"""The 2 Hz HEARTBEAT every process publishes: name, pid, rate, health, errors, drops."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import socket
 from typing import Any
 
 from lcmtypes import channels, heartbeat_t
+from lcmtypes.guarded_edge import GuardedEdge
 
 PERIOD_S = 0.5
 
@@ -14,23 +15,36 @@ PERIOD_S = 0.5
 class HeartbeatPublisher:
     """Counts a process's loop iterations and publishes its heartbeat every half second.
 
+    It reports the process's guarded edge too: how many messages it dropped and the most
+    frequent channel/reason pairs; a period with new drops is degraded health, with the newest
+    drop as the last error.
+
     Args:
-        lc: the LCM handle.
+        edge: the process's guarded LCM edge (a bare LCM handle gets an edge of its own).
         process_name: e.g. ``behavior``.
         expected_rate_hz: the main loop's nominal rate.
     """
 
-    def __init__(self, lc: Any, process_name: str, expected_rate_hz: float) -> None:
-        self.lc = lc
+    def __init__(self, edge: GuardedEdge | Any, process_name: str, expected_rate_hz: float) -> None:
+        self.edge = GuardedEdge.of(edge)
         self.process_name = process_name
         self.expected_rate_hz = expected_rate_hz
-        self.last_error = ""
+        self._error = ""
+        self._drops_at_error = 0
         self._iterations = 0
         self._period_start_s: float | None = None
 
     def error(self, message: str) -> None:
         """Report an error in the next heartbeats."""
-        self.last_error = message
+        self._error = message
+        self._drops_at_error = self.edge.rejections.total
+
+    @property
+    def last_error(self) -> str:
+        """The newest error: one reported here, or the edge's newest dropped message."""
+        if self.edge.rejections.total > self._drops_at_error:
+            return self.edge.last_rejection
+        return self._error
 
     def iteration(self, local_now_s: float, utime: int) -> None:
         """Count one loop iteration; publish when the period is over."""
@@ -49,10 +63,13 @@ class HeartbeatPublisher:
         message.rate_hz = self._iterations / elapsed_s
         message.expected_rate_hz = self.expected_rate_hz
         slow = message.rate_hz < 0.8 * self.expected_rate_hz
+        rejections = self.edge.rejections
         message.health = (
             heartbeat_t.HEALTH_DEGRADED if slow or self.last_error else heartbeat_t.HEALTH_OK
         )
         message.last_error = self.last_error
-        self.lc.publish(channels.HEARTBEAT, message.encode())
+        message.messages_rejected = rejections.total
+        message.rejections = rejections.summary()
+        self.edge.publish(channels.HEARTBEAT, message)
         self._iterations = 0
         self._period_start_s = local_now_s

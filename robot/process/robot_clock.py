@@ -7,7 +7,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from lcmtypes import channels, robot_state_estimate_t
+from lcmtypes import channels
+from lcmtypes.guarded_edge import GuardedEdge
 
 LOG = logging.getLogger(__name__)
 
@@ -19,7 +20,7 @@ class RobotClock:
     the host's monotonic time from start, and says so once in the log.
 
     Args:
-        lc: the LCM handle to subscribe on.
+        lc: the process's guarded edge (or an LCM handle) to subscribe on.
         monotonic: the fallback clock [s].
     """
 
@@ -28,14 +29,10 @@ class RobotClock:
         self._start_s = monotonic()
         self._latest_us: int | None = None
         self.fallback_reported = False
-        lc.subscribe(channels.ROBOT_STATE, self._on_state)
+        GuardedEdge.of(lc).subscribe(channels.ROBOT_STATE, self._on_state)
 
-    def _on_state(self, channel: str, data: bytes) -> None:
-        try:
-            utime = robot_state_estimate_t.decode(data).utime
-        except ValueError as error:
-            LOG.warning("dropped a %s message: %s", channel, error)
-            return
+    def _on_state(self, channel: str, state: Any) -> None:
+        utime = state.utime
         if self._latest_us is None or utime > self._latest_us:
             self._latest_us = utime
 

@@ -11,16 +11,14 @@ from collections.abc import Callable
 from typing import Any
 
 from behaviors.errors import StackError
-from lcmtypes import channels, sim_sensors_t
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.message_checks import MessageRefused
 from robot.process.heartbeat_publisher import HeartbeatPublisher
-
-LOG = logging.getLogger(__name__)
 
 # short enough that SIGTERM/SIGINT and --duration are noticed promptly
 HANDLE_TIMEOUT_MS = 100
-# the first bad messages are all logged, then one in this many, so a broken sender cannot flood
-LOG_EVERY_BAD = 100
 
 
 def serve(
@@ -53,7 +51,7 @@ def serve(
     process.run(duration_s)
     print(
         f"{process_name}: stopped after {process.published} {replies}, "
-        f"{process.bad_messages} bad messages",
+        f"{process.bad_messages} bad messages ({process.edge.rejections.summary() or 'none'})",
         flush=True,
     )
     return 0
@@ -62,12 +60,12 @@ def serve(
 class SensorProcess(abc.ABC):
     """Owns an LCM handle: each SIM_SENSORS in gives one message out, on ``output_channel``.
 
-    An undecodable or unusable sensor message is counted, logged (the first ten, then one in a
-    hundred), reported in the heartbeat and dropped. The heartbeat goes out at 2 Hz while sensor
-    messages arrive.
+    Messages come through the process's guarded edge: an undecodable or unusable sensor message
+    is counted by reason, logged, reported in the heartbeat and dropped. The heartbeat goes out
+    at 2 Hz while sensor messages arrive.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle, or the process's guarded edge.
         process_name: the heartbeat's name.
         expected_rate_hz: the sensor rate the heartbeat's health is judged against [Hz].
         monotonic: the wall clock of the heartbeat's rate and of ``run``'s duration [s].
@@ -82,37 +80,35 @@ class SensorProcess(abc.ABC):
         expected_rate_hz: float,
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
-        self.lc = lc
-        self.heartbeat = HeartbeatPublisher(lc, process_name, expected_rate_hz)
+        self.edge = GuardedEdge.of(lc)
+        self.heartbeat = HeartbeatPublisher(self.edge, process_name, expected_rate_hz)
         self.published = 0
-        self.bad_messages = 0
         self.stopped = False
         self._monotonic = monotonic
-        lc.subscribe(channels.SIM_SENSORS, self._on_sensors)
+        self.edge.subscribe(channels.SIM_SENSORS, self._on_sensors)
+
+    @property
+    def bad_messages(self) -> int:
+        """Sensor messages dropped so far, for any reason."""
+        return self.edge.rejections.of(channels.SIM_SENSORS)
 
     @abc.abstractmethod
     def respond(self, sensors: Any) -> Any:
         """The message answering one sensor message; raise ValueError or a StackError to drop it."""
 
-    def _on_sensors(self, channel: str, data: bytes) -> None:
+    def _on_sensors(self, channel: str, sensors: Any) -> None:
         try:
-            reply = self.respond(sim_sensors_t.decode(data))
-        except (ValueError, StackError) as error:
-            self.bad_messages += 1
-            if self.bad_messages <= 10 or self.bad_messages % LOG_EVERY_BAD == 0:
-                LOG.warning(
-                    "dropped a %s message (%d so far): %s", channel, self.bad_messages, error
-                )
-            self.heartbeat.error(f"bad {channel} message: {error}")
-            return
-        self.lc.publish(self.output_channel, reply.encode())
+            reply = self.respond(sensors)
+        except StackError as error:
+            raise MessageRefused("refused", str(error)) from error
+        self.edge.publish(self.output_channel, reply)
         self.published += 1
         self.heartbeat.iteration(self._monotonic(), reply.utime)
 
     def handle_pending(self) -> int:
         """Handles every message already received, without waiting; returns how many."""
         handled = 0
-        while self.lc.handle_timeout(0) > 0:
+        while self.edge.handle_timeout(0) > 0:
             handled += 1
         return handled
 
@@ -129,7 +125,7 @@ class SensorProcess(abc.ABC):
         start_s = self._monotonic()
         while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
             try:
-                self.lc.handle_timeout(HANDLE_TIMEOUT_MS)
+                self.edge.handle_timeout(HANDLE_TIMEOUT_MS)
             except OSError:
                 # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
                 if self.stopped:

@@ -17,13 +17,11 @@ from typing import IO, Any
 from lcmtypes import (
     channels,
     controller_mode_t,
-    controller_status_t,
-    ground_truth_t,
-    robot_state_estimate_t,
     sim_control_t,
     vector3d_t,
 )
 from lcmtypes.connection import open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.scenario.controller_scenarios import evaluate
 from robot.scenario.scenario_definition import PushSpec, ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
@@ -256,25 +254,22 @@ class ScenarioRunner:
         return result
 
     def _run(self) -> None:
-        lc = open_lcm(self.url)
+        lc = GuardedEdge(open_lcm(self.url))
         metrics = self.metrics
         duration_utime = int(round(self.params["duration_s"] * 1e6))
 
         # ticks past the duration (the sim runs on while the run drains) do not count
-        def on_truth(_: str, data: bytes) -> None:
-            truth = ground_truth_t.decode(data)
+        def on_truth(_: str, truth: Any) -> None:
             if truth.utime <= duration_utime:
                 metrics.add_truth(truth)
                 self.last_truth = truth
 
-        def on_estimate(_: str, data: bytes) -> None:
-            estimate = robot_state_estimate_t.decode(data)
+        def on_estimate(_: str, estimate: Any) -> None:
             if estimate.utime <= duration_utime:
                 metrics.add_estimate(estimate)
                 self.last_estimate = estimate
 
-        def on_status(_: str, data: bytes) -> None:
-            status = controller_status_t.decode(data)
+        def on_status(_: str, status: Any) -> None:
             if status.mode == controller_mode_t.DAMPING and not self.damping_reason:
                 self.damping_reason = status.mode_reason
 

@@ -11,8 +11,9 @@ from collections.abc import Callable
 from typing import Any
 
 from behaviors.errors import StackError
-from lcmtypes import channels, joint_command_t, sim_control_t
+from lcmtypes import channels, sim_control_t
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.sim.camera_renderer import CameraRenderer, DepthNoise
 from robot.sim.sim_errors import SimulationError
@@ -68,14 +69,14 @@ class SimProcess:
             raise ValueError(f"command timeout must not be negative, got {command_timeout_s} s")
         if camera_rate_hz < 0.0:
             raise ValueError(f"camera rate must not be negative, got {camera_rate_hz} Hz")
-        self.lc = lc
+        self.edge = GuardedEdge.of(lc)
         self.sim = simulation
         self.realtime = realtime
         self.command_timeout_s = command_timeout_s
         self.camera_rate_hz = camera_rate_hz
         self._renderer_factory = renderer_factory
         self._monotonic = monotonic
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, 1.0 / simulation.timestep_s)
+        self.heartbeat = HeartbeatPublisher(self.edge, PROCESS_NAME, 1.0 / simulation.timestep_s)
         self.renderer: CameraRenderer | None = None
         self._make_renderer()
         self.ticks = 0
@@ -83,15 +84,14 @@ class SimProcess:
         self.commands_applied = 0
         self.commands_rejected = 0
         self.stale_commands = 0
-        self.decode_errors = 0
         self.control_errors = 0
         self.camera_frames = 0
         self.stopped = False
         self._awaited_utime: int | None = None
         self._answered = False
         self._resets = 0
-        lc.subscribe(channels.JOINT_COMMAND, self._on_command)
-        lc.subscribe(channels.SIM_CONTROL, self._on_control)
+        self.edge.subscribe(channels.JOINT_COMMAND, self._on_command)
+        self.edge.subscribe(channels.SIM_CONTROL, self._on_control)
 
     def _make_renderer(self) -> None:
         if self.renderer is not None:
@@ -109,29 +109,20 @@ class SimProcess:
 
     # -- inbox ---------------------------------------------------------------------------------
 
-    def _decode(self, message_type: Any, channel: str, data: bytes) -> Any:
-        try:
-            return message_type.decode(data)
-        except ValueError as error:
-            self.decode_errors += 1
-            LOG.warning("dropped a %s message (%d so far): %s", channel, self.decode_errors, error)
-            self.heartbeat.error(f"undecodable {channel} message: {error}")
-            return None
+    @property
+    def decode_errors(self) -> int:
+        """Messages the guarded edge dropped before they reached the simulation."""
+        return self.edge.rejections.total - self.stale_commands
 
-    def _on_command(self, channel: str, data: bytes) -> None:
-        command = self._decode(joint_command_t, channel, data)
-        if command is None:
-            return
+    def _on_command(self, channel: str, command: Any) -> None:
         if not self.realtime:
             if command.utime != self._awaited_utime or self._answered:
                 self.stale_commands += 1
-                LOG.warning(
-                    "dropped a joint command for utime %d while at %s (%d stale so far)",
-                    command.utime,
-                    self._awaited_utime,
-                    self.stale_commands,
+                self.edge.reject(
+                    channel,
+                    "stale",
+                    f"joint command for utime {command.utime} while at {self._awaited_utime}",
                 )
-                self.heartbeat.error(f"stale joint command for utime {command.utime}")
                 return
             # a refused command still answers the tick: waiting longer would not fix it
             self._answered = True
@@ -144,10 +135,7 @@ class SimProcess:
             return
         self.commands_applied += 1
 
-    def _on_control(self, channel: str, data: bytes) -> None:
-        control = self._decode(sim_control_t, channel, data)
-        if control is None:
-            return
+    def _on_control(self, channel: str, control: Any) -> None:
         try:
             if control.command == sim_control_t.RESET:
                 self.sim.reset(world=control.world_name or None, seed=int(control.random_seed))
@@ -182,7 +170,7 @@ class SimProcess:
 
     def _handle(self, timeout_ms: int) -> int:
         try:
-            return int(self.lc.handle_timeout(timeout_ms))
+            return int(self.edge.handle_timeout(timeout_ms))
         except OSError:
             # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
             return 0
@@ -197,13 +185,13 @@ class SimProcess:
         """
         sim = self.sim
         utime = sim.utime
-        self.lc.publish(channels.SIM_SENSORS, sim.sensors_message(utime).encode())
-        self.lc.publish(channels.GROUND_TRUTH, sim.ground_truth_message(utime).encode())
+        self.edge.publish(channels.SIM_SENSORS, sim.sensors_message(utime).encode())
+        self.edge.publish(channels.GROUND_TRUTH, sim.ground_truth_message(utime).encode())
         period = self.camera_period_ticks
         if self.renderer is not None and period and sim.tick % period == 0:
             color, depth = self.renderer.messages(self.renderer.render(sim.data), utime)
-            self.lc.publish(channels.CAMERA_COLOR, color.encode())
-            self.lc.publish(channels.CAMERA_DEPTH, depth.encode())
+            self.edge.publish(channels.CAMERA_COLOR, color.encode())
+            self.edge.publish(channels.CAMERA_DEPTH, depth.encode())
             self.camera_frames += 1
         return utime
 

@@ -6,10 +6,12 @@ import argparse
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 from behaviors.frames.reference_frame_tree import ReferenceFrameTree
-from lcmtypes import channels, robot_state_estimate_t
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.motion.mimic_recording import MimicRecorder
 from robot.model.robot_description import load_robot_description
 from robot.state.robot_frames import RobotFrames, from_state_message
@@ -31,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     try:
-        lc = open_lcm()
+        lc = GuardedEdge(open_lcm())
     except LcmUnavailableError as error:
         print(f"mimic-record: {error}", file=sys.stderr)
         return 1
@@ -40,8 +42,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = MimicRecorder()
     state: dict[str, float] = {"first_s": -1.0, "last_s": -1.0}
 
-    def on_state(channel: str, data: bytes) -> None:
-        message = robot_state_estimate_t.decode(data)
+    def on_state(channel: str, message: Any) -> None:
         now_s = message.utime / 1e6
         if state["first_s"] < 0:
             state["first_s"] = now_s

@@ -10,10 +10,11 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-import lcmtypes
 from behaviors.errors import StackError
-from lcmtypes import channels, robot_state_estimate_t
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.message_checks import MessageRefused
 from robot.control.wholebody.controller_session import COMMAND_CHANNELS, ControllerSession
 from robot.control.wholebody.qp_solvers import SOLVERS
 from robot.model.robot_description import RobotDescription, load_robot_description
@@ -26,7 +27,6 @@ DEFAULT_EXPECTED_RATE_HZ = 500.0
 HANDLE_TIMEOUT_MS = 20
 # no ROBOT_STATE for this long (wall time) after the first: the drives get damping [s]
 DEFAULT_STATE_TIMEOUT_S = 0.5
-LOG_EVERY_BAD = 100
 
 
 class ControllerProcess:
@@ -37,10 +37,11 @@ class ControllerProcess:
     at 50 Hz and on footstep events.
     Commands are decoded and handed to the session; a refusal is logged. When ROBOT_STATE goes
     silent for ``state_timeout_s``, the controller enters DAMPING and sends a damping command
-    for the next tick. Undecodable messages are counted, logged and dropped.
+    for the next tick. Messages come through the guarded edge: undecodable or unusable ones,
+    and robot states older than the newest (replays), are counted by reason and dropped.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle, or the process's guarded edge.
         description: the robot description; loaded from the default MJCF when None.
         solver: ``quadprog`` or ``osqp``.
         state_timeout_s: wall time without ROBOT_STATE before damping [s].
@@ -56,51 +57,42 @@ class ControllerProcess:
         state_timeout_s: float = DEFAULT_STATE_TIMEOUT_S,
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
-        self.lc = lc
+        self.edge = GuardedEdge.of(lc)
         self.session = ControllerSession(description or load_robot_description(), solver=solver)
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, DEFAULT_EXPECTED_RATE_HZ)
+        self.heartbeat = HeartbeatPublisher(self.edge, PROCESS_NAME, DEFAULT_EXPECTED_RATE_HZ)
         self.state_timeout_s = state_timeout_s
         self.published = 0
-        self.bad_messages = 0
         self.rejected = 0
         self.stopped = False
         self._monotonic = monotonic
         self._last_state_s: float | None = None
         self._silent = False
-        lc.subscribe(channels.ROBOT_STATE, self._on_state)
+        self.edge.subscribe(channels.ROBOT_STATE, self._on_state, in_order=True)
         for channel in COMMAND_CHANNELS:
-            lc.subscribe(channel, self._on_command)
+            self.edge.subscribe(channel, self._on_command)
 
-    def _bad(self, channel: str, error: Exception) -> None:
-        self.bad_messages += 1
-        if self.bad_messages <= 10 or self.bad_messages % LOG_EVERY_BAD == 0:
-            LOG.warning("dropped a %s message (%d so far): %s", channel, self.bad_messages, error)
-        self.heartbeat.error(f"bad {channel} message: {error}")
+    @property
+    def bad_messages(self) -> int:
+        """Messages the guarded edge dropped (decode, checks, replays, unusable states)."""
+        return self.edge.rejections.total
 
-    def _on_state(self, channel: str, data: bytes) -> None:
+    def _on_state(self, channel: str, state: Any) -> None:
         try:
-            output = self.session.tick(robot_state_estimate_t.decode(data))
-        except (ValueError, StackError) as error:
-            self._bad(channel, error)
-            return
+            output = self.session.tick(state)
+        except StackError as error:
+            raise MessageRefused("refused", str(error)) from error
         self._last_state_s = self._monotonic()
         self._silent = False
-        self.lc.publish(channels.JOINT_COMMAND, output.joint_command.encode())
-        self.lc.publish(channels.CONTROLLER_STATUS, output.status.encode())
+        self.edge.publish(channels.JOINT_COMMAND, output.joint_command)
+        self.edge.publish(channels.CONTROLLER_STATUS, output.status)
         if output.task_status is not None:
-            self.lc.publish(channels.TASK_STATUS, output.task_status.encode())
+            self.edge.publish(channels.TASK_STATUS, output.task_status)
         for event in output.footstep_events:
-            self.lc.publish(channels.FOOTSTEP_STATUS, event.encode())
+            self.edge.publish(channels.FOOTSTEP_STATUS, event)
         self.published += 1
         self.heartbeat.iteration(self._monotonic(), output.joint_command.utime)
 
-    def _on_command(self, channel: str, data: bytes) -> None:
-        message_type = getattr(lcmtypes, channels.CHANNEL_TYPES[channel])
-        try:
-            message = message_type.decode(data)
-        except ValueError as error:
-            self._bad(channel, error)
-            return
+    def _on_command(self, channel: str, message: Any) -> None:
         outcome = self.session.command(channel, message)
         if not outcome.accepted:
             self.rejected += 1
@@ -117,7 +109,7 @@ class ControllerProcess:
         self._silent = True
         command = self.session.state_lost(silent_s)
         LOG.warning(self.session.mode_reason)
-        self.lc.publish(channels.JOINT_COMMAND, command.encode())
+        self.edge.publish(channels.JOINT_COMMAND, command)
 
     def stop(self) -> None:
         """Ends ``run`` after the current message (safe from a signal handler)."""
@@ -128,7 +120,7 @@ class ControllerProcess:
         start_s = self._monotonic()
         while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
             try:
-                self.lc.handle_timeout(HANDLE_TIMEOUT_MS)
+                self.edge.handle_timeout(HANDLE_TIMEOUT_MS)
             except OSError:
                 if self.stopped:
                     return
@@ -167,7 +159,8 @@ def main(argv: list[str] | None = None) -> int:
     process.run(args.duration)
     print(
         f"{PROCESS_NAME}: stopped after {process.published} commands, {process.rejected} "
-        f"refused commands, {process.bad_messages} bad messages",
+        f"refused commands, {process.bad_messages} bad messages "
+        f"({process.edge.rejections.summary() or 'none'})",
         flush=True,
     )
     return 0

@@ -48,6 +48,6 @@ def test_malformed_and_foreign_messages_are_dropped_counted_and_logged(
     inbox.fill(context)
     assert context.ai2r_commands == []
     lines = [record.getMessage() for record in caplog.records]
-    assert "dropped a AI2R_COMMAND message (1 dropped so far): ai2r_command_t: got a " in lines[0]
+    assert lines[0].startswith("dropped AI2R_COMMAND (wrong-type): ai2r_command_t: got a ")
     assert "heartbeat_t message" in lines[0]
-    assert lines[1].startswith("dropped a AI2R_COMMAND message (2 dropped so far): ai2r_command_t")
+    assert lines[1].startswith("dropped AI2R_COMMAND (truncated): ai2r_command_t")

@@ -34,4 +34,4 @@ def test_garbage_on_the_sensor_channel_is_counted_and_dropped() -> None:
     while lc.handle_timeout(0) > 0:
         pass
     assert commands == [] and process.bad_messages == 1
-    assert "bad SIM_SENSORS message" in process.heartbeat.last_error
+    assert "dropped SIM_SENSORS (too-short)" in process.heartbeat.last_error

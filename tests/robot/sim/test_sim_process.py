@@ -98,9 +98,11 @@ def test_stale_and_bad_commands_are_dropped_and_counted(
     lc.subscribe(channels.SIM_SENSORS, answer_with_nan)
     lc.publish(channels.JOINT_COMMAND, b"garbage")
     assert process.run_ticks(2) == 2
-    assert process.commands_rejected == 2 and process.decode_errors == 1
-    # a refused answer ends the wait: no timeout for those ticks
-    assert process.command_timeouts == 1
+    # NaN never passes the guarded edge: those ticks wait out the timeout on the held command
+    assert process.decode_errors == 3 and process.commands_rejected == 0
+    assert process.edge.rejections.of(channels.JOINT_COMMAND, "non-finite") == 2
+    assert process.edge.rejections.of(channels.JOINT_COMMAND, "too-short") == 1
+    assert process.command_timeouts == 3
     assert controller.utimes == [2000, 4000] and sim.utime == 6000
 
 
