@@ -3,7 +3,11 @@
 from __future__ import annotations
 
 DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-"""Loopback-only multicast, used when LCM_DEFAULT_URL is unset; the receive buffer fits 1 MB."""
+"""The robot-internal network: loopback-only multicast, used when LCM_DEFAULT_URL is unset; the
+receive buffer fits 1 MB. It must stay ``ttl=0``: nothing on it is authenticated."""
+DEFAULT_OPERATOR_LINK_URL = "udpm://239.255.76.68:7668?ttl=0&recv_buf_size=4194304"
+"""The operator link, used when HUMANOID_OPERATOR_LINK_URL is unset: loopback-only by default;
+``ttl=1`` (on robot and operator alike) lets an operator on another computer of the LAN in."""
 
 # Simulator (the hardware's stand-in) and estimation.
 SIM_SENSORS = "SIM_SENSORS"  # sim_sensors_t: joint encoders, IMU, force/torque, every tick
@@ -50,6 +54,30 @@ DETECTIONS = "DETECTIONS"  # detection_list_t: one per processed image
 POINT_CLOUD = "POINT_CLOUD"  # point_cloud_t: world-frame, voxel-downsampled
 PERCEPTION_CONFIG = "PERCEPTION_CONFIG"  # perception_config_t: detector model and classes
 
+# The operator link (a network of its own, see DEFAULT_OPERATOR_LINK_URL).
+OPERATOR_LINK_STATUS = "OPERATOR_LINK_STATUS"  # operator_link_status_t: the bridge, 2 Hz
+SIGNED_PREFIX = "SIGNED_"  # SIGNED_<CHANNEL>: signed_message_t around a <CHANNEL> message
+
+OPERATOR_OUTBOUND = (
+    BEHAVIOR_TREE,
+    BEHAVIOR_SCENE,
+    CLOCK_PONG,
+    AI2R_STATUS,
+    HEARTBEAT,
+    CONTROLLER_STATUS,
+    ROBOT_STATE,
+    CAMERA_COLOR,
+)
+"""What the bridge forwards from the robot to the operator link (state and camera rate-limited)."""
+OPERATOR_INBOUND = (BEHAVIOR_TREE, BEHAVIOR_SCENE, CLOCK_PING, AI2R_COMMAND, CONTROLLER_FOOTSTEPS)
+"""What operators may send the robot: signed, on SIGNED_<CHANNEL> of the operator link."""
+
+
+def signed(channel: str) -> str:
+    """The operator link channel that carries signed ``channel`` messages."""
+    return SIGNED_PREFIX + channel
+
+
 # Channel -> name of the lcmtypes class published on it; tools and tests check against this.
 CHANNEL_TYPES: dict[str, str] = {
     SIM_SENSORS: "sim_sensors_t",
@@ -83,4 +111,6 @@ CHANNEL_TYPES: dict[str, str] = {
     DETECTIONS: "detection_list_t",
     POINT_CLOUD: "point_cloud_t",
     PERCEPTION_CONFIG: "perception_config_t",
+    OPERATOR_LINK_STATUS: "operator_link_status_t",
+    **{signed(channel): "signed_message_t" for channel in OPERATOR_INBOUND},
 }

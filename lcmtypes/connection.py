@@ -6,7 +6,9 @@ import os
 
 import lcm
 
-from lcmtypes.channels import DEFAULT_LCM_URL
+from lcmtypes.channels import DEFAULT_LCM_URL, DEFAULT_OPERATOR_LINK_URL
+
+OPERATOR_LINK_URL_VARIABLE = "HUMANOID_OPERATOR_LINK_URL"
 
 
 class LcmUnavailableError(RuntimeError):
@@ -16,6 +18,11 @@ class LcmUnavailableError(RuntimeError):
 def lcm_url() -> str:
     """The LCM URL: ``LCM_DEFAULT_URL`` (LCM's own variable), else loopback-only multicast."""
     return os.environ.get("LCM_DEFAULT_URL", DEFAULT_LCM_URL)
+
+
+def operator_link_url() -> str:
+    """The operator link's URL: ``HUMANOID_OPERATOR_LINK_URL``, else loopback-only multicast."""
+    return os.environ.get(OPERATOR_LINK_URL_VARIABLE, DEFAULT_OPERATOR_LINK_URL)
 
 
 def open_lcm(url: str | None = None) -> lcm.LCM:

@@ -26,6 +26,8 @@ MAX_BYTES: dict[str, int] = {
     channels.POINT_CLOUD: 16 << 20,
     channels.BEHAVIOR_TREE: 4 << 20,
     channels.BEHAVIOR_SCENE: 4 << 20,
+    channels.signed(channels.BEHAVIOR_TREE): 4 << 20,
+    channels.signed(channels.BEHAVIOR_SCENE): 4 << 20,
 }
 """Per-channel size limits: images, clouds and full tree snapshots are large [bytes]."""
 # the first drops of each channel and reason are all logged, then one in this many
@@ -47,13 +49,24 @@ class GuardedEdge:
 
     Args:
         lc: the LCM handle (``lcm.LCM`` or a look-alike with subscribe/publish/handle_timeout).
+        rejections: counts to add to, shared with another edge of the same process (the
+            behavior process has one per network); by default its own.
+        label: put before channel names in the counts, e.g. ``link/`` for the operator link.
     """
 
-    def __init__(self, lc: Any) -> None:
+    def __init__(self, lc: Any, rejections: RejectionCounts | None = None, label: str = "") -> None:
         self.lc = lc
-        self.rejections = RejectionCounts()
-        self.last_rejection = ""
+        self.rejections = rejections if rejections is not None else RejectionCounts()
+        self.label = label
         self.accepted = 0
+        self.publish_hooks: list[Callable[[str, bytes], None]] = []
+        """Called with every message this edge publishes (the operator bridge forwards the
+        behavior process's own messages this way, without a trip over the network)."""
+
+    @property
+    def last_rejection(self) -> str:
+        """The newest drop, in words (``dropped CHANNEL (reason): detail``)."""
+        return self.rejections.last
 
     @classmethod
     def of(cls, lc_or_edge: Any) -> GuardedEdge:
@@ -67,7 +80,7 @@ class GuardedEdge:
         *,
         message_type: type[Any] | None = None,
         decode: Decoder | None = None,
-        check: Check | None = check_message,
+        check: Check | None = None,
         max_bytes: int | None = None,
         in_order: bool = False,
     ) -> Any:
@@ -78,9 +91,10 @@ class GuardedEdge:
             handler: takes the channel and the decoded, checked message.
             message_type: the lcmtypes class; by default the channel's in CHANNEL_TYPES.
             decode: a decoder of its own (bytes -> object) instead of ``message_type``'s; its
-                errors count under their ``reason`` attribute when they have one.
-            check: raises ``ValueError`` (``MessageRefused`` to name a reason) for an unusable
-                message; None skips checking.
+                errors count under their ``reason`` attribute when they have one. It does its
+                own checking: ``check_message`` runs only on lcmtypes messages.
+            check: a further check, after ``check_message``; raises ``ValueError``
+                (``MessageRefused`` to name a reason) for an unusable message.
             max_bytes: the size limit; by default ``MAX_BYTES`` or ``DEFAULT_MAX_BYTES``.
             in_order: refuse messages whose ``utime`` is not newer than the newest passed
                 (replays), following a sender's restart (``UtimeOrder``).
@@ -96,6 +110,9 @@ class GuardedEdge:
                     )
                 message_type = getattr(lcmtypes, type_name)
             decode = _strict_decoder(message_type)
+            checks = [check_message] if check is None else [check_message, check]
+        else:
+            checks = [] if check is None else [check]
         limit = max_bytes or MAX_BYTES.get(channel, DEFAULT_MAX_BYTES)
         order = UtimeOrder() if in_order else None
 
@@ -105,8 +122,8 @@ class GuardedEdge:
                 return
             try:
                 message = decode(data)
-                if check is not None:
-                    check(message)
+                for each in checks:
+                    each(message)
                 if order is not None:
                     order.check(message)
             except Exception as error:  # noqa: BLE001 - every decode failure is counted here
@@ -118,17 +135,19 @@ class GuardedEdge:
             except Exception as error:  # noqa: BLE001 - a bad message must not end the process
                 reason = _reason(error, "") or "handler-error"
                 self.reject(received_channel, reason, f"{type(error).__name__}: {error}")
-                if reason == "handler-error" and self.rejections.of(channel, reason) <= 3:
+                if (
+                    reason == "handler-error"
+                    and self.rejections.of(self.label + channel, reason) <= 3
+                ):
                     LOG.warning("the %s handler raised", received_channel, exc_info=True)
 
         return self.lc.subscribe(channel, receive)
 
     def reject(self, channel: str, reason: str, detail: str) -> None:
         """Count and log one dropped message (also for drops decided after decoding)."""
-        count = self.rejections.add(channel, reason)
-        self.last_rejection = f"dropped {channel} ({reason}): {detail}"
+        count = self.rejections.add(self.label + channel, reason, detail)
         if count <= 10 or count % LOG_EVERY == 0:
-            LOG.warning("%s [%d so far]", self.last_rejection, count)
+            LOG.warning("%s [%d so far]", self.rejections.last, count)
 
     def unsubscribe(self, subscription: Any) -> None:
         """Undo a ``subscribe``."""
@@ -138,6 +157,8 @@ class GuardedEdge:
         """Publish a message (encoded here) or bytes already encoded."""
         data = message if isinstance(message, (bytes, bytearray)) else message.encode()
         self.lc.publish(channel, data)
+        for hook in self.publish_hooks:
+            hook(channel, bytes(data))
 
     def handle_timeout(self, timeout_ms: int) -> int:
         """LCM's ``handle_timeout``: handle one message or wait up to ``timeout_ms``."""

@@ -15,10 +15,13 @@ class RejectionCounts:
 
     def __init__(self) -> None:
         self._counts: Counter[tuple[str, str]] = Counter()
+        self.last = ""
+        """What the newest drop was, in words."""
 
-    def add(self, channel: str, reason: str) -> int:
+    def add(self, channel: str, reason: str, detail: str = "") -> int:
         """Count one drop; returns the count of that channel and reason so far."""
         self._counts[(channel, reason)] += 1
+        self.last = f"dropped {channel} ({reason}): {detail}"
         return self._counts[(channel, reason)]
 
     @property

@@ -6,6 +6,7 @@ from collections.abc import Callable
 from typing import Any
 
 from behaviors.fields.replica_role import ReplicaRole
+from behaviors.link.message_signer import MessageSigner
 from behaviors.sync import scene_message_codec, tree_message_codec
 from behaviors.sync.clock_exchange import ClockPinger, ClockPonger, PingRequest, PongReply
 from behaviors.sync.scene_replica import SceneReplica
@@ -13,7 +14,7 @@ from behaviors.sync.scene_snapshot import SceneSnapshot
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.tree_replica import TreeReplica
 from behaviors.sync.tree_snapshot import TreeSnapshot
-from lcmtypes import channels, clock_ping_t, clock_pong_t
+from lcmtypes import channels, clock_ping_t, clock_pong_t, link_refusal_t
 from lcmtypes.guarded_edge import GuardedEdge
 
 US = 1e6
@@ -27,10 +28,20 @@ class ReplicaLink:
     pings with its robot time; an operator pings the robot and maps its own clock onto robot
     time with the offset estimate.
 
+    On the operator link an operator signs everything it sends (``signer``): its tree, scene
+    and pings go out as ``signed_message_t`` on ``SIGNED_<CHANNEL>``, which the robot's bridge
+    verifies; ``send`` does the same for any other message (AI2R commands, footsteps). It also
+    listens to the bridge's OPERATOR_LINK_STATUS: ``refusals()`` says plainly when and why the
+    robot refuses this operator (unsigned, wrong key, ...).
+
     Args:
         lc: the process's guarded edge, or an LCM handle (``lcm.LCM`` or a look-alike), which
             then gets an edge of its own (``edge``).
         replica: the replica this link serves.
+        clock: see above.
+        scene: the scene replica, when the side has one.
+        signer: an operator's signer for the operator link; None sends plain messages (the
+            robot, and operators on the robot's own network).
         clock: this side's clock for the exchange: robot time on the robot, the local monotonic
             clock on an operator [s].
     """
@@ -41,8 +52,11 @@ class ReplicaLink:
         replica: TreeReplica,
         clock: Callable[[], float],
         scene: SceneReplica | None = None,
+        signer: MessageSigner | None = None,
     ) -> None:
         self.edge = GuardedEdge.of(lc)
+        self.signer = signer
+        self.link_status: Any = None
         self.lc = self.edge.lc
         self.replica = replica
         self.scene = scene
@@ -64,6 +78,9 @@ class ReplicaLink:
         else:
             self.pinger = ClockPinger(replica.id)
             self._subscriptions.append(edge.subscribe(channels.CLOCK_PONG, self._on_pong))
+            self._subscriptions.append(
+                edge.subscribe(channels.OPERATOR_LINK_STATUS, self._on_link_status)
+            )
 
     def close(self) -> None:
         """Stop receiving."""
@@ -77,13 +94,34 @@ class ReplicaLink:
             return local_now_s
         return self.pinger.estimator.to_peer(local_now_s)
 
+    def send(self, channel: str, message: Any) -> None:
+        """Publish a message (or its bytes) for the robot: signed when this link has a signer."""
+        if self.signer is not None:
+            self.signer.publish(self.edge, channel, message)
+        else:
+            self.edge.publish(channel, message)
+
     def publish(self, snapshot: TreeSnapshot) -> None:
         """Send a snapshot on BEHAVIOR_TREE."""
-        self.edge.publish(channels.BEHAVIOR_TREE, tree_message_codec.encode(snapshot))
+        self.send(channels.BEHAVIOR_TREE, tree_message_codec.encode(snapshot))
 
     def publish_scene(self, snapshot: SceneSnapshot) -> None:
         """Send a scene snapshot on BEHAVIOR_SCENE."""
-        self.edge.publish(channels.BEHAVIOR_SCENE, scene_message_codec.encode(snapshot))
+        self.send(channels.BEHAVIOR_SCENE, scene_message_codec.encode(snapshot))
+
+    def refusals(self) -> list[link_refusal_t]:
+        """What the robot's bridge last said it refused from this operator (empty: nothing)."""
+        if self.link_status is None:
+            return []
+        return [r for r in self.link_status.refusals if r.sender_id == self.replica.id]
+
+    def accepted_by_robot(self) -> bool:
+        """Whether the robot's bridge has accepted a message from this operator."""
+        status = self.link_status
+        return status is not None and self.replica.id in status.accepted_senders
+
+    def _on_link_status(self, channel: str, status: Any) -> None:
+        self.link_status = status
 
     def ping_if_due(self) -> None:
         """Operator: send a clock ping when its period has passed."""
@@ -93,7 +131,7 @@ class ReplicaLink:
             message = clock_ping_t()
             message.sender_id, message.sequence = ping.sender_id, ping.sequence
             message.utime = message.t1 = round(ping.t1 * US)
-            self.edge.publish(channels.CLOCK_PING, message)
+            self.send(channels.CLOCK_PING, message)
 
     def _decode_tree(self, data: bytes) -> TreeSnapshot:
         try:

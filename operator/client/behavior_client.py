@@ -8,6 +8,7 @@ from typing import Any
 
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
+from behaviors.link.message_signer import MessageSigner
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.sync.replica_link import ReplicaLink
@@ -21,14 +22,19 @@ class BehaviorClient:
     """An operator replica over LCM, with the waits a command-line tool needs.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle (the operator link, or the robot's network).
         monotonic: the local clock [s].
+        key: the operator link's key: everything sent is signed with it; None sends plain
+            messages, which a robot behind the operator link bridge refuses.
     """
 
-    def __init__(self, lc: Any, monotonic: Callable[[], float] = time.monotonic) -> None:
+    def __init__(
+        self, lc: Any, monotonic: Callable[[], float] = time.monotonic, key: bytes | None = None
+    ) -> None:
         self.replica = TreeReplica(ReplicaRole.OPERATOR)
         self.scene = SceneReplica(self.replica)
-        self.link = ReplicaLink(lc, self.replica, monotonic, self.scene)
+        signer = MessageSigner(key, self.replica.id) if key is not None else None
+        self.link = ReplicaLink(lc, self.replica, monotonic, self.scene, signer=signer)
         self.loop = ReplicaLoop(self.link, monotonic=monotonic)
         self.robot_snapshot: TreeSnapshot | None = None
         self.robot_headers: dict[int, NodeHeader] = {}

@@ -17,17 +17,33 @@ from operator_ui.client.tree_printer import changes, scene_lines, tree_lines, vi
 from behaviors.errors import StackError
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
+from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path, load_key
 from behaviors.registry.node_registry import by_json_type
 from lcmtypes.channels import BEHAVIOR_TREE
-from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
 
 NO_ROBOT = 3
+REFUSED = 4
+
+
+def refusal_lines(client: BehaviorClient) -> list[str]:
+    """What the robot's bridge says it refuses from this client, one line per reason."""
+    return [
+        f"the robot refuses this operator: {r.count} {r.channel} messages {r.reason} "
+        f"({r.last_detail})"
+        for r in client.link.refusals()
+    ]
 
 
 def _confirm(client: BehaviorClient, done: Callable[[], bool], what: str, timeout_s: float) -> int:
     if client.loop.run_until(done, timeout_s):
         print(f"{what}: the robot shows it")
         return 0
+    refused = refusal_lines(client)
+    if refused:
+        for line in refused:
+            print(f"behavior-client: {what}, but {line}", file=sys.stderr)
+        return REFUSED
     print(
         f"behavior-client: {what}, but the robot did not show it within {timeout_s:g} s",
         file=sys.stderr,
@@ -114,6 +130,18 @@ def parser() -> argparse.ArgumentParser:
         help="seconds to wait for the robot and for it to show an edit",
     )
     top.add_argument("--library", type=Path, metavar="DIR", help="library root for FILE names")
+    top.add_argument(
+        "--operator-key",
+        type=Path,
+        metavar="FILE",
+        help=f"the operator link's key (default ${KEY_VARIABLE}, else {default_key_path()})",
+    )
+    top.add_argument(
+        "--robot-network",
+        action="store_true",
+        help="talk on the robot's own network (LCM_DEFAULT_URL), unsigned, for a robot run "
+        "with --no-operator-link; by default the operator link (HUMANOID_OPERATOR_LINK_URL)",
+    )
     commands = top.add_subparsers(dest="command", required=True)
     commands.add_parser("show", help="print the robot's tree with each node's status")
     command = commands.add_parser("watch", help="print changes as they arrive")
@@ -153,16 +181,32 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     logging.basicConfig(level=logging.WARNING, format="behavior-client: %(message)s")
+    key = None
+    if not args.robot_network:
+        try:
+            key = load_key(args.operator_key or default_key_path())
+        except OperatorKeyError as error:
+            print(
+                f"behavior-client: UNKEYED, the robot will refuse every edit: {error}",
+                file=sys.stderr,
+            )
+    url = lcm_url() if args.robot_network else operator_link_url()
     try:
-        lc = open_lcm()
+        lc = open_lcm(url)
     except LcmUnavailableError as error:
         print(f"behavior-client: {error}", file=sys.stderr)
         return 1
-    client = BehaviorClient(lc)
+    client = BehaviorClient(lc, key=key)
     if not client.wait_for_robot(args.timeout):
+        refused = refusal_lines(client)
+        if refused:
+            for line in refused:
+                print(f"behavior-client: {line}", file=sys.stderr)
+            return REFUSED
         print(
             f"behavior-client: no robot answered on {BEHAVIOR_TREE} within {args.timeout:g} s "
-            f"(LCM {lcm_url()}); is bin/behavior running with the same LCM_DEFAULT_URL?",
+            f"(LCM {url}); is bin/behavior running, with the same "
+            + ("LCM_DEFAULT_URL?" if args.robot_network else "HUMANOID_OPERATOR_LINK_URL?"),
             file=sys.stderr,
         )
         return NO_ROBOT

@@ -1,4 +1,4 @@
-"""``bin/behavior``: host the robot replica of a behavior tree and sync it at 30 Hz."""
+"""``bin/behavior``: host the robot replica of a tree, sync it at 30 Hz, bridge the operators."""
 
 from __future__ import annotations
 
@@ -12,8 +12,12 @@ from behaviors.cli.outline import outline
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
-from lcmtypes.connection import LcmUnavailableError, open_lcm
+from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path, load_key
+from behaviors.link.signature_verifier import SignatureVerifier
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.behavior_host import BehaviorHost
+from robot.bridge.operator_bridge import OperatorBridge
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -25,6 +29,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--library", type=Path, metavar="DIR", help="library root")
     parser.add_argument("--rate", type=float, default=30.0, help="sync rate [Hz]")
     parser.add_argument("--duration", type=float, help="stop after this many seconds")
+    parser.add_argument(
+        "--operator-key",
+        type=Path,
+        metavar="FILE",
+        help=f"the operator link's key file (default ${KEY_VARIABLE}, else {default_key_path()})",
+    )
+    parser.add_argument(
+        "--no-operator-link",
+        action="store_true",
+        help="no bridge: operators must be on the robot's own network (unauthenticated)",
+    )
     parser.add_argument(
         "--dry-run",
         action="store_true",
@@ -42,12 +57,29 @@ def main(argv: list[str] | None = None) -> int:
     if args.dry_run:
         print("\n".join(outline(loaded.root, details=False)))
         return 0
+    bridge_key = None
+    if not args.no_operator_link:
+        try:
+            bridge_key = load_key(args.operator_key or default_key_path())
+        except OperatorKeyError as error:
+            print(f"behavior: {error} (or run with --no-operator-link)", file=sys.stderr)
+            return 2
     try:
-        lc = open_lcm()
+        edge = GuardedEdge(open_lcm())
+        link_lc = None if args.no_operator_link else open_lcm(operator_link_url())
     except LcmUnavailableError as error:
         print(f"behavior: {error}", file=sys.stderr)
         return 1
-    host = BehaviorHost(lc, loaded.root, rate_hz=args.rate)
+    bridge = None
+    if link_lc is not None:
+        link = GuardedEdge(link_lc, rejections=edge.rejections, label="link/")
+        bridge = OperatorBridge(edge, link, SignatureVerifier(bridge_key))
+        print(
+            f"behavior: robot network {lcm_url()}; operator link {operator_link_url()} "
+            f"(key {bridge.verifier.key_id})",
+            flush=True,
+        )
+    host = BehaviorHost(edge, loaded.root, rate_hz=args.rate, bridge=bridge)
     signal.signal(signal.SIGTERM, lambda *_: host.stop())
     signal.signal(signal.SIGINT, lambda *_: host.stop())
     host.run(args.duration)

@@ -17,6 +17,7 @@ from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.root_executor import RootExecutor
+from robot.bridge.operator_bridge import OperatorBridge
 from robot.model.robot_description import load_robot_description
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.process.robot_clock import RobotClock
@@ -35,19 +36,35 @@ class BehaviorHost:
     through one guarded edge, whose drop counts the heartbeat reports.
 
     Args:
-        lc: the LCM handle (or the process's guarded edge).
+        lc: the LCM handle of the robot's network (or the process's guarded edge).
         root: the tree to host.
         rate_hz: sync rate.
+        bridge: the operator link bridge, served by the same loop; None: operators must be on
+            the robot's network (tests, in-process sessions).
     """
 
-    def __init__(self, lc: Any, root: NodeDefinition, rate_hz: float = SYNC_RATE_HZ) -> None:
+    def __init__(
+        self,
+        lc: Any,
+        root: NodeDefinition,
+        rate_hz: float = SYNC_RATE_HZ,
+        bridge: OperatorBridge | None = None,
+    ) -> None:
         self.edge = GuardedEdge.of(lc)
         self.clock = RobotClock(self.edge)
         self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
         self.replica.replace_root(root)
         self.scene = SceneReplica(self.replica)
         self.link = ReplicaLink(self.edge, self.replica, self.clock.now_s, self.scene)
-        self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
+        self.bridge = bridge
+        if bridge is not None:
+            self.edge.publish_hooks.append(bridge.forward_own)
+        self.loop = ReplicaLoop(
+            self.link,
+            agreed_clock=self.clock.now_s,
+            local_work=self.execute,
+            also_handle=[bridge.link.lc] if bridge is not None else None,
+        )
         self.executor: RootExecutor | None = None
         self.context = ExecutionContext(scene=self.scene)
         self.robot_frames = RobotFrames(load_robot_description())
@@ -100,3 +117,5 @@ class BehaviorHost:
         while not self.stopped and (end_s is None or time.monotonic() < end_s):
             snapshot = self.loop.step()
             self.heartbeat.iteration(time.monotonic(), snapshot.utime)
+            if self.bridge is not None:
+                self.bridge.publish_status_if_due(snapshot.utime)

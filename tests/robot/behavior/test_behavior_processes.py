@@ -97,8 +97,12 @@ def test_an_edit_through_one_client_is_shown_by_the_other(
         )
         assert edit.returncode == 0, edit.stdout + edit.stderr
         assert "the robot shows it" in edit.stdout
+        # the edit reaches the watcher through the robot (operators do not hear each other on
+        # the operator link): let the watch run out instead of cutting it short
+        watched = watcher.communicate(timeout=30)[0]
     finally:
-        watched = stop(watcher) if watcher.poll() is None else watcher.communicate()[0]
+        if watcher.poll() is None:
+            stop(watcher)
     assert "/Approach door/Head up: pitchInDegrees 0.0 -> 20.0" in watched, watched
 
 
@@ -140,7 +144,11 @@ def test_garbage_on_the_tree_channel_is_counted_and_the_robot_survives(
     forged.process_name = "not a tree"
     for data in (b"\x00" * 7, b"garbage" * 100, forged.encode()):
         lc.publish(channels.BEHAVIOR_TREE, data)
-    assert wait_for(lambda beat: beat.last_error.startswith("decode: not a behavior_tree_t"))
+    assert wait_for(
+        lambda beat: beat.last_error.startswith("dropped BEHAVIOR_TREE (decode): decode: not a")
+        and beat.messages_rejected >= 3
+        and "BEHAVIOR_TREE decode=" in beat.rejections
+    )
     assert robot.poll() is None
     assert client(url, "--timeout", "20", "show").returncode == 0
 
