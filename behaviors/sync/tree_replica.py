@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import math
 from typing import Any
 
 from behaviors.errors import BehaviorTreeError
@@ -27,6 +28,14 @@ ALL_HEADERS_EVERY = 30
 """Publications between two that carry every node's header (1 s at 30 Hz)."""
 TOMBSTONE_BROADCAST_S = 3.0
 """How long a deletion goes out with every publication (later: when a peer shows the node)."""
+TOMBSTONE_HORIZON_S = 60.0
+"""How long a deletion is remembered at all. Every replica in touch has it within
+TOMBSTONE_BROADCAST_S; a replica away for longer may come back with a copy of the deleted node,
+which is then recognised by its placement's time stamp: no later than the newest forgotten
+deletion. Such a copy is deleted again (a fresh tombstone with its own record) rather
+than re-created, so the returning replica drops it too. (A node inserted by that replica before
+it has heard the others again is numbered as old and is deleted the same way: the bounded
+horizon's price.)"""
 
 
 class TreeReplica:
@@ -47,15 +56,29 @@ class TreeReplica:
     An operator follows one robot; when a different robot appears after its robot has been
     silent for a second (a restart), the operator drops its copy and joins the new one.
 
+    Tombstones are forgotten ``tombstone_horizon_s`` after the deletion (see
+    ``TOMBSTONE_HORIZON_S``), so they stay bounded however long the tree is edited.
+
     Args:
         role: robot or operator.
         replica_id: this replica's id (random by default).
         now_s: the current time in the agreed frame (robot time) [s].
+        tombstone_horizon_s: how long a deletion is remembered [s].
     """
 
     def __init__(
-        self, role: ReplicaRole, replica_id: int | None = None, now_s: float = 0.0
+        self,
+        role: ReplicaRole,
+        replica_id: int | None = None,
+        now_s: float = 0.0,
+        tombstone_horizon_s: float = TOMBSTONE_HORIZON_S,
     ) -> None:
+        if not tombstone_horizon_s > TOMBSTONE_BROADCAST_S:
+            raise ValueError(
+                f"tombstone horizon {tombstone_horizon_s} s must exceed the "
+                f"{TOMBSTONE_BROADCAST_S} s a deletion is broadcast"
+            )
+        self.tombstone_horizon_s = tombstone_horizon_s
         self.role = role
         self.id = replica_id if replica_id is not None else new_replica_id()
         self.stamper = ModificationStamper(self.id, now_s)
@@ -76,6 +99,8 @@ class TreeReplica:
         self._tombstones: dict[int, LastModified] = {}
         self._tombstone_since: dict[int, float] = {}
         self._tombstones_to_send: set[int] = set()
+        # when the newest forgotten deletion was made (TOMBSTONE_HORIZON_S) [s, agreed time]
+        self._forgotten_until_s = -math.inf
         self._peer_types: dict[int, int] = {}
         self._needs_full: set[int] = set()
         self._send_full: set[int] = set()
@@ -246,6 +271,19 @@ class TreeReplica:
     def _sibling_position(self, state: NodeState) -> float:
         return self._locations[state.id].position
 
+    @property
+    def tombstone_count(self) -> int:
+        """Deletions remembered now."""
+        return len(self._tombstones)
+
+    def _forget_old_tombstones(self) -> None:
+        horizon_s = self.tombstone_horizon_s
+        old = [i for i, since in self._tombstone_since.items() if self.now_s - since > horizon_s]
+        for node_id in old:
+            record = self._tombstones.pop(node_id)
+            del self._tombstone_since[node_id]
+            self._forgotten_until_s = max(self._forgotten_until_s, record.timestamp_s)
+
     def _bury(self, node_id: int, record: LastModified) -> None:
         self._tombstones[node_id] = record
         self._tombstone_since[node_id] = self.now_s
@@ -370,6 +408,12 @@ class TreeReplica:
             del self._tombstones[node_id]  # moved after the deletion: alive again
             self._tombstone_since.pop(node_id, None)
         location = self._locations.get(node_id)
+        if location is None and header.location.modified.timestamp_s <= self._forgotten_until_s:
+            # a copy of a node deleted before the horizon, from a replica long away: deleted
+            # again with its own record, so that the sender drops it too
+            self._bury(node_id, header.location.modified)
+            self._tombstones_to_send.add(node_id)
+            return
         if location is None or header.location.modified > location.modified:
             self._locations[node_id] = header.location
             self._topology_dirty = True
@@ -501,6 +545,7 @@ class TreeReplica:
             self._last_header[node_id] = header
         self._send_full.clear()
         self._peer_joined = False
+        self._forget_old_tombstones()
         recent = {
             node_id
             for node_id, since in self._tombstone_since.items()

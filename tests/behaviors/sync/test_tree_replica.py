@@ -691,3 +691,68 @@ def test_undone_move_puts_the_node_back_in_the_same_order_everywhere() -> None:
     cluster.round(3)
 
     assert_converged(the_robot, a, b)
+
+
+# ------------------------------------------------------------------ tombstone horizon
+
+
+def short_memory(role: ReplicaRole, replica_id: int) -> TreeReplica:
+    return TreeReplica(role, replica_id, tombstone_horizon_s=5.0)
+
+
+def test_tombstones_are_forgotten_after_the_horizon_and_a_late_joiner_converges() -> None:
+    the_robot = short_memory(ReplicaRole.ROBOT, ROBOT_ID)
+    a = short_memory(ReplicaRole.OPERATOR, OPERATOR_A_ID)
+    the_robot.replace_root(small_tree())
+    cluster = Cluster(the_robot, a)
+    cluster.round(3)
+    a.remove(by_name(a, "Q"))
+    cluster.round(3)
+    assert the_robot.tombstone_count == a.tombstone_count == 1
+    cluster.round(int(5.5 / TICK_S))
+    assert the_robot.tombstone_count == a.tombstone_count == 0
+    late = operator(OPERATOR_B_ID)
+    cluster.replicas.append(late)
+    cluster.round(5)
+    assert_converged(the_robot, a, late)
+    assert [name for name, _ in names(late)] == ["root", "P", "p1", "p2", "r"]
+
+
+def test_a_replica_back_after_the_horizon_does_not_bring_a_deleted_node_back() -> None:
+    the_robot = short_memory(ReplicaRole.ROBOT, ROBOT_ID)
+    a = short_memory(ReplicaRole.OPERATOR, OPERATOR_A_ID)
+    away = short_memory(ReplicaRole.OPERATOR, OPERATOR_B_ID)
+    the_robot.replace_root(small_tree())
+    cluster = Cluster(the_robot, a, away)
+    cluster.round(3)
+    cluster.replicas.remove(away)
+    the_robot.remove(by_name(the_robot, "r"))
+    cluster.round(int(6.0 / TICK_S))
+    assert the_robot.tombstone_count == 0
+    cluster.replicas.append(away)  # still holding "r"
+    cluster.round(40)  # its next header for every node (once a second) shows "r"
+    assert_converged(the_robot, a, away)
+    assert "r" not in [name for name, _ in names(away)]
+    # an edit it makes once back is kept
+    away.insert(wait("after coming back"), by_name(away, "P"), 0)
+    cluster.round(5)
+    assert_converged(the_robot, a, away)
+    assert "after coming back" in [name for name, _ in names(the_robot)]
+
+
+@pytest.mark.slow
+def test_tombstones_stay_bounded_over_ten_minutes_of_churn() -> None:
+    the_robot, a = robot(), operator(OPERATOR_A_ID)
+    the_robot.replace_root(small_tree())
+    cluster = Cluster(the_robot, a)
+    cluster.round(3)
+    most = 0
+    for second in range(600):
+        a.insert(wait(f"w{second}"), by_name(a, "P"), 0)
+        cluster.round(15)
+        the_robot.remove(by_name(the_robot, f"w{second}"))
+        cluster.round(15)
+        most = max(most, the_robot.tombstone_count, a.tombstone_count)
+    # one deletion a second, each remembered for the 60 s horizon
+    assert most <= 62
+    assert_converged(the_robot, a)
