@@ -56,7 +56,12 @@ PERCEPTION_CONFIG = "PERCEPTION_CONFIG"  # perception_config_t: detector model a
 
 # The operator link (a network of its own, see DEFAULT_OPERATOR_LINK_URL).
 OPERATOR_LINK_STATUS = "OPERATOR_LINK_STATUS"  # operator_link_status_t: the bridge, 2 Hz
-SIGNED_PREFIX = "SIGNED_"  # SIGNED_<CHANNEL>: signed_message_t around a <CHANNEL> message
+# signed_message_t around a message for the robot's channel of the same name without SIGNED_
+SIGNED_BEHAVIOR_TREE = "SIGNED_BEHAVIOR_TREE"
+SIGNED_BEHAVIOR_SCENE = "SIGNED_BEHAVIOR_SCENE"
+SIGNED_CLOCK_PING = "SIGNED_CLOCK_PING"
+SIGNED_AI2R_COMMAND = "SIGNED_AI2R_COMMAND"
+SIGNED_CONTROLLER_FOOTSTEPS = "SIGNED_CONTROLLER_FOOTSTEPS"
 
 OPERATOR_OUTBOUND = (
     BEHAVIOR_TREE,
@@ -73,9 +78,20 @@ OPERATOR_INBOUND = (BEHAVIOR_TREE, BEHAVIOR_SCENE, CLOCK_PING, AI2R_COMMAND, CON
 """What operators may send the robot: signed, on SIGNED_<CHANNEL> of the operator link."""
 
 
+SIGNED_CHANNELS = {
+    BEHAVIOR_TREE: SIGNED_BEHAVIOR_TREE,
+    BEHAVIOR_SCENE: SIGNED_BEHAVIOR_SCENE,
+    CLOCK_PING: SIGNED_CLOCK_PING,
+    AI2R_COMMAND: SIGNED_AI2R_COMMAND,
+    CONTROLLER_FOOTSTEPS: SIGNED_CONTROLLER_FOOTSTEPS,
+}
+"""Each inbound channel -> the operator link channel of its signed messages."""
+UNSIGNED_CHANNELS = {signed_channel: inner for inner, signed_channel in SIGNED_CHANNELS.items()}
+
+
 def signed(channel: str) -> str:
     """The operator link channel that carries signed ``channel`` messages."""
-    return SIGNED_PREFIX + channel
+    return SIGNED_CHANNELS[channel]
 
 
 # Channel -> name of the lcmtypes class published on it; tools and tests check against this.
@@ -112,5 +128,5 @@ CHANNEL_TYPES: dict[str, str] = {
     POINT_CLOUD: "point_cloud_t",
     PERCEPTION_CONFIG: "perception_config_t",
     OPERATOR_LINK_STATUS: "operator_link_status_t",
-    **{signed(channel): "signed_message_t" for channel in OPERATOR_INBOUND},
+    **{signed_channel: "signed_message_t" for signed_channel in SIGNED_CHANNELS.values()},
 }

@@ -110,7 +110,7 @@ class OperatorBridge:
         self.forwarded_out += 1
 
     def _inbound(self, signed_channel: str, message: Any) -> None:
-        channel = signed_channel[len(channels.SIGNED_PREFIX) :]
+        channel = channels.UNSIGNED_CHANNELS[signed_channel]
         try:
             # verified first: an unverified sender id could drain someone else's budget
             payload = self.verifier.verify(channel, message, self._wall_clock())

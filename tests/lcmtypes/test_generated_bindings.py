@@ -258,7 +258,7 @@ def test_every_channel_constant_is_mapped_and_named_after_itself() -> None:
     constants = {
         name: value
         for name, value in vars(channels).items()
-        if name.isupper() and isinstance(value, str) and name != "DEFAULT_LCM_URL"
+        if name.isupper() and isinstance(value, str) and not name.startswith("DEFAULT_")
     }
     assert constants == {channel: channel for channel in channels.CHANNEL_TYPES}
 

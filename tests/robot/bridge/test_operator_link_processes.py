@@ -3,7 +3,6 @@ loopback multicast."""
 
 from __future__ import annotations
 
-import os
 import signal
 import subprocess
 import sys
@@ -25,21 +24,8 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture
-def env(tmp_path: Path) -> dict[str, str]:
-    port = 7900 + os.getpid() % 50
-    robot_url = f"udpm://239.255.76.67:{port}?ttl=0&recv_buf_size=4194304"
-    link_url = f"udpm://239.255.76.68:{port + 1}?ttl=0&recv_buf_size=4194304"
-    try:
-        lcm.LCM(link_url)
-    except RuntimeError as error:
-        pytest.skip(f"no LCM multicast here ({error}); bin/test gives a private network namespace")
-    write_key(tmp_path / "robot.key", new_key())
-    return {
-        **os.environ,
-        "LCM_DEFAULT_URL": robot_url,
-        "HUMANOID_OPERATOR_LINK_URL": link_url,
-        "HUMANOID_OPERATOR_KEY": str(tmp_path / "robot.key"),
-    }
+def env(two_networks_env: dict[str, str]) -> dict[str, str]:
+    return two_networks_env
 
 
 @pytest.fixture
