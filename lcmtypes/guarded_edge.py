@@ -83,6 +83,7 @@ class GuardedEdge:
         check: Check | None = None,
         max_bytes: int | None = None,
         in_order: bool = False,
+        same_utime_ok: bool = False,
     ) -> Any:
         """Subscribe ``handler(channel, message)`` to ``channel``; returns LCM's subscription.
 
@@ -98,6 +99,7 @@ class GuardedEdge:
             max_bytes: the size limit; by default ``MAX_BYTES`` or ``DEFAULT_MAX_BYTES``.
             in_order: refuse messages whose ``utime`` is not newer than the newest passed
                 (replays), following a sender's restart (``UtimeOrder``).
+            same_utime_ok: with ``in_order``, pass a utime equal to the newest too.
         """
         if decode is None:
             if message_type is None:
@@ -114,7 +116,7 @@ class GuardedEdge:
         else:
             checks = [] if check is None else [check]
         limit = max_bytes or MAX_BYTES.get(channel, DEFAULT_MAX_BYTES)
-        order = UtimeOrder() if in_order else None
+        order = UtimeOrder(allow_same=same_utime_ok) if in_order else None
 
         def receive(received_channel: str, data: bytes) -> None:
             if len(data) > limit:

@@ -19,19 +19,25 @@ class UtimeOrder:
 
     Args:
         restart_after: consecutive, increasing older messages that mean a restart.
+        allow_same: pass a utime equal to the newest too (channels with several messages per
+            tick, such as commands for both arms).
     """
 
-    def __init__(self, restart_after: int = DEFAULT_RESTART_AFTER) -> None:
+    def __init__(
+        self, restart_after: int = DEFAULT_RESTART_AFTER, allow_same: bool = False
+    ) -> None:
         if restart_after < 1:
             raise ValueError(f"restart_after must be at least 1, got {restart_after}")
         self.restart_after = restart_after
+        self.allow_same = allow_same
         self.newest_utime: int | None = None
         self._older_run: list[int] = []
 
     def check(self, message: Any) -> None:
         """Pass ``message`` or raise MessageRefused (reason ``out-of-order``)."""
         utime = int(message.utime)
-        if self.newest_utime is None or utime > self.newest_utime:
+        newest = self.newest_utime
+        if newest is None or utime > newest or (self.allow_same and utime == newest):
             self.newest_utime = utime
             self._older_run.clear()
             return

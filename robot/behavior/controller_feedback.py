@@ -28,8 +28,9 @@ class ControllerFeedback:
         self.footstep_events: list[Any] = []
         edge = GuardedEdge.of(lc)
         edge.subscribe(channels.ROBOT_STATE, self._state, in_order=True)
-        edge.subscribe(channels.CONTROLLER_STATUS, self._controller)
-        edge.subscribe(channels.TASK_STATUS, self._tasks)
+        # replays of older status (one per robot tick) would show tasks done that are not
+        edge.subscribe(channels.CONTROLLER_STATUS, self._controller, in_order=True)
+        edge.subscribe(channels.TASK_STATUS, self._tasks, in_order=True)
         edge.subscribe(channels.FOOTSTEP_STATUS, self._footstep)
 
     def _state(self, channel: str, message: Any) -> None:

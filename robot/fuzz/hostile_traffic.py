@@ -123,7 +123,9 @@ class HostileTraffic:
         return data[:offset] + negative + data[offset + 4 :]
 
     def _hostile(self, cls: type[Any]) -> Any:
-        # every one carries a bad value the checks must catch, where the type can hold one
+        # Every one carries a value no sender may send: a non-finite float, or (a type without
+        # floats, e.g. controller_mode_t) a negative utime. A well-formed message with plausible
+        # values is not hostile traffic but a command, which the robot's own network trusts.
         message = self.valid(cls, hostile=True)
         for _ in range(5):
             try:
@@ -131,6 +133,8 @@ class HostileTraffic:
             except MessageRefused:
                 return message
             message = self.valid(cls, hostile=True)
+        if "utime" in cls.__slots__:
+            message.utime = -self.random.randrange(1, 1 << 62)
         return message
 
     def valid(self, cls: type[Any], hostile: bool = False, depth: int = 0) -> Any:

@@ -69,8 +69,9 @@ class KinematicRobotProcess:
         self.ticks = 0
         self.stopped = False
         self._monotonic = monotonic
+        # a replayed command (older than the newest on its channel) is dropped, not obeyed
         for channel in COMMAND_CHANNELS:
-            self.edge.subscribe(channel, self._on_command)
+            self.edge.subscribe(channel, self._on_command, in_order=True, same_utime_ok=True)
 
     @property
     def decode_errors(self) -> int:

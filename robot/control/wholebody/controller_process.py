@@ -68,8 +68,9 @@ class ControllerProcess:
         self._last_state_s: float | None = None
         self._silent = False
         self.edge.subscribe(channels.ROBOT_STATE, self._on_state, in_order=True)
+        # a replayed command (older than the newest on its channel) is dropped, not obeyed
         for channel in COMMAND_CHANNELS:
-            self.edge.subscribe(channel, self._on_command)
+            self.edge.subscribe(channel, self._on_command, in_order=True, same_utime_ok=True)
 
     @property
     def bad_messages(self) -> int:
