@@ -114,7 +114,9 @@ class HostileTraffic:
         return self.valid(rng.choice(others)).encode()
 
     def _corrupted_length(self, cls: type[Any]) -> bytes:
-        data = self.valid(cls).encode()
+        # on a hostile message: where the overwritten field is a value, not a length, the
+        # message may still decode, and must still be refused
+        data = self._hostile(cls).encode()
         reads = _four_byte_reads(cls, data)
         if not reads:
             return data[: len(data) // 2]
