@@ -12,11 +12,13 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.perception_feed import PerceptionFeed
 from robot.behavior.root_executor import RootExecutor
+from robot.bridge.operator_bridge import OperatorBridge
 from robot.model.robot_description import load_robot_description
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.process.robot_clock import RobotClock
@@ -33,29 +35,46 @@ class BehaviorHost:
     their status through the outbox. Leaf types whose executor is not built yet fail when
     started, saying so. Perception's detections become persistent objects in the scene
     (``PerceptionFeed``); scene actions derive door panels, door frames and tables from them.
+    Every subscription goes through one guarded edge, whose drop counts the heartbeat reports.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle of the robot's network (or the process's guarded edge).
         root: the tree to host.
         rate_hz: sync rate.
+        bridge: the operator link bridge, served by the same loop; None: operators must be on
+            the robot's network (tests, in-process sessions).
     """
 
-    def __init__(self, lc: Any, root: NodeDefinition, rate_hz: float = SYNC_RATE_HZ) -> None:
-        self.clock = RobotClock(lc)
+    def __init__(
+        self,
+        lc: Any,
+        root: NodeDefinition,
+        rate_hz: float = SYNC_RATE_HZ,
+        bridge: OperatorBridge | None = None,
+    ) -> None:
+        self.edge = GuardedEdge.of(lc)
+        self.clock = RobotClock(self.edge)
         self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
         self.replica.replace_root(root)
         self.scene = SceneReplica(self.replica)
-        self.link = ReplicaLink(lc, self.replica, self.clock.now_s, self.scene)
-        self.loop = ReplicaLoop(self.link, agreed_clock=self.clock.now_s, local_work=self.execute)
+        self.link = ReplicaLink(self.edge, self.replica, self.clock.now_s, self.scene)
+        self.bridge = bridge
+        if bridge is not None:
+            self.edge.publish_hooks.append(bridge.forward_own)
+        self.loop = ReplicaLoop(
+            self.link,
+            agreed_clock=self.clock.now_s,
+            local_work=self.execute,
+            also_handle=[bridge.link.lc] if bridge is not None else None,
+        )
         self.executor: RootExecutor | None = None
         self.context = ExecutionContext(scene=self.scene)
         self.robot_frames = RobotFrames(load_robot_description())
-        self.feedback = ControllerFeedback(lc, on_state=self._update_frames)
-        self.ai2r_inbox = AI2RCommandInbox(lc)
-        self.perception = PerceptionFeed(lc)
-        self.lc = lc
+        self.feedback = ControllerFeedback(self.edge, on_state=self._update_frames)
+        self.ai2r_inbox = AI2RCommandInbox(self.edge)
+        self.perception = PerceptionFeed(self.edge)
         self.progress: list[tuple[float, str, str]] = []
-        self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
+        self.heartbeat = HeartbeatPublisher(self.edge, "behavior", rate_hz)
         self.stopped = False
 
     def _update_frames(self, state: Any) -> None:
@@ -76,7 +95,7 @@ class BehaviorHost:
         self.ai2r_inbox.fill(self.context)
         self.executor.tick(self.context)
         for channel, message in self.context.outbox:
-            self.lc.publish(channel, message.encode())
+            self.edge.publish(channel, message)
         self.context.outbox.clear()
         for event, leaf in self.executor.events:
             path = tree.path_of(leaf) if leaf.id in tree else leaf.name
@@ -102,6 +121,5 @@ class BehaviorHost:
         while not self.stopped and (end_s is None or time.monotonic() < end_s):
             snapshot = self.loop.step()
             self.heartbeat.iteration(time.monotonic(), snapshot.utime)
-            rejection = self.replica.statistics.last_rejection
-            if rejection and rejection != self.heartbeat.last_error:
-                self.heartbeat.error(rejection)
+            if self.bridge is not None:
+                self.bridge.publish_status_if_due(snapshot.utime)

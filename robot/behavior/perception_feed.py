@@ -2,21 +2,18 @@
 
 from __future__ import annotations
 
-import logging
-from collections import Counter
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
-from lcmtypes import channels, detection_list_t, point_cloud_t
+from lcmtypes import channels
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.execution_context import ExecutionContext
 from robot.scene.detection_scene_writer import DetectionSceneWriter
 from robot.scene.persistent_detection import DetectionSettings
 from robot.scene.persistent_detections import Observation, PersistentDetections
 from robot.scene.scene_point_cloud import ScenePointCloud, from_message
 
-LOG = logging.getLogger(__name__)
 
 
 class PerceptionFeed:
@@ -25,10 +22,11 @@ class PerceptionFeed:
     Each tick, the detection lists received since the last one feed the persistent detections
     (their capture utime is their robot time), the established objects are written into the
     scene, and the newest point cloud is handed to the tick's context for the scene actions
-    that search it (door frame, approach table). Bad messages are counted and dropped.
+    that search it (door frame, approach table). Messages come through the process's guarded
+    edge, which counts and drops bad ones.
 
     Args:
-        lc: the LCM handle.
+        lc: the process's guarded edge (or an LCM handle).
         settings: the persistent detections' matching and acceptance.
     """
 
@@ -37,26 +35,15 @@ class PerceptionFeed:
         self.writer = DetectionSceneWriter(self.tracker)
         self.point_cloud: ScenePointCloud | None = None
         self.last_detections_time_s: float | None = None
-        self.rejected: Counter[str] = Counter()
         self._detections: list[Any] = []
-        lc.subscribe(channels.DETECTIONS, self._decoded(detection_list_t, self._detection_list))
-        lc.subscribe(channels.POINT_CLOUD, self._decoded(point_cloud_t, self._cloud))
+        edge = GuardedEdge.of(lc)
+        edge.subscribe(channels.DETECTIONS, self._detection_list)
+        edge.subscribe(channels.POINT_CLOUD, self._cloud)
 
-    def _decoded(self, message_type: Any, handler: Callable[[Any], None]) -> Callable[..., None]:
-        def receive(channel: str, data: bytes) -> None:
-            try:
-                message = message_type.decode(data)
-                handler(message)
-            except ValueError as error:
-                self.rejected[channel] += 1
-                LOG.warning("dropped a %s message: %s", channel, error)
-
-        return receive
-
-    def _detection_list(self, message: Any) -> None:
+    def _detection_list(self, channel: str, message: Any) -> None:
         self._detections.append(message)
 
-    def _cloud(self, message: Any) -> None:
+    def _cloud(self, channel: str, message: Any) -> None:
         self.point_cloud = from_message(message)
 
     def fill(self, context: ExecutionContext) -> None:
