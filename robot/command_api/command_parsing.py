@@ -22,7 +22,8 @@ from robot.command_api.command_checks import (
     sized,
     waypoint_times,
 )
-from robot.command_api.command_errors import CommandRejectedError
+from robot.command_api.command_errors import CommandRejectedError, OutOfReachError
+from robot.command_api.command_limits import CommandLimits
 from robot.command_api.lcm_conversions import check_finite, se3_from_pose
 from robot.model.robot_description import RobotDescription
 from robot.state.robot_frames import ROBOT_FRAME_NAMES
@@ -31,9 +32,6 @@ FloatArray = npt.NDArray[np.float64]
 
 # the finger pads touch at zero slide: each finger's inner face is 1 cm from the palm's mid-plane
 GRIPPER_CLOSED_APERTURE_M = 0.02
-# how far a footstep may land from the other foot; beyond it the legs cannot reach both
-MAX_STEP_DISTANCE_M = 0.6
-MAX_STEP_HEIGHT_M = 0.3
 
 
 def trajectory_frame(frame_name: str, poses_in_world: Mapping[str, pin.SE3]) -> pin.SE3:
@@ -188,12 +186,15 @@ def footstep_request(footstep: Any, index: int) -> FootstepRequest:
     )
 
 
-def check_step_reach(pose: pin.SE3, other_sole: pin.SE3, what: str) -> None:
+def check_step_reach(pose: pin.SE3, other_sole: pin.SE3, what: str, limits: CommandLimits) -> None:
     """Refuses a sole pose the legs cannot reach from the other foot."""
     across_m = float(np.linalg.norm(pose.translation[:2] - other_sole.translation[:2]))
     rise_m = abs(float(pose.translation[2] - other_sole.translation[2]))
-    if across_m > MAX_STEP_DISTANCE_M or rise_m > MAX_STEP_HEIGHT_M:
-        raise CommandRejectedError(
+    if across_m > limits.step_max_distance_m or rise_m > limits.step_max_rise_m:
+        raise OutOfReachError(
             f"{what} is out of reach of the other foot ({across_m:.2f} m across, "
-            f"{rise_m:.2f} m up; limits {MAX_STEP_DISTANCE_M} m, {MAX_STEP_HEIGHT_M} m)"
+            f"{rise_m:.2f} m up; limits {limits.step_max_distance_m} m, "
+            f"{limits.step_max_rise_m} m)",
+            "footsteps",
+            pose,
         )

@@ -1,4 +1,4 @@
-"""Time-parameterized joint and pose trajectories the kinematic robot plays back."""
+"""Time-parameterized joint and pose trajectories of the accepted commands, and their queues."""
 
 from __future__ import annotations
 
@@ -83,46 +83,6 @@ class JointTrajectory:
     def final(self) -> FloatArray:
         """Positions at the end [rad, m]."""
         return (self.positions[-1] if self.times_s else self.start_positions).copy()
-
-
-@dataclass(frozen=True)
-class JointVelocityRun:
-    """Joints running at constant velocities until each reaches its limit.
-
-    Attributes:
-        start_time_s: robot time of the start [s].
-        start_positions: positions at the start [rad].
-        velocities: [rad/s].
-        lower: lower limits [rad].
-        upper: upper limits [rad].
-    """
-
-    start_time_s: float
-    start_positions: FloatArray
-    velocities: FloatArray
-    lower: FloatArray
-    upper: FloatArray
-
-    @property
-    def end_time_s(self) -> float:
-        """Robot time at which the last moving joint reaches its limit [s]."""
-        durations_s = [0.0]
-        for q, v, low, high in zip(self.start_positions, self.velocities, self.lower, self.upper):
-            if v > 0.0:
-                durations_s.append((high - q) / v)
-            elif v < 0.0:
-                durations_s.append((low - q) / v)
-        return self.start_time_s + max(durations_s)
-
-    def sample(self, now_s: float) -> FloatArray:
-        """Positions at a robot time [rad]."""
-        elapsed_s = max(now_s - self.start_time_s, 0.0)
-        moved = self.start_positions + self.velocities * elapsed_s
-        return np.asarray(np.clip(moved, self.lower, self.upper), dtype=float)
-
-    def final(self) -> FloatArray:
-        """Positions once every joint has stopped [rad]."""
-        return self.sample(self.end_time_s)
 
 
 def interpolate_pose(start: pin.SE3, end: pin.SE3, fraction: float) -> pin.SE3:

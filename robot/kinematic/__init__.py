@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+from robot.command_api.command_intake import CommandOutcome
 from robot.kinematic.kinematic_robot import (
     QP_SOLVER_NAME,
     TASK_NAMES,
-    CommandOutcome,
     CommandRejection,
     KinematicRobot,
 )

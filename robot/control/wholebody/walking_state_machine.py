@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -11,6 +10,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from lcmtypes import controller_status_t, footstep_status_t
+from robot.command_api.footstep_plan import Footstep, FootstepEvent
 from robot.control.wholebody.capture_point_planner import (
     CapturePointPlan,
     CapturePointReference,
@@ -28,49 +28,6 @@ SWING = controller_status_t.SWING
 PLAN_LOOKAHEAD_STEPS = 6
 # the ICP comes to rest over the final stance in this time after the last transfer [s]
 PLAN_REST_DURATION_S = 1.0
-
-
-@dataclass(frozen=True)
-class Footstep:
-    """One accepted footstep.
-
-    Attributes:
-        command_id: of the footstep list it came in.
-        index: its position in that list.
-        footstep_id: the sender's id of it.
-        side: LEFT or RIGHT.
-        sole_pose: the sole in world at touchdown.
-        swing_duration_s: single-support time [s].
-        swing_height_m: apex above the higher end [m].
-        transfer_duration_s: double support before it [s].
-        final_transfer_duration_s: double support after it when it is the last [s].
-    """
-
-    command_id: int
-    index: int
-    footstep_id: int
-    side: str
-    sole_pose: pin.SE3
-    swing_duration_s: float
-    swing_height_m: float
-    transfer_duration_s: float
-    final_transfer_duration_s: float
-
-
-class FootstepEvent(NamedTuple):
-    """A lift-off (STARTED) or touchdown (COMPLETED) of a footstep.
-
-    Attributes:
-        status: footstep_status_t STARTED or COMPLETED.
-        footstep: the footstep.
-        time_s: robot time of the event [s].
-        actual_sole_pose: the sole then, in world.
-    """
-
-    status: int
-    footstep: Footstep
-    time_s: float
-    actual_sole_pose: pin.SE3
 
 
 class WalkingTargets(NamedTuple):

@@ -11,7 +11,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from robot.control.wholebody.body_part_targets import BodyPartTargets, standing_targets
+from robot.command_api.body_part_targets import BodyPartTargets, standing_targets
 from robot.control.wholebody.capture_point_planner import CapturePointReference
 from robot.control.wholebody.contact_basis import contact_force_map, friction_basis
 from robot.control.wholebody.controller_errors import QpFailedError

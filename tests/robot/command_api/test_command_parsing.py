@@ -10,6 +10,7 @@ import pytest
 
 from lcmtypes import dexterous_hand_command_t, gripper_command_t, whole_body_trajectory_t
 from robot.command_api.command_errors import CommandRejectedError
+from robot.command_api.command_limits import COMMAND_LIMITS
 from robot.command_api.command_parsing import (
     check_step_reach,
     gripper_slides,
@@ -60,6 +61,8 @@ def test_hand_and_gripper_commands_go_to_the_side_that_carries_them() -> None:
 
 def test_a_step_beyond_the_legs_reach_is_refused() -> None:
     other = pin.SE3.Identity()
-    check_step_reach(pin.SE3(np.eye(3), np.array([0.5, 0.0, 0.0])), other, "footstep 0")
+    near = pin.SE3(np.eye(3), np.array([0.5, 0.0, 0.0]))
+    check_step_reach(near, other, "footstep 0", COMMAND_LIMITS)
     with pytest.raises(CommandRejectedError, match="footstep 1 is out of reach"):
-        check_step_reach(pin.SE3(np.eye(3), np.array([0.7, 0.0, 0.0])), other, "footstep 1")
+        far = pin.SE3(np.eye(3), np.array([0.7, 0.0, 0.0]))
+        check_step_reach(far, other, "footstep 1", COMMAND_LIMITS)

@@ -28,6 +28,7 @@ from lcmtypes import (
     vector3d_t,
     whole_body_trajectory_t,
 )
+from robot.command_api.command_limits import COMMAND_LIMITS
 from robot.command_api.lcm_conversions import pose_message
 from robot.kinematic import TASK_NAMES, KinematicRobot
 from robot.model import load_robot_description
@@ -230,14 +231,15 @@ def test_chest_joints_and_orientation(robot: KinematicRobot, description: RobotD
     _assert_done(robot, "spine", 22)
 
     waypoint.orientation = pose_message(
-        pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, 2.5), np.zeros(3))
+        pin.SE3(pin.utils.rpyToMatrix(0.8, 0.0, 0.0), np.zeros(3))
     ).orientation
     message.command_id = 23
     outcome = robot.command(channels.CONTROLLER_CHEST_TRAJECTORY, message)
-    assert not outcome.accepted and "reach" in outcome.reason
-    failed = robot.task_tracking("spine")
-    assert failed.command_id == 23 and failed.progress == 0.0 and not failed.active
-    assert failed.angular_error > math.radians(3.0)
+    assert not outcome.accepted and "tilts more than" in outcome.reason
+    # a well-formed command out of reach shows on its task: refused, at progress 0
+    refused = robot.task_tracking("spine")
+    assert refused.command_id == 23 and not refused.active and refused.progress == 0.0
+    assert refused.angular_error > 0.5
 
 
 def test_pelvis_height_and_pose(robot: KinematicRobot, description: RobotDescription) -> None:
@@ -262,8 +264,9 @@ def test_pelvis_height_and_pose(robot: KinematicRobot, description: RobotDescrip
     message.waypoints = [_se3_waypoint(1.0, shifted)]
     assert robot.command(channels.CONTROLLER_PELVIS_TRAJECTORY, message).accepted
     _run(robot, 1.1)
+    # the offset is taken over the measured mid-feet frame, which the leg IK leaves within 1e-6
     np.testing.assert_allclose(
-        robot.pelvis_pose_in_world.homogeneous, shifted.homogeneous, atol=1e-9
+        robot.pelvis_pose_in_world.homogeneous, shifted.homogeneous, atol=1e-6
     )
     _assert_done(robot, "pelvis", 32)
     assert robot.frame_pose_in_world("RightSole").translation[2] == pytest.approx(0.0, abs=1e-5)
@@ -282,6 +285,10 @@ def test_single_foot_trajectory_lifts_and_places_the_foot(robot: KinematicRobot)
     message.num_waypoints, message.waypoints = 1, [_se3_waypoint(1.0, up)]
     message.load_at_end = False
     assert robot.command(channels.CONTROLLER_FOOT_TRAJECTORY, message).accepted
+    # the weight first moves onto the other foot, as on the dynamic robot
+    _run(robot, COMMAND_LIMITS.weight_shift_s - PERIOD_S)
+    assert robot.task_tracking("left_foot").progress == 0.0
+    assert robot.state_message().left_foot_in_contact
     _run(robot, 1.1)
     np.testing.assert_allclose(
         robot.frame_pose_in_world("LeftSole").translation, up.translation, atol=1e-5
@@ -301,8 +308,13 @@ def test_single_foot_trajectory_lifts_and_places_the_foot(robot: KinematicRobot)
     )
     assert robot.command(channels.CONTROLLER_FOOT_TRAJECTORY, message).accepted
     _run(robot, 1.1)
-    _assert_done(robot, "left_foot", 42)
+    np.testing.assert_allclose(
+        robot.frame_pose_in_world("LeftSole").translation, down.translation, atol=1e-5
+    )
+    # a loaded foot is a support foot again: its task is idle, as on the dynamic robot
     assert robot.state_message().left_foot_in_contact
+    idle = robot.task_tracking("left_foot")
+    assert idle.command_id == 0 and not idle.active and idle.progress == 1.0
 
 
 def test_dexterous_hand_and_gripper(robot: KinematicRobot, description: RobotDescription) -> None:
@@ -445,18 +457,32 @@ def test_hand_pose_ik_reaches_a_reachable_pose(robot: KinematicRobot) -> None:
     assert tracking.command_id == 81 and tracking.progress == 1.0 and tracking.linear_error < 0.01
 
 
-def test_hand_pose_ik_reports_an_unreachable_pose(
-    robot: KinematicRobot, description: RobotDescription
+def test_hand_pose_beyond_the_arm_reach_is_refused_and_shown_on_its_task(
+    robot: KinematicRobot,
 ) -> None:
     before = robot.joint_positions
     target = pin.SE3(np.eye(3), np.array([1.5, 0.3, 1.0]))
     outcome = robot.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, _hand_pose(82, 0, target))
     assert not outcome.accepted and "out of reach" in outcome.reason
-    tracking = robot.task_tracking("left_arm")
-    assert tracking.command_id == 82 and tracking.progress == 0.0 and not tracking.active
-    assert tracking.linear_error > 0.5
+    refused = robot.task_tracking("left_arm")
+    assert refused.command_id == 82 and not refused.active and refused.progress == 0.0
+    assert refused.linear_error > 0.5
     _run(robot, 0.1)
     np.testing.assert_allclose(robot.joint_positions, before, atol=1e-9)
+
+
+def test_hand_pose_the_ik_cannot_reach_ends_closest_with_its_error_shown(
+    robot: KinematicRobot,
+) -> None:
+    chest = robot.frame_pose_in_world("Chest")
+    # within the intake's reach from the chest, but behind the back where the arm cannot go
+    target = pin.SE3(np.eye(3), chest.translation + np.array([-0.6, 0.0, 0.0]))
+    outcome = robot.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, _hand_pose(83, 0, target))
+    assert outcome.accepted, outcome.reason
+    _run(robot, 1.1)
+    tracking = robot.task_tracking("left_arm")
+    assert tracking.command_id == 83 and tracking.progress == 1.0
+    assert tracking.linear_error > 0.1
 
 
 def _nan_neck() -> neck_trajectory_t:

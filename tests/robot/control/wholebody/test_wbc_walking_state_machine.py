@@ -11,12 +11,11 @@ import pinocchio as pin
 import pytest
 
 from lcmtypes import footstep_status_t
+from robot.command_api.footstep_plan import Footstep, FootstepEvent
 from robot.control.wholebody.walking_state_machine import (
     STANDING,
     SWING,
     TRANSFER,
-    Footstep,
-    FootstepEvent,
     WalkingStateMachine,
     WalkingTargets,
 )

@@ -1,4 +1,4 @@
-"""The body-part command API: checks each command, keeps its trajectory, gives targets per tick.
+"""Body-part commands into trajectories, the same for every robot, and their targets per tick.
 
 Joint trajectories (neck, arms, spine, dexterous hand, gripper, whole body) and task-space
 trajectories (palms, chest orientation, pelvis, a single foot) start at the state of the tick
@@ -29,6 +29,11 @@ from lcmtypes import (
     task_tracking_t,
     whole_body_trajectory_t,
 )
+from robot.command_api.body_part_targets import (
+    BodyPartTargets,
+    PalmAxisWeights,
+    PoseTarget,
+)
 from robot.command_api.command_checks import (
     is_override,
     matrix,
@@ -36,6 +41,8 @@ from robot.command_api.command_checks import (
     sized,
     waypoint_times,
 )
+from robot.command_api.command_errors import CommandRejectedError, OutOfReachError
+from robot.command_api.command_limits import COMMAND_LIMITS, CommandLimits
 from robot.command_api.command_parsing import (
     gripper_slides,
     hand_command,
@@ -54,28 +61,12 @@ from robot.command_api.trajectories import (
     Segment,
     TrajectoryQueue,
 )
-from robot.control.wholebody.body_part_targets import (
-    BodyPartTargets,
-    PalmAxisWeights,
-    PoseTarget,
-)
-from robot.control.wholebody.controller_errors import CommandRejectedError
 from robot.model.robot_description import SIDES, RobotDescription
 from robot.state.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
 JOINT_GROUPS = ("neck", "left_arm", "right_arm", "spine", "left_hand", "right_gripper")
-GRIPPER_APERTURE_SPEED_M_PER_S = 0.1
-HAND_DEFAULT_SPEED_RAD_PER_S = 2.0
-# before a foot lifts, the weight moves onto the other foot for this long [s]
-WEIGHT_SHIFT_S = 1.0
-# the pelvis box, relative to standing over the mid-feet frame, balance can hold [m]
-PELVIS_REACH_LOWER_M = np.array([-0.08, -0.06, -0.25])
-PELVIS_REACH_UPPER_M = np.array([0.08, 0.06, 0.02])
-PELVIS_MAX_TILT_RAD = 0.4
-MAX_FOOT_DISTANCE_M = 0.5
-FOOT_BELOW_TOLERANCE_M = 0.02
 # central differences of the trajectories give the feed-forward velocity [s]
 VELOCITY_STEP_S = 0.005
 
@@ -87,16 +78,23 @@ class _LiftedFoot:
     load_at_end: bool = True
 
 
-class BodyPartCommands:
-    """The accepted body-part commands of the controller and the targets they give.
+class BodyPartIntake:
+    """The accepted body-part commands of a robot and the targets they give.
 
     Args:
         description: the robot description.
         standing_pelvis_in_mid_feet: the pelvis pose over the mid-feet frame when standing.
+        limits: what is accepted, and the defaults.
     """
 
-    def __init__(self, description: RobotDescription, standing_pelvis_in_mid_feet: pin.SE3):
+    def __init__(
+        self,
+        description: RobotDescription,
+        standing_pelvis_in_mid_feet: pin.SE3,
+        limits: CommandLimits = COMMAND_LIMITS,
+    ) -> None:
         self.description = description
+        self.limits = limits
         self.standing_pelvis_in_mid_feet = pin.SE3(standing_pelvis_in_mid_feet)
         self.lower = np.asarray(description.position_lower, dtype=float)
         self.upper = np.asarray(description.position_upper, dtype=float)
@@ -139,7 +137,7 @@ class BodyPartCommands:
         """The world pose of a trajectory frame: ``world`` or a robot frame, any spelling."""
         return trajectory_frame(frame_name, self.poses)
 
-    def _mid_feet(self) -> pin.SE3:
+    def mid_feet(self) -> pin.SE3:
         return mid_feet_z_up(self.poses["LeftSole"], self.poses["RightSole"])
 
     def _pelvis_offset_of(self, mid: pin.SE3, pelvis_in_world: pin.SE3) -> pin.SE3:
@@ -200,10 +198,12 @@ class BodyPartCommands:
         palm = self.poses[f"{side.title()}Palm"]
         for target in targets:
             reach_m = float(np.linalg.norm(target.translation - self.poses["Chest"].translation))
-            if reach_m > 0.9:
-                raise CommandRejectedError(
+            if reach_m > self.limits.palm_reach_m:
+                raise OutOfReachError(
                     f"{side} palm waypoint {reach_m:.2f} m from the chest is out of reach "
-                    "(at most 0.9 m)"
+                    f"(at most {self.limits.palm_reach_m} m)",
+                    f"{side.lower()}_arm",
+                    target,
                 )
         override = is_override(message.execution_mode)
         queue = self.palm_queues[side]
@@ -236,14 +236,17 @@ class BodyPartCommands:
         waypoints = sized(message.orientation_waypoints, message.num_orientation_waypoints, "chest")
         times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "chest")
         frame = self.frame(message.frame_name)
-        heading = self._mid_feet().rotation
+        heading = self.mid_feet().rotation
         targets = []
         for w in waypoints:
             rotation = frame.rotation @ rotation_from_quaternion(w.orientation, "chest orientation")
-            relative = heading.T @ rotation
-            if math.acos(float(np.clip(relative[2, 2], -1.0, 1.0))) > 0.5:
-                raise CommandRejectedError(
-                    "chest orientation tilts more than 0.5 rad from upright; the spine cannot"
+            tilt_rad = math.acos(float(np.clip((heading.T @ rotation)[2, 2], -1.0, 1.0)))
+            if tilt_rad > self.limits.chest_max_tilt_rad:
+                raise OutOfReachError(
+                    f"chest orientation tilts more than {self.limits.chest_max_tilt_rad} rad "
+                    "from upright; the spine cannot",
+                    "spine",
+                    pin.SE3(rotation, self.poses["Chest"].translation),
                 )
             targets.append(pin.SE3(rotation, np.zeros(3)))
         override = is_override(message.execution_mode)
@@ -268,7 +271,7 @@ class BodyPartCommands:
         waypoints = sized(message.waypoints, message.num_waypoints, "pelvis")
         times_s = waypoint_times(len(waypoints), [w.time_s for w in waypoints], "pelvis")
         frame = self.frame(message.frame_name)
-        mid = self._mid_feet()
+        mid = self.mid_feet()
         override = is_override(message.execution_mode)
         queue = self.pelvis_queue
         previous = (
@@ -287,7 +290,7 @@ class BodyPartCommands:
                     - mid.translation[2]
                     - self.standing_pelvis_in_mid_feet.translation[2]
                 )
-            _check_pelvis_offset(offset)
+            _check_pelvis_offset(offset, self.limits, in_world)
             offsets.append(offset)
             previous = offset
         start = pin.SE3(self.pelvis_offset) if override or not queue.segments else previous
@@ -319,17 +322,20 @@ class BodyPartCommands:
         for pose in poses:
             distance_m = float(np.linalg.norm(pose.translation[:2] - support.translation[:2]))
             below_m = float(support.translation[2] - pose.translation[2])
-            if distance_m > MAX_FOOT_DISTANCE_M or below_m > FOOT_BELOW_TOLERANCE_M:
-                raise CommandRejectedError(
+            limits = self.limits
+            if distance_m > limits.foot_max_distance_m or below_m > limits.foot_below_tolerance_m:
+                raise OutOfReachError(
                     f"{side} foot waypoint out of reach: {distance_m:.2f} m from the {other} "
-                    f"foot and {below_m:.2f} m below it (at most {MAX_FOOT_DISTANCE_M} m away, "
-                    f"{FOOT_BELOW_TOLERANCE_M} m below)"
+                    f"foot and {below_m:.2f} m below it (at most {limits.foot_max_distance_m} m "
+                    f"away, {limits.foot_below_tolerance_m} m below)",
+                    f"{side.lower()}_foot",
+                    pose,
                 )
         lifted = self.lifted or _LiftedFoot(side)
         override = is_override(message.execution_mode)
         if override or not lifted.queue.segments:
             # a foot on the ground first waits for the weight to move onto the other foot
-            delay_s = WEIGHT_SHIFT_S if self.lifted is None else 0.0
+            delay_s = self.limits.weight_shift_s if self.lifted is None else 0.0
             start_s, start = self.now_s + delay_s, self.poses[f"{side.title()}Sole"]
         else:
             start_s = lifted.queue.queue_start_s(self.now_s)
@@ -357,7 +363,7 @@ class BodyPartCommands:
         else:
             target = np.clip(command.positions, lower, upper)
             speeds = np.where(
-                np.abs(velocities) > 0.0, np.abs(velocities), HAND_DEFAULT_SPEED_RAD_PER_S
+                np.abs(velocities) > 0.0, np.abs(velocities), self.limits.hand_speed_rad_per_s
             )
             duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
                 np.max(np.abs(target - start) / speeds)
@@ -377,7 +383,7 @@ class BodyPartCommands:
         indices = list(self.description.joint_indices("right_gripper"))
         start = self.joints[indices]
         duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
-            2.0 * np.max(np.abs(target - start)) / GRIPPER_APERTURE_SPEED_M_PER_S
+            2.0 * np.max(np.abs(target - start)) / self.limits.gripper_speed_m_per_s
         )
         trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
         self.joint_queues["right_gripper"].override(
@@ -401,10 +407,10 @@ class BodyPartCommands:
         offsets = []
         if command.pelvis_poses:
             frame = self.frame(message.frame_name)
-            mid = self._mid_feet()
+            mid = self.mid_feet()
             for pose in command.pelvis_poses:
                 offset = self._pelvis_offset_of(mid, frame * pose)
-                _check_pelvis_offset(offset)
+                _check_pelvis_offset(offset, self.limits, frame * pose)
                 offsets.append(offset)
         if set(self.description.joint_indices("spine")) & set(command.joint_indices):
             self.chest_queue.clear()
@@ -549,16 +555,21 @@ def _pose_rate(trajectory: Any, now_s: float) -> FloatArray:
     return np.concatenate([linear, angular])
 
 
-def _check_pelvis_offset(offset: pin.SE3) -> None:
+def _check_pelvis_offset(offset: pin.SE3, limits: CommandLimits, in_world: pin.SE3) -> None:
     delta = offset.translation
-    if np.any(delta < PELVIS_REACH_LOWER_M) or np.any(delta > PELVIS_REACH_UPPER_M):
-        raise CommandRejectedError(
+    lower, upper = np.array(limits.pelvis_reach_lower_m), np.array(limits.pelvis_reach_upper_m)
+    if np.any(delta < lower) or np.any(delta > upper):
+        raise OutOfReachError(
             f"pelvis waypoint out of reach: {np.round(delta, 3).tolist()} m from standing "
-            f"(allowed {PELVIS_REACH_LOWER_M.tolist()} to {PELVIS_REACH_UPPER_M.tolist()})"
+            f"(allowed {list(limits.pelvis_reach_lower_m)} to {list(limits.pelvis_reach_upper_m)})",
+            "pelvis",
+            in_world,
         )
     tilt_rad = math.acos(float(np.clip(offset.rotation[2, 2], -1.0, 1.0)))
     yaw_rad = abs(math.atan2(offset.rotation[1, 0], offset.rotation[0, 0]))
-    if tilt_rad > PELVIS_MAX_TILT_RAD or yaw_rad > PELVIS_MAX_TILT_RAD:
-        raise CommandRejectedError(
-            f"pelvis waypoint turns more than {PELVIS_MAX_TILT_RAD} rad from the feet"
+    if tilt_rad > limits.pelvis_max_turn_rad or yaw_rad > limits.pelvis_max_turn_rad:
+        raise OutOfReachError(
+            f"pelvis waypoint turns more than {limits.pelvis_max_turn_rad} rad from the feet",
+            "pelvis",
+            in_world,
         )
