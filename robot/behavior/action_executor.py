@@ -1,6 +1,9 @@
-"""The base of every leaf's executor: start, run, complete or fail, with a timeout."""
+"""The base of every leaf's executor: start, run, complete or fail, with a timeout, or stop."""
 
 from __future__ import annotations
+
+import abc
+from typing import TypeVar
 
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from robot.behavior.action_outcome import ActionOutcome
@@ -10,22 +13,26 @@ from robot.behavior.node_executor import NodeExecutor
 TIMEOUT_FACTOR = 3.0
 """A leaf fails when it runs this many times its nominal duration (plus the grace below)."""
 TIMEOUT_GRACE_S = 1.0
+"""Added to every leaf's time limit, so that a leaf of nominal duration 0 gets a moment [s]."""
+
+ActionStateT = TypeVar("ActionStateT", bound=ActionNodeState)
 
 
-class ActionExecutor(NodeExecutor):
+class ActionExecutor(NodeExecutor[ActionStateT], abc.ABC):
     """A leaf: ``trigger`` once per start, ``update_while_executing`` every tick while it runs.
 
     The root executor writes the execution flags; an action sets its nominal duration in
-    ``trigger`` and reports its outcome from ``update_while_executing``. Elapsed time and the
-    timeout are tracked here, so a subclass only says when it is done.
+    ``trigger`` and reports its outcome from ``update_while_executing``, which every leaf type
+    must define (there is no default way to finish). Elapsed time and the timeout are tracked
+    here, so a subclass only says when it is done. A running leaf that is interrupted (its node
+    deleted, or skipped by a goto or a jump) gets ``stop``: its log says why and ``cancel``
+    undoes what ``trigger`` commanded.
 
     Args:
         state: the leaf's runtime state.
     """
 
-    state: ActionNodeState
-
-    def __init__(self, state: ActionNodeState) -> None:
+    def __init__(self, state: ActionStateT) -> None:
         super().__init__(state)
         self.start_s = 0.0
 
@@ -36,12 +43,12 @@ class ActionExecutor(NodeExecutor):
     def trigger(self, context: ExecutionContext) -> None:
         """Once per start: compute and send what the leaf does (or, in preview, only compute)."""
 
+    @abc.abstractmethod
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
-        """Every tick while running: the outcome so far. By default: done after the duration."""
-        elapsed_s = context.now_s - self.start_s
-        if elapsed_s >= self.state.nominal_execution_duration:
-            return ActionOutcome.SUCCEEDED
-        return ActionOutcome.RUNNING
+        """Every tick while running: RUNNING, SUCCEEDED or FAILED."""
+
+    def cancel(self, context: ExecutionContext) -> None:
+        """Undo what ``trigger`` commanded (stop a walk, hold an arm); nothing by default."""
 
     def start(self, context: ExecutionContext) -> None:
         """Called by the root executor: reset timing, then ``trigger``."""
@@ -62,3 +69,14 @@ class ActionExecutor(NodeExecutor):
             )
             return ActionOutcome.FAILED
         return outcome
+
+    def stop(self, context: ExecutionContext, reason: str) -> None:
+        """Called by the root executor when the running leaf is interrupted.
+
+        Args:
+            context: this tick's context (``cancel`` commands through it).
+            reason: why, for the node's log (e.g. ``deleted from the tree``).
+        """
+        self.state.log("WARN", f"stopped: {reason}", context.now_s)
+        if not context.preview:
+            self.cancel(context)

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
 from robot.behavior.action_executor import ActionExecutor
+from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.control.action_sequence_executor import ActionSequenceExecutor
 from robot.behavior.control.checkpoint_node_executor import CheckpointNodeExecutor
 from robot.behavior.control.condition_node_executor import ConditionNodeExecutor
@@ -28,7 +31,7 @@ from robot.behavior.scene.building_exploration_executor import BuildingExplorati
 from robot.behavior.scene.door_traversal_executor import DoorTraversalExecutor
 from robot.behavior.scene.scene_action_executor import SceneActionExecutor
 
-EXECUTORS: dict[str, type[NodeExecutor]] = {
+EXECUTORS: dict[str, type[NodeExecutor[Any]]] = {
     "ActionSequenceDefinition": ActionSequenceExecutor,
     "FallbackNodeDefinition": FallbackNodeExecutor,
     "ConditionNodeDefinition": ConditionNodeExecutor,
@@ -53,7 +56,7 @@ EXECUTORS: dict[str, type[NodeExecutor]] = {
 """Node types whose executor exists; the others are listed by ``missing_executors``."""
 
 
-class UnbuiltActionExecutor(ActionExecutor):
+class UnbuiltActionExecutor(ActionExecutor[ActionNodeState]):
     """Stands in for a leaf type whose executor is not built: starting it fails, saying so."""
 
     def trigger(self, context: ExecutionContext) -> None:
@@ -61,8 +64,11 @@ class UnbuiltActionExecutor(ActionExecutor):
             f"no executor for {self.state.definition.json_type} yet; this robot cannot run it"
         )
 
+    def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
+        return ActionOutcome.FAILED  # never reached: trigger fails the leaf
 
-def executor_for(state: NodeState) -> NodeExecutor:
+
+def executor_for(state: NodeState) -> NodeExecutor[Any]:
     """A new executor for a node."""
     executor_class = EXECUTORS.get(state.definition.json_type)
     if executor_class is not None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from typing import Any
 
 from behaviors.fields.last_modified import LastModified
 from behaviors.nodes.base.action_node_state import ActionNodeState
@@ -56,10 +57,13 @@ class RootExecutor:
     - Leaves under an inactive node (``isActive`` false) are skipped. A control node's executor
       may redirect the next leaf (``entry``) or forbid starting it, which fails it (``veto``).
     - An exception inside an executor fails that node with its message in the node's log.
+    - A running leaf that is interrupted gets ``stop(reason)``, which cancels what it
+      commanded, and its log and its nearest remaining ancestor's log say why: its node was
+      deleted, or a goto or a goto request (AI2R) moved execution elsewhere while it ran.
 
     Attributes:
-        events: ("started" | "succeeded" | "failed", leaf) in the order they happened, for
-            progress reports; the caller empties it.
+        events: ("started" | "succeeded" | "failed" | "stopped", leaf) in the order they
+            happened, for progress reports; the caller empties it.
 
     Args:
         tree: the robot replica's tree (its topology may change between ticks).
@@ -69,7 +73,7 @@ class RootExecutor:
     def __init__(self, tree: BehaviorTree, control: ExecutionControl) -> None:
         self.tree = tree
         self.control = control
-        self.executors: dict[int, NodeExecutor] = {}
+        self.executors: dict[int, NodeExecutor[Any]] = {}
         self.leaves: list[ActionNodeState] = []
         self.executing: set[int] = set()
         self._signature: tuple[object, ...] = ()
@@ -80,12 +84,13 @@ class RootExecutor:
         self._index_record: LastModified | None = None
         self._try_failed: set[int] = set()
         self._now_s = 0.0
+        self._parent_ids: dict[int, int] = {}
         self.events: list[tuple[str, ActionNodeState]] = []
-        self._refresh_structure()
+        self._refresh_structure(None)
 
     # ----------------------------------------------------------------------------- structure
 
-    def _refresh_structure(self) -> None:
+    def _refresh_structure(self, context: ExecutionContext | None) -> None:
         signature = tuple(
             (
                 state.id,
@@ -100,9 +105,15 @@ class RootExecutor:
         self._signature = signature
         states = list(self.tree)
         alive = {state.id for state in states}
-        for gone in set(self.executors) - alive:
-            del self.executors[gone]
+        for gone in sorted(set(self.executors) - alive):
+            executor = self.executors.pop(gone)
+            if gone in self.executing and context is not None:
+                assert isinstance(executor, ActionExecutor)
+                self._stop(executor, context, "deleted from the tree", self._survivor(gone, alive))
         self.executing &= alive
+        self._parent_ids = {
+            state.id: state.parent.id for state in states if state.parent is not None
+        }
         for state in states:
             if state.id not in self.executors:
                 self.executors[state.id] = executor_for(state)
@@ -175,7 +186,7 @@ class RootExecutor:
     def tick(self, context: ExecutionContext) -> None:
         """One tick: update every node, advance running leaves, start what may start."""
         self._now_s = context.now_s
-        self._refresh_structure()
+        self._refresh_structure(context)
         self._follow_index()
         while self.control.failure_reset.take():
             for leaf in self.leaves:
@@ -189,7 +200,7 @@ class RootExecutor:
         for executor in self.executors.values():
             self._guarded(executor, lambda executor=executor: executor.update(context))
         if context.goto_request is not None:
-            self._take_goto_request(context.goto_request)
+            self._take_goto_request(context.goto_request, context)
             context.goto_request = None
         for leaf_id in sorted(self.executing, key=self._index_of.__getitem__):
             self._step(self.executors[leaf_id], context)  # type: ignore[arg-type]
@@ -326,6 +337,9 @@ class RootExecutor:
                 if not self._jump(leaf, context.jump_to):
                     self._complete(leaf, ActionOutcome.FAILED)
                     continue
+                self._stop_all_but(
+                    leaf, context, f"skipped: '{leaf.name}' went to '{context.jump_to}'"
+                )
             if context.preview:
                 self._complete(leaf, ActionOutcome.SUCCEEDED)
             else:
@@ -341,16 +355,17 @@ class RootExecutor:
         self._set_next_index(self._first_leaf_at_or_after(state))
         return True
 
-    def _take_goto_request(self, target: NodeState) -> None:
+    def _take_goto_request(self, target: NodeState, context: ExecutionContext) -> None:
         """An external request (AI2R) to run from ``target``: the index goes to its first leaf.
 
-        Like a goto it moves the index; unlike one it also clears failure flags and turns
-        automatic execution on, since the requester asks for a run, not only a position.
-        Leaves already executing run on.
+        Like a goto it moves the index and stops the leaves executing; unlike one it also
+        clears failure flags and turns automatic execution on, since the requester asks for a
+        run, not only a position.
         """
         if target.id not in self.tree:
             LOG.warning("ignored a request to go to '%s': it is not in the tree", target.name)
             return
+        self._stop_all_but(None, context, f"skipped: a request went to '{target.name}'")
         for leaf in self.leaves:
             leaf.has_failed = False
         self._try_failed.clear()
@@ -358,7 +373,41 @@ class RootExecutor:
         if not self.control.automatic_execution:
             self.control.automatic_execution = True
 
-    def _step(self, executor: ActionExecutor, context: ExecutionContext) -> None:
+    def _survivor(self, node_id: int, alive: set[int]) -> NodeState | None:
+        """The nearest ancestor of a (deleted) node that is still in the tree."""
+        while node_id in self._parent_ids:
+            node_id = self._parent_ids[node_id]
+            if node_id in alive:
+                return self.tree.node(node_id)
+        return None
+
+    def _stop_all_but(
+        self, keep: ActionNodeState | None, context: ExecutionContext, reason: str
+    ) -> None:
+        for leaf_id in sorted(self.executing, key=self._index_of.__getitem__):
+            executor = self.executors[leaf_id]
+            if executor.state is not keep:
+                assert isinstance(executor, ActionExecutor)
+                self._stop(executor, context, reason, executor.state.parent)
+
+    def _stop(
+        self,
+        executor: ActionExecutor[Any],
+        context: ExecutionContext,
+        reason: str,
+        ancestor: NodeState | None,
+    ) -> None:
+        """Interrupts a running leaf: it cancels what it commanded; the logs say why."""
+        leaf = executor.state
+        self._guarded(executor, lambda: executor.stop(context, reason))
+        self.executing.discard(leaf.id)
+        leaf.is_executing = False
+        self.events.append(("stopped", leaf))
+        LOG.info("stopped '%s': %s", leaf.name, reason)
+        if ancestor is not None:
+            ancestor.log("WARN", f"stopped '{leaf.name}': {reason}", context.now_s)
+
+    def _step(self, executor: ActionExecutor[Any], context: ExecutionContext) -> None:
         outcome = self._guarded(executor, lambda: executor.step(context))
         if not isinstance(outcome, ActionOutcome):
             outcome = ActionOutcome.FAILED
@@ -393,7 +442,7 @@ class RootExecutor:
                 if span.try_end < self.next_index <= span.last + 1:
                     self._set_next_index(span.last + 1)  # skip the catch
 
-    def _guarded(self, executor: NodeExecutor, call: object) -> object:
+    def _guarded(self, executor: NodeExecutor[Any], call: object) -> object:
         """Run an executor method; an exception fails the node, logged, and returns None."""
         try:
             result = call()  # type: ignore[operator]
@@ -406,6 +455,6 @@ class RootExecutor:
             return None
 
 
-def _preview(executor: ActionExecutor, context: ExecutionContext) -> None:
+def _preview(executor: ActionExecutor[Any], context: ExecutionContext) -> None:
     executor.start_s = context.now_s
     executor.trigger(context)

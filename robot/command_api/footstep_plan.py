@@ -85,6 +85,11 @@ class Walker(Protocol):
         ...
 
 
+def first_positive(values: Sequence[float], default: float) -> float:
+    """The first value above 0, else ``default``: how an unset duration or height is filled."""
+    return next((float(v) for v in values if v > 0.0), default)
+
+
 def plan_footsteps(
     message: footstep_list_t,
     soles: Mapping[str, pin.SE3],
@@ -115,14 +120,10 @@ def plan_footsteps(
     planned = []
     for index, step in enumerate(message.footsteps):
         side, pose, swing_duration_s, swing_height_m = footstep_request(step, index)
-        swing_s = next(
-            (d for d in (swing_duration_s, message.swing_duration_s) if d > 0.0),
-            limits.swing_duration_s,
+        swing_s = first_positive(
+            (swing_duration_s, message.swing_duration_s), limits.swing_duration_s
         )
-        height_m = next(
-            (h for h in (swing_height_m, message.swing_height_m) if h > 0.0),
-            limits.swing_height_m,
-        )
+        height_m = first_positive((swing_height_m, message.swing_height_m), limits.swing_height_m)
         check_step_reach(pose, stance[SIDES[1 - SIDES.index(side)]], f"footstep {index}", limits)
         stance[side] = pose
         planned.append(
@@ -134,8 +135,8 @@ def plan_footsteps(
                 pose,
                 swing_s,
                 height_m,
-                message.transfer_duration_s or limits.transfer_duration_s,
-                message.final_transfer_duration_s or limits.transfer_duration_s,
+                first_positive((message.transfer_duration_s,), limits.transfer_duration_s),
+                first_positive((message.final_transfer_duration_s,), limits.transfer_duration_s),
             )
         )
     return override, planned

@@ -11,7 +11,7 @@ from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 
 
-class ConditionNodeExecutor(ActionExecutor):
+class ConditionNodeExecutor(ActionExecutor[ConditionNodeState]):
     """Evaluates its test once when started and completes with the result at once.
 
     COUNTER succeeds its first ``counterLimit`` evaluations, then fails (a retry budget);
@@ -20,8 +20,6 @@ class ConditionNodeExecutor(ActionExecutor):
     z; sphere of radius; cylinder of radius and height along B's z); SUCCEED and FAIL are
     explicit. An unknown frame name fails the condition with the error in its log.
     """
-
-    state: ConditionNodeState
 
     def __init__(self, state: ConditionNodeState) -> None:
         super().__init__(state)

@@ -8,13 +8,11 @@ from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 
 
-class GotoNodeExecutor(ActionExecutor):
+class GotoNodeExecutor(ActionExecutor[GotoNodeState]):
     """A goto asks the root executor to continue at a node (its first leaf) and completes.
 
     The root executor fails the goto when no node has that name.
     """
-
-    state: GotoNodeState
 
     def trigger(self, context: ExecutionContext) -> None:
         context.jump_to = str(self.state.definition.node_to_goto)  # type: ignore[attr-defined]

@@ -48,7 +48,7 @@ WIGGLE_OPEN_S = 0.3
 """How long the wiggle stays open before closing to the target again."""
 
 
-class AbilityHandActionExecutor(ActionExecutor):
+class AbilityHandActionExecutor(ActionExecutor[AbilityHandActionState]):
     """Drives the six actuators of the dexterous hand to a grip preset or to joint targets.
 
     Targets outside the joint limits and non-positive speeds are refused. Completion: WAIT after
@@ -57,8 +57,6 @@ class AbilityHandActionExecutor(ActionExecutor):
     With ``wiggleOnStall``, a hand that has made no progress for 1 s opens a little and closes
     again (logged). A command of another node on the hand's task fails this one.
     """
-
-    state: AbilityHandActionState
 
     def __init__(self, state: AbilityHandActionState) -> None:
         super().__init__(state)

@@ -11,11 +11,10 @@ from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 from behaviors.nodes.motion.arm_action_state import ArmActionState
 from lcmtypes import arm_trajectory_t, channels
-from robot.behavior.action_executor import ActionExecutor
-from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.hold_commands import Command, hold_arm
+from robot.behavior.motion.tracked_command_executor import TrackedCommandExecutor
 from robot.behavior.motion.trajectory_tracking import (
-    TaskTracker,
     check_joint_targets,
     hand_pose_message,
     joint_targets_rad,
@@ -25,7 +24,7 @@ from robot.behavior.motion.trajectory_tracking import (
 )
 
 
-class ArmActionExecutor(ActionExecutor):
+class ArmActionExecutor(TrackedCommandExecutor[ArmActionState]):
     """Moves one arm to a joint preset, to joint angles, or its palm to a pose in a frame.
 
     JOINT_PRESET and JOINT_ANGLES send an ``arm_trajectory_t`` (targets outside the joint limits
@@ -34,13 +33,6 @@ class ArmActionExecutor(ActionExecutor):
     controller; ``commandMode`` is logged for it. Both are tracked on task ``left_arm`` or
     ``right_arm``, the pose against the definition's position and orientation tolerances.
     """
-
-    state: ArmActionState
-
-    def __init__(self, state: ArmActionState) -> None:
-        super().__init__(state)
-        self.message: Any = None
-        self.tracker: TaskTracker | None = None
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
@@ -68,12 +60,11 @@ class ArmActionExecutor(ActionExecutor):
             message.time_s = [duration_s]
             message.positions = [[float(v) for v in targets_rad]]
             message.velocities = [[0.0] * len(targets_rad)]
-        self.message = message
-        self.state.nominal_execution_duration = duration_s
-        command_id = context.command(channel, message)
-        self.tracker = TaskTracker(
+        self.send(
+            context,
+            (channel, message),
             group,
-            command_id,
+            duration_s,
             joint_space=mode != "HAND_POSE",
             position_tolerance_m=(
                 float(definition.position_tolerance) if mode == "HAND_POSE" else math.inf
@@ -105,6 +96,7 @@ class ArmActionExecutor(ActionExecutor):
         )
         return channels.CONTROLLER_HAND_POSE_TRAJECTORY, message
 
-    def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
-        assert self.tracker is not None
-        return self.tracker.update(self.state, context)
+    def hold_command(self, context: ExecutionContext) -> Command:
+        definition = self.state.definition
+        assert isinstance(definition, ArmActionDefinition)
+        return hold_arm(str(definition.side), context)

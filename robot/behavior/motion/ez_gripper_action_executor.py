@@ -28,7 +28,7 @@ MIN_DURATION_S = 0.5
 """The shortest expected time of a gripper motion."""
 
 
-class EZGripperActionExecutor(ActionExecutor):
+class EZGripperActionExecutor(ActionExecutor[EZGripperActionState]):
     """Opens or closes the parallel gripper to an aperture, stopping at a force limit.
 
     The aperture is the sum of the two finger slides; a target beyond the fingers' stroke is
@@ -36,8 +36,6 @@ class EZGripperActionExecutor(ActionExecutor):
     or when the measured aperture is within 5 mm of the target; a command of another node on
     that task fails this one.
     """
-
-    state: EZGripperActionState
 
     def __init__(self, state: EZGripperActionState) -> None:
         super().__init__(state)

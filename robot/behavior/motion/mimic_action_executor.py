@@ -8,16 +8,17 @@ from behaviors.io.behavior_library import DEFAULT_LIBRARY
 from behaviors.nodes.motion.mimic_action_definition import MimicActionDefinition
 from behaviors.nodes.motion.mimic_action_state import MimicActionState
 from lcmtypes import channels, whole_body_trajectory_t
-from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.hold_commands import Command, stop_whole_body
 from robot.behavior.motion.mimic_recording import MimicRecording
-from robot.behavior.motion.trajectory_tracking import TaskTracker, pose_message
+from robot.behavior.motion.tracked_command_executor import TrackedCommandExecutor
+from robot.behavior.motion.trajectory_tracking import pose_message
 
 TASK = "whole_body"
 
 
-class MimicActionExecutor(ActionExecutor):
+class MimicActionExecutor(TrackedCommandExecutor[MimicActionState]):
     """Replays a recorded whole-body motion aligned to where the robot stands, or ends a replay.
 
     REPLAY loads ``trajectoryFile`` (relative to the behavior library, or a path), re-expresses
@@ -27,12 +28,9 @@ class MimicActionExecutor(ActionExecutor):
     and leaves the robot holding where it is.
     """
 
-    state: MimicActionState
-
     def __init__(self, state: MimicActionState, library: Path = DEFAULT_LIBRARY) -> None:
         super().__init__(state)
         self.library = library
-        self.tracker: TaskTracker | None = None
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
@@ -61,9 +59,8 @@ class MimicActionExecutor(ActionExecutor):
             pose_message(mid_feet * pose) for pose in recording.pelvis_in_mid_feet
         ]
         message.num_pelvis_poses = len(message.pelvis_poses)
-        command_id = context.command(channels.CONTROLLER_WHOLE_BODY_TRAJECTORY, message)
-        self.state.nominal_execution_duration = message.time_s[-1]
-        self.tracker = TaskTracker(TASK, command_id, joint_space=True)
+        command = (channels.CONTROLLER_WHOLE_BODY_TRAJECTORY, message)
+        self.send(context, command, TASK, message.time_s[-1], joint_space=True)
 
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
         if self.tracker is None:
@@ -72,3 +69,6 @@ class MimicActionExecutor(ActionExecutor):
         if task is not None and task.command_id == self.tracker.command_id:
             self.state.replay_fraction = min(1.0, max(0.0, float(task.progress)))
         return self.tracker.update(self.state, context)
+
+    def hold_command(self, context: ExecutionContext) -> Command:
+        return stop_whole_body()

@@ -12,11 +12,10 @@ from behaviors.nodes.motion.screw_primitive_action_definition import (
 )
 from behaviors.nodes.motion.screw_primitive_action_state import ScrewPrimitiveActionState
 from lcmtypes import channels
-from robot.behavior.action_executor import ActionExecutor
-from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.hold_commands import Command, hold_arm
+from robot.behavior.motion.tracked_command_executor import TrackedCommandExecutor
 from robot.behavior.motion.trajectory_tracking import (
-    TaskTracker,
     hand_pose_message,
     pose_waypoint,
     resolve_in_world,
@@ -38,7 +37,7 @@ def screw_motion(
     return axis_in_world * along * axis_in_world.inverse()
 
 
-class ScrewPrimitiveActionExecutor(ActionExecutor):
+class ScrewPrimitiveActionExecutor(TrackedCommandExecutor[ScrewPrimitiveActionState]):
     """Moves the palm along a screw in an object's frame: rotation about and travel along an axis.
 
     The axis is the x axis of ``screwAxisPose`` in ``objectFrameName`` (a lever's pivot, a door's
@@ -47,11 +46,8 @@ class ScrewPrimitiveActionExecutor(ActionExecutor):
     trajectory goes to the controller and is tracked on the arm's task.
     """
 
-    state: ScrewPrimitiveActionState
-
     def __init__(self, state: ScrewPrimitiveActionState) -> None:
         super().__init__(state)
-        self.tracker: TaskTracker | None = None
         self.waypoints_in_world: list[pin.SE3] = []
 
     def trigger(self, context: ExecutionContext) -> None:
@@ -97,10 +93,10 @@ class ScrewPrimitiveActionExecutor(ActionExecutor):
                 for step, pose in enumerate(self.waypoints_in_world, start=1)
             ],
         )
-        command_id = context.command(channels.CONTROLLER_HAND_POSE_TRAJECTORY, message)
-        self.state.nominal_execution_duration = duration_s
-        self.tracker = TaskTracker(f"{side.lower()}_arm", command_id, joint_space=False)
+        command = (channels.CONTROLLER_HAND_POSE_TRAJECTORY, message)
+        self.send(context, command, f"{side.lower()}_arm", duration_s, joint_space=False)
 
-    def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
-        assert self.tracker is not None
-        return self.tracker.update(self.state, context)
+    def hold_command(self, context: ExecutionContext) -> Command:
+        definition = self.state.definition
+        assert isinstance(definition, ScrewPrimitiveActionDefinition)
+        return hold_arm(str(definition.side), context)

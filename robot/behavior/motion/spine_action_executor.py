@@ -2,16 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
 from behaviors.nodes.motion.spine_action_state import SpineActionState
 from lcmtypes import channels, chest_trajectory_t, so3_waypoint_t
-from robot.behavior.action_executor import ActionExecutor
-from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.hold_commands import Command, hold_spine
+from robot.behavior.motion.tracked_command_executor import TrackedCommandExecutor
 from robot.behavior.motion.trajectory_tracking import (
-    TaskTracker,
     authored_pose,
     joint_targets_rad,
     pose_message,
@@ -20,7 +17,7 @@ from robot.behavior.motion.trajectory_tracking import (
 SPINE_TASK = "spine"
 
 
-class SpineActionExecutor(ActionExecutor):
+class SpineActionExecutor(TrackedCommandExecutor[SpineActionState]):
     """Moves the torso by spine joint angles or by a chest orientation in a named frame.
 
     JOINT_ANGLES sends MODE_JOINTS (out-of-range angles are refused); CHEST_POSE sends
@@ -29,13 +26,6 @@ class SpineActionExecutor(ActionExecutor):
     The pose's position is not used. ``holdPoseAfter`` is noted in the log: the controller keeps
     the last chest target until another command replaces it.
     """
-
-    state: SpineActionState
-
-    def __init__(self, state: SpineActionState) -> None:
-        super().__init__(state)
-        self.message: Any = None
-        self.tracker: TaskTracker | None = None
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
@@ -64,14 +54,11 @@ class SpineActionExecutor(ActionExecutor):
             message.frame_name = frame_name
             message.num_orientation_waypoints = 1
             message.orientation_waypoints = [waypoint]
-        self.message = message
-        self.state.nominal_execution_duration = duration_s
-        command_id = context.command(channels.CONTROLLER_CHEST_TRAJECTORY, message)
-        self.tracker = TaskTracker(SPINE_TASK, command_id, joint_space=joint_space)
+        command = (channels.CONTROLLER_CHEST_TRAJECTORY, message)
+        self.send(context, command, SPINE_TASK, duration_s, joint_space=joint_space)
         if definition.hold_pose_after:
             target = "joint angles" if joint_space else f"chest pose in {message.frame_name}"
             self.state.log("INFO", f"holding the {target} after completion", context.now_s)
 
-    def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
-        assert self.tracker is not None
-        return self.tracker.update(self.state, context)
+    def hold_command(self, context: ExecutionContext) -> Command:
+        return hold_spine(context)

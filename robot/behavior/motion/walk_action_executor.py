@@ -14,14 +14,26 @@ from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.footstep_planner import PlannedStep, plan_footsteps
-from robot.behavior.motion.trajectory_tracking import pose_message, resolve_in_world
+from robot.behavior.motion.hold_commands import stop_walking
+from robot.behavior.motion.trajectory_tracking import (
+    MotionCommandError,
+    pose_message,
+    resolve_in_world,
+)
+from robot.command_api.command_limits import COMMAND_LIMITS
+from robot.command_api.footstep_plan import first_positive
 
 POSITION_TOLERANCE_M = 0.05
+"""How close the mid-feet frame must end to the goal [m]."""
 YAW_TOLERANCE_DEG = 5.0
+"""How close its heading must end to the goal's [deg]."""
 FINAL_TRANSFER_S = 0.5
+"""The double support after the last step, asked of the robot [s]."""
+FOOTSTEP_ID_STRIDE = 1000
+"""Footstep ids are ``command_id * FOOTSTEP_ID_STRIDE + index``: unique for walks this short."""
 
 
-class WalkActionExecutor(ActionExecutor):
+class WalkActionExecutor(ActionExecutor[WalkActionState]):
     """Walks to a goal (through waypoints) with planned steps, or takes authored footsteps.
 
     Goals, waypoints and footsteps are authored in ``parentFrameName`` and resolved in World
@@ -30,8 +42,6 @@ class WalkActionExecutor(ActionExecutor):
     of the goal (for authored footsteps: of the last step pair). Preview plans and commands
     nothing.
     """
-
-    state: WalkActionState
 
     def __init__(self, state: WalkActionState) -> None:
         super().__init__(state)
@@ -72,7 +82,18 @@ class WalkActionExecutor(ActionExecutor):
                 float(definition.max_step_length),
                 math.radians(float(definition.max_step_yaw_in_degrees)),
             )
-        step_s = float(definition.swing_duration) + float(definition.transfer_duration)
+        if len(self.plan) > FOOTSTEP_ID_STRIDE:
+            raise MotionCommandError(
+                f"a walk of {len(self.plan)} footsteps; one walk takes at most "
+                f"{FOOTSTEP_ID_STRIDE} footsteps: add waypoints as separate walks"
+            )
+        # unset (0) durations take the robot's defaults, so the nominal time is the robot's
+        limits = COMMAND_LIMITS
+        swing_s = first_positive((float(definition.swing_duration),), limits.swing_duration_s)
+        transfer_s = first_positive(
+            (float(definition.transfer_duration),), limits.transfer_duration_s
+        )
+        step_s = swing_s + transfer_s
         self.state.total_footsteps = len(self.plan)
         self.state.completed_footsteps = 0
         self.state.nominal_execution_duration = len(self.plan) * step_s + FINAL_TRANSFER_S
@@ -88,12 +109,16 @@ class WalkActionExecutor(ActionExecutor):
         message.footsteps = []
         for index, step in enumerate(self.plan):
             footstep = footstep_t()
-            footstep.footstep_id = self.command_id * 1000 + index
+            footstep.footstep_id = self.command_id * FOOTSTEP_ID_STRIDE + index
             footstep.side = footstep_t.LEFT if step.side == "LEFT" else footstep_t.RIGHT
             footstep.sole_pose = pose_message(step.sole_in_world)
             footstep.swing_duration_s = footstep.swing_height_m = 0.0  # the list's defaults
             message.footsteps.append(footstep)
         message.num_footsteps = len(message.footsteps)
+
+    def cancel(self, context: ExecutionContext) -> None:
+        """Drops the steps not started; the robot finishes the one it is taking."""
+        context.command(*stop_walking())
 
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
         for event in context.footstep_events:

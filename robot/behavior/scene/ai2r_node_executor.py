@@ -48,7 +48,7 @@ class GotoRejected(StackError, ValueError):
     """A goto request that names no valid target, or asks for a negative repeat count."""
 
 
-class AI2RNodeExecutor(NodeExecutor):
+class AI2RNodeExecutor(NodeExecutor[AI2RNodeState]):
     """The tree's interface to an external reasoning module: status out, goto requests in.
 
     - Status (``ai2r_status_t`` on AI2R_STATUS, 10 Hz, and at once after a command, a run's
@@ -73,8 +73,6 @@ class AI2RNodeExecutor(NodeExecutor):
     - The run of the node's last behavior ends where execution leaves the node; a tree that
       goes on after a nested AI2R node may start the next leaf before a repeat jumps back.
     """
-
-    state: AI2RNodeState
 
     def __init__(self, state: AI2RNodeState) -> None:
         super().__init__(state)

@@ -11,7 +11,7 @@ from robot.behavior.node_executor import NodeExecutor
 ENTRY_CHECKPOINTS = {"AJAR": "Ajar", "OPEN": "Open"}
 
 
-class DoorTraversalExecutor(NodeExecutor):
+class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
     """Chooses the branch for the door the scene holds, and where in it to start.
 
     Every tick it reads the door frame object (``doorFrameObjectName``) from the behavior scene.
@@ -22,8 +22,6 @@ class DoorTraversalExecutor(NodeExecutor):
     branch's checkpoint named Ajar or Open. Until the door type is known, no leaf in or after
     the branches may start: the first to try fails, saying why.
     """
-
-    state: DoorTraversalState
 
     def _branches(self) -> dict[str, NodeState]:
         definition = self.state.definition

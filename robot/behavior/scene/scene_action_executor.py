@@ -24,7 +24,7 @@ COMPOSITE = ("APPROACH_FRAME", "HYBRID_FRAME")
 WORLD = "World"
 
 
-class SceneActionExecutor(ActionExecutor):
+class SceneActionExecutor(ActionExecutor[SceneActionState]):
     """Changes the behavior scene: objects become frames that later actions are authored in.
 
     - Composite frames need no perception and are made at once: an APPROACH_FRAME faces from
@@ -39,8 +39,6 @@ class SceneActionExecutor(ActionExecutor):
       detections moving objects, DELETE_OBJECT and CLEAR_SCENE remove objects and their frames,
       CONFIGURE_DETECTION sends the detection model (and class) to perception.
     """
-
-    state: SceneActionState
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition

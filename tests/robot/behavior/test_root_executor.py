@@ -358,3 +358,62 @@ def test_leaves_under_an_inactive_node_are_skipped() -> None:
     runner.tree.find("/branch").is_active = False
     runner.run()
     assert runner.started() == ["a", "d"] and runner.executor.finished
+
+
+def _log(state) -> list[str]:  # noqa: ANN001
+    return [entry["message"] for entry in state.recent_log_messages]
+
+
+def test_deleting_a_running_leaf_stops_it_and_its_parent_says_why() -> None:
+    runner = Runner(node("ActionSequence", "root", node("ActionSequence", "inner", wait("a", 5.0))))
+    runner.tick(2)
+    leaf = runner.leaf("a")
+    inner = leaf.parent
+    assert leaf.is_executing
+    runner.tree.remove(leaf)
+    runner.tick()
+    assert runner.executing() == set()
+    assert ("stopped", leaf) in runner.executor.events
+    assert _log(leaf)[-1] == "stopped: deleted from the tree"
+    assert _log(inner)[-1] == "stopped 'a': deleted from the tree"
+    assert not leaf.has_failed
+
+
+def test_deleting_the_parent_of_a_running_leaf_logs_on_the_nearest_remaining_node() -> None:
+    runner = Runner(node("ActionSequence", "root", node("ActionSequence", "inner", wait("a", 5.0))))
+    runner.tick(2)
+    inner = runner.leaf("a").parent
+    runner.tree.remove(inner)
+    runner.tick()
+    assert runner.executing() == set()
+    assert _log(runner.tree.root)[-1] == "stopped 'a': deleted from the tree"
+
+
+def test_a_goto_stops_the_leaves_running_beside_it() -> None:
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            wait("long", 5.0),
+            node("GotoNode", "jump", node_to_goto="end", execute_after_action="Beginning"),
+            wait("skipped"),
+            wait("end"),
+        )
+    )
+    runner.tick()
+    assert _log(runner.leaf("long"))[-1] == "stopped: skipped: 'jump' went to 'end'"
+    assert "long" not in runner.executing()
+    runner.run()
+    assert runner.started() == ["long", "jump", "end"]
+
+
+def test_an_ai2r_goto_request_stops_the_running_leaves() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a", 5.0), wait("b")))
+    runner.tick()
+    target = runner.leaf("b")
+    root = runner.executor.executors[runner.tree.root.id]
+    # the root asks, as an AI2R node's update does
+    root.update = lambda context: setattr(context, "goto_request", target)  # type: ignore[method-assign]
+    runner.tick()
+    assert _log(runner.leaf("a"))[-1] == "stopped: skipped: a request went to 'b'"
+    assert runner.executing() == {"b"}

@@ -120,3 +120,33 @@ def test_preview_computes_the_palm_target_and_queues_nothing(context) -> None:
 def test_unknown_frame_raises_naming_it(context) -> None:
     with pytest.raises(UnknownFrameError, match="'door_lever'"):
         arm(mode="HAND_POSE", palm_parent_frame_name="door_lever").start(context)
+
+
+def test_a_stopped_arm_holds_where_it_is_and_logs_why(context) -> None:
+    executor = arm(side="RIGHT", preset="WAVE", trajectory_duration=3.0)
+    executor.start(context)
+    names = robot_description().joint_group("right_arm")
+    context.joint_positions = {name: 0.1 * i for i, name in enumerate(names)}
+    context.outbox.clear()
+    executor.stop(context, "deleted from the tree")
+    [(channel, message)] = context.outbox
+    assert channel == channels.CONTROLLER_ARM_TRAJECTORY
+    assert message.side == arm_trajectory_t.RIGHT and message.time_s == [0.0]
+    assert message.positions == [pytest.approx([0.1 * i for i in range(len(names))])]
+    assert executor.state.recent_log_messages[-1]["message"] == "stopped: deleted from the tree"
+
+
+def test_a_stopped_palm_pose_holds_the_arm_in_joint_space(context) -> None:
+    executor = arm(mode="HAND_POSE", palm_parent_frame_name="Chest", palm_pose=POSE.default())
+    executor.start(context)
+    context.joint_positions = {name: 0.0 for name in robot_description().joint_group("left_arm")}
+    context.outbox.clear()
+    executor.stop(context, "skipped")
+    assert [channel for channel, _ in context.outbox] == [channels.CONTROLLER_ARM_TRAJECTORY]
+
+
+def test_stopping_an_arm_with_no_robot_state_says_what_is_missing(context) -> None:
+    executor = arm(side="LEFT", preset="WAVE")
+    executor.start(context)
+    with pytest.raises(MotionCommandError, match="cannot hold the left_arm where it is"):
+        executor.stop(context, "deleted from the tree")

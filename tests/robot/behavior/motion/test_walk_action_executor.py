@@ -10,11 +10,17 @@ import pytest
 
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.motion.walk_action_state import WalkActionState
-from lcmtypes import channels, footstep_status_t
+from lcmtypes import channels, footstep_list_t, footstep_status_t
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.footstep_planner import plan_footsteps
-from robot.behavior.motion.walk_action_executor import WalkActionExecutor
+from robot.behavior.motion.trajectory_tracking import MotionCommandError
+from robot.behavior.motion.walk_action_executor import (
+    FINAL_TRANSFER_S,
+    FOOTSTEP_ID_STRIDE,
+    WalkActionExecutor,
+)
+from robot.command_api.command_limits import COMMAND_LIMITS
 
 
 def planar(x: float, y: float, yaw_deg: float = 0.0) -> pin.SE3:
@@ -126,3 +132,37 @@ def test_an_unknown_goal_frame_raises_with_its_name() -> None:
     )
     with pytest.raises(ValueError, match="DoorFrame"):
         executor.start(stance_context())
+
+
+def test_a_stopped_walk_drops_the_steps_not_started() -> None:
+    context = stance_context()
+    executor = WalkActionExecutor(WalkActionState(WalkActionDefinition(goal_pose={"x": 1.0}), 1))
+    executor.start(context)
+    context.outbox.clear()
+    executor.stop(context, "deleted from the tree")
+    [(channel, message)] = context.outbox
+    assert channel == channels.CONTROLLER_FOOTSTEPS
+    assert message.execution_mode == footstep_list_t.OVERRIDE and message.num_footsteps == 0
+    assert executor.state.recent_log_messages[-1]["message"] == "stopped: deleted from the tree"
+
+
+def test_unset_durations_plan_the_time_the_robots_will_take() -> None:
+    context = stance_context()
+    definition = WalkActionDefinition(
+        goal_pose={"x": 1.0}, swing_duration=0.0, transfer_duration=0.0
+    )
+    executor = WalkActionExecutor(WalkActionState(definition, 1))
+    executor.start(context)
+    step_s = COMMAND_LIMITS.swing_duration_s + COMMAND_LIMITS.transfer_duration_s
+    expected_s = len(executor.plan) * step_s + FINAL_TRANSFER_S
+    assert executor.state.nominal_execution_duration == pytest.approx(expected_s)
+
+
+def test_a_walk_longer_than_the_footstep_id_stride_is_refused() -> None:
+    # ids are command_id * stride + index: one more step would take the next command's first id
+    context = stance_context()
+    far = {"x": FOOTSTEP_ID_STRIDE * 0.5}
+    executor = WalkActionExecutor(WalkActionState(WalkActionDefinition(goal_pose=far), 1))
+    with pytest.raises(MotionCommandError, match=f"at most {FOOTSTEP_ID_STRIDE} footsteps"):
+        executor.start(context)
+    assert context.outbox == []
