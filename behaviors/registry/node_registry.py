@@ -6,87 +6,75 @@ import difflib
 from collections.abc import Iterator
 
 from behaviors.errors import BehaviorDefinitionError
-from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
+from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.control.action_sequence_state import ActionSequenceState
-from behaviors.nodes.control.checkpoint_node_definition import CheckpointNodeDefinition
 from behaviors.nodes.control.checkpoint_node_state import CheckpointNodeState
-from behaviors.nodes.control.condition_node_definition import ConditionNodeDefinition
 from behaviors.nodes.control.condition_node_state import ConditionNodeState
-from behaviors.nodes.control.fallback_node_definition import FallbackNodeDefinition
 from behaviors.nodes.control.fallback_node_state import FallbackNodeState
-from behaviors.nodes.control.goto_node_definition import GotoNodeDefinition
 from behaviors.nodes.control.goto_node_state import GotoNodeState
-from behaviors.nodes.motion.ability_hand_action_definition import AbilityHandActionDefinition
 from behaviors.nodes.motion.ability_hand_action_state import AbilityHandActionState
-from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 from behaviors.nodes.motion.arm_action_state import ArmActionState
-from behaviors.nodes.motion.ez_gripper_action_definition import EZGripperActionDefinition
 from behaviors.nodes.motion.ez_gripper_action_state import EZGripperActionState
-from behaviors.nodes.motion.leg_action_definition import LegActionDefinition
 from behaviors.nodes.motion.leg_action_state import LegActionState
-from behaviors.nodes.motion.mimic_action_definition import MimicActionDefinition
 from behaviors.nodes.motion.mimic_action_state import MimicActionState
-from behaviors.nodes.motion.neck_action_definition import NeckActionDefinition
 from behaviors.nodes.motion.neck_action_state import NeckActionState
-from behaviors.nodes.motion.pelvis_action_definition import PelvisActionDefinition
 from behaviors.nodes.motion.pelvis_action_state import PelvisActionState
-from behaviors.nodes.motion.screw_primitive_action_definition import ScrewPrimitiveActionDefinition
 from behaviors.nodes.motion.screw_primitive_action_state import ScrewPrimitiveActionState
-from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
 from behaviors.nodes.motion.spine_action_state import SpineActionState
-from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.nodes.motion.wait_action_state import WaitActionState
-from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.motion.walk_action_state import WalkActionState
-from behaviors.nodes.scene.ai2r_node_definition import AI2RNodeDefinition
 from behaviors.nodes.scene.ai2r_node_state import AI2RNodeState
-from behaviors.nodes.scene.building_exploration_definition import BuildingExplorationDefinition
 from behaviors.nodes.scene.building_exploration_state import BuildingExplorationState
-from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinition
 from behaviors.nodes.scene.door_traversal_state import DoorTraversalState
-from behaviors.nodes.scene.scene_action_definition import SceneActionDefinition
 from behaviors.nodes.scene.scene_action_state import SceneActionState
 from behaviors.registry.node_type import NodeType
 
-NODE_TYPES: tuple[NodeType, ...] = (
-    NodeType(ActionSequenceDefinition.json_type, 1, ActionSequenceDefinition, ActionSequenceState),
-    NodeType(FallbackNodeDefinition.json_type, 2, FallbackNodeDefinition, FallbackNodeState),
-    NodeType(ConditionNodeDefinition.json_type, 3, ConditionNodeDefinition, ConditionNodeState),
-    NodeType(GotoNodeDefinition.json_type, 4, GotoNodeDefinition, GotoNodeState),
-    NodeType(CheckpointNodeDefinition.json_type, 5, CheckpointNodeDefinition, CheckpointNodeState),
-    NodeType(SceneActionDefinition.json_type, 6, SceneActionDefinition, SceneActionState),
-    NodeType(AI2RNodeDefinition.json_type, 7, AI2RNodeDefinition, AI2RNodeState),
-    NodeType(DoorTraversalDefinition.json_type, 8, DoorTraversalDefinition, DoorTraversalState),
-    NodeType(
-        BuildingExplorationDefinition.json_type,
-        9,
-        BuildingExplorationDefinition,
-        BuildingExplorationState,
-    ),
-    NodeType(WalkActionDefinition.json_type, 10, WalkActionDefinition, WalkActionState),
-    NodeType(ArmActionDefinition.json_type, 11, ArmActionDefinition, ArmActionState),
-    NodeType(
-        ScrewPrimitiveActionDefinition.json_type,
-        12,
-        ScrewPrimitiveActionDefinition,
-        ScrewPrimitiveActionState,
-    ),
-    NodeType(NeckActionDefinition.json_type, 13, NeckActionDefinition, NeckActionState),
-    NodeType(SpineActionDefinition.json_type, 14, SpineActionDefinition, SpineActionState),
-    NodeType(PelvisActionDefinition.json_type, 15, PelvisActionDefinition, PelvisActionState),
-    NodeType(LegActionDefinition.json_type, 16, LegActionDefinition, LegActionState),
-    NodeType(
-        AbilityHandActionDefinition.json_type,
-        17,
-        AbilityHandActionDefinition,
-        AbilityHandActionState,
-    ),
-    NodeType(
-        EZGripperActionDefinition.json_type, 18, EZGripperActionDefinition, EZGripperActionState
-    ),
-    NodeType(WaitActionDefinition.json_type, 19, WaitActionDefinition, WaitActionState),
-    NodeType(MimicActionDefinition.json_type, 20, MimicActionDefinition, MimicActionState),
+STATE_CLASSES: tuple[type[NodeState], ...] = (
+    ActionSequenceState,
+    FallbackNodeState,
+    ConditionNodeState,
+    GotoNodeState,
+    CheckpointNodeState,
+    SceneActionState,
+    AI2RNodeState,
+    DoorTraversalState,
+    BuildingExplorationState,
+    WalkActionState,
+    ArmActionState,
+    ScrewPrimitiveActionState,
+    NeckActionState,
+    SpineActionState,
+    PelvisActionState,
+    LegActionState,
+    AbilityHandActionState,
+    EZGripperActionState,
+    WaitActionState,
+    MimicActionState,
 )
+"""The runtime state of every node type; each names its definition class."""
+
+
+def _rows(states: tuple[type[NodeState], ...]) -> tuple[NodeType, ...]:
+    rows = tuple(
+        NodeType(
+            s.definition_type.json_type, s.definition_type.wire_type_byte, s.definition_type, s
+        )
+        for s in states
+    )
+    for field in ("json_type", "type_byte"):
+        seen: dict[object, str] = {}
+        for row in rows:
+            key = getattr(row, field)
+            if key in seen:
+                raise BehaviorDefinitionError(
+                    f"{row.json_type} and {seen[key]} share the {field} {key!r}; "
+                    "give each node type its own"
+                )
+            seen[key] = row.json_type
+    return tuple(sorted(rows, key=lambda row: row.type_byte))
+
+
+NODE_TYPES: tuple[NodeType, ...] = _rows(STATE_CLASSES)
 """Every node type. Type bytes are part of the wire format: append, never renumber."""
 
 _BY_JSON_TYPE = {row.json_type: row for row in NODE_TYPES}

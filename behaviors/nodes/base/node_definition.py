@@ -17,9 +17,10 @@ from behaviors.values.value_error import InvalidValueError
 class NodeDefinition(FieldHolder):
     """Authored content of one node, as bidirectional fields, plus its child definitions.
 
-    Subclasses declare ``json_type``, ``stem`` (shared by the four files of the node type) and
-    their parameters as ``FieldSpec`` class attributes; JSON
-    and LCM conversion follow from the declarations.
+    Subclasses declare ``json_type``, its ``wire_type_byte`` (the node type's number on the
+    wire: append, never renumber), ``stem`` (shared by the four files of the node type) and
+    their parameters as ``FieldSpec`` class attributes; JSON and LCM conversion follow from the
+    declarations. The node registry is built from these classes; they never import it.
 
     Attributes:
         children: child definitions in order.
@@ -28,8 +29,8 @@ class NodeDefinition(FieldHolder):
     """
 
     json_type: ClassVar[str] = ""
+    wire_type_byte: ClassVar[int] = 0
     stem: ClassVar[str] = ""
-    _type_byte: ClassVar[int | None] = None
     is_leaf: ClassVar[bool] = False
 
     name = FieldSpec("name", Text(), "", "the node's name; a file's root is named by its path")
@@ -47,14 +48,8 @@ class NodeDefinition(FieldHolder):
 
     @classmethod
     def type_byte(cls) -> int:
-        """The node type's byte in the registry, carried in every payload."""
-        cached = cls.__dict__.get("_type_byte")
-        if cached is None:
-            from behaviors.registry.node_registry import by_json_type  # the registry imports us
-
-            cached = by_json_type(cls.json_type).type_byte
-            cls._type_byte = cached
-        return int(cached)
+        """The node type's byte, carried in every payload."""
+        return cls.wire_type_byte
 
     @classmethod
     def check_type_byte(cls, message: Any) -> None:
@@ -64,12 +59,14 @@ class NodeDefinition(FieldHolder):
         the same fields (a sequence and a fallback) decode each other's bytes; the byte tells.
         """
         if message.type_byte != cls.type_byte():
-            from behaviors.registry.node_registry import by_type_byte
-
-            try:
-                other = by_type_byte(message.type_byte).json_type
-            except ValueError:
-                other = f"unknown type byte {message.type_byte}"
+            other = next(
+                (
+                    kind.json_type
+                    for kind in _node_definition_classes()
+                    if kind.wire_type_byte == message.type_byte
+                ),
+                f"unknown type byte {message.type_byte}",
+            )
             raise InvalidValueError(f"payload is a {other}, not a {cls.json_type}")
 
     def copy(self, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
@@ -110,3 +107,13 @@ class NodeDefinition(FieldHolder):
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(name={self.name!r}, children={len(self.children)})"
+
+
+def _node_definition_classes() -> Iterator[type[NodeDefinition]]:
+    """Every node type's definition class loaded so far (those with a JSON type)."""
+    stack = list(NodeDefinition.__subclasses__())
+    while stack:
+        kind = stack.pop()
+        stack.extend(kind.__subclasses__())
+        if kind.json_type:
+            yield kind

@@ -35,7 +35,9 @@ class NodeState(FieldHolder):
     definition_type: ClassVar[type[NodeDefinition]] = NodeDefinition
 
     is_active = StatusSpec(
-        "isActive", Boolean(), True,
+        "isActive",
+        Boolean(),
+        True,
         "false on a branch a door traversal did not choose: execution skips its leaves",
     )
     recent_log_messages = StatusSpec(

@@ -9,4 +9,5 @@ class ActionSequenceDefinition(NodeDefinition):
     """Action sequence: the passive grouping of a named routine."""
 
     json_type = "ActionSequenceDefinition"
+    wire_type_byte = 1
     stem = "action_sequence"

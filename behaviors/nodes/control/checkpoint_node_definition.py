@@ -9,4 +9,5 @@ class CheckpointNodeDefinition(ActionNodeDefinition):
     """Checkpoint: an instant, named landmark; a jump target for Goto, the operator and AI2R."""
 
     json_type = "CheckpointNodeDefinition"
+    wire_type_byte = 5
     stem = "checkpoint_node"

@@ -13,6 +13,7 @@ class ConditionNodeDefinition(ActionNodeDefinition):
     """Condition: a test that gates or redirects execution without commanding motion."""
 
     json_type = "ConditionNodeDefinition"
+    wire_type_byte = 3
     stem = "condition_node"
 
     condition_type = FieldSpec(

@@ -9,4 +9,5 @@ class FallbackNodeDefinition(NodeDefinition):
     """Fallback: one concurrent try group, then a catch sequence that runs only if the try fails."""
 
     json_type = "FallbackNodeDefinition"
+    wire_type_byte = 2
     stem = "fallback_node"

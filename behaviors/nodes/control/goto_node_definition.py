@@ -11,6 +11,7 @@ class GotoNodeDefinition(ActionNodeDefinition):
     """Goto: moves the next execution index to a named node or the next leaf; completes at once."""
 
     json_type = "GotoNodeDefinition"
+    wire_type_byte = 4
     stem = "goto_node"
 
     node_to_goto = FieldSpec(

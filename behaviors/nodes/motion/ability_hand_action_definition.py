@@ -13,6 +13,7 @@ class AbilityHandActionDefinition(ActionNodeDefinition):
     """Ability hand: the six-actuator dexterous hand by grip preset or joint targets."""
 
     json_type = "AbilityHandActionDefinition"
+    wire_type_byte = 17
     stem = "ability_hand_action"
 
     side = FieldSpec("side", SIDE, "LEFT", "the side the dexterous hand is on")

@@ -13,6 +13,7 @@ class ArmActionDefinition(ActionNodeDefinition):
     """Arm: a joint preset, joint angles, or a palm pose in a frame solved by inverse kinematics."""
 
     json_type = "ArmActionDefinition"
+    wire_type_byte = 11
     stem = "arm_action"
 
     side = FieldSpec("side", SIDE, "LEFT", "which arm")

@@ -12,6 +12,7 @@ class EZGripperActionDefinition(ActionNodeDefinition):
     """EZ gripper: the parallel gripper to an aperture with a grip-force limit."""
 
     json_type = "EZGripperActionDefinition"
+    wire_type_byte = 18
     stem = "ez_gripper_action"
 
     side = FieldSpec("side", SIDE, "RIGHT", "the side the gripper is on")

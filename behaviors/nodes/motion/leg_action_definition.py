@@ -11,6 +11,7 @@ class LegActionDefinition(ActionNodeDefinition):
     """Leg: one foot to a pose in a frame, standing on the other foot."""
 
     json_type = "LegActionDefinition"
+    wire_type_byte = 16
     stem = "leg_action"
 
     side = FieldSpec("side", SIDE, "LEFT", "which foot moves")

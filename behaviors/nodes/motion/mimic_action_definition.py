@@ -11,6 +11,7 @@ class MimicActionDefinition(ActionNodeDefinition):
     """Mimic: replays a recorded whole-body trajectory aligned to the current mid-feet pose."""
 
     json_type = "MimicActionDefinition"
+    wire_type_byte = 20
     stem = "mimic_action"
 
     mode = FieldSpec(

@@ -11,6 +11,7 @@ class NeckActionDefinition(ActionNodeDefinition):
     """Neck: head yaw and pitch over a duration, to aim the camera."""
 
     json_type = "NeckActionDefinition"
+    wire_type_byte = 13
     stem = "neck_action"
 
     pitch_in_degrees = FieldSpec("pitchInDegrees", ANGLE, 0.0, "head pitch, positive down [deg]")

@@ -11,6 +11,7 @@ class PelvisActionDefinition(ActionNodeDefinition):
     """Pelvis: a pelvis pose in a frame over a duration, to reshape reach or stance."""
 
     json_type = "PelvisActionDefinition"
+    wire_type_byte = 15
     stem = "pelvis_action"
 
     parent_frame_name = FieldSpec(

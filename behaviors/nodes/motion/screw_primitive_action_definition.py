@@ -12,6 +12,7 @@ class ScrewPrimitiveActionDefinition(ActionNodeDefinition):
     """Screw primitive: hand motion along a screw axis in an object frame, velocity limited."""
 
     json_type = "ScrewPrimitiveActionDefinition"
+    wire_type_byte = 12
     stem = "screw_primitive_action"
 
     side = FieldSpec("side", SIDE, "LEFT", "which hand")

@@ -13,6 +13,7 @@ class SpineActionDefinition(ActionNodeDefinition):
     """Spine: torso by spine joint angles or by a chest pose in a frame; optionally held after."""
 
     json_type = "SpineActionDefinition"
+    wire_type_byte = 14
     stem = "spine_action"
 
     mode = FieldSpec(

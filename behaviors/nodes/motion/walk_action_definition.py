@@ -14,6 +14,7 @@ class WalkActionDefinition(ActionNodeDefinition):
     """Walk: planned footsteps to a goal (or through waypoints), or manually placed footsteps."""
 
     json_type = "WalkActionDefinition"
+    wire_type_byte = 10
     stem = "walk_action"
 
     mode = FieldSpec(

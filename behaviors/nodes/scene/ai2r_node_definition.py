@@ -11,6 +11,7 @@ class AI2RNodeDefinition(NodeDefinition):
     """AI2R: links the tree to an external reasoning module over LCM command and status."""
 
     json_type = "AI2RNodeDefinition"
+    wire_type_byte = 7
     stem = "ai2r_node"
 
     randomize_gotos = FieldSpec(

@@ -14,6 +14,7 @@ class BuildingExplorationDefinition(NodeDefinition):
     """
 
     json_type = "BuildingExplorationDefinition"
+    wire_type_byte = 9
     stem = "building_exploration"
 
     exploration_time_limit = FieldSpec(

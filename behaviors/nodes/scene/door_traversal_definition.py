@@ -19,6 +19,7 @@ class DoorTraversalDefinition(NodeDefinition):
     """
 
     json_type = "DoorTraversalDefinition"
+    wire_type_byte = 8
     stem = "door_traversal"
 
     door_frame_object_name = FieldSpec(

@@ -13,6 +13,7 @@ class SceneActionDefinition(ActionNodeDefinition):
     """Scene action: sets up, refreshes, freezes or deletes scene objects, or sets detection."""
 
     json_type = "SceneActionDefinition"
+    wire_type_byte = 6
     stem = "scene_action"
 
     scene_action_type = FieldSpec(

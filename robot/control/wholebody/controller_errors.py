@@ -10,8 +10,12 @@ class ControllerError(StackError):
     """Base of the whole-body controller's errors."""
 
 
+class InvalidParameterError(ControllerError, ValueError):
+    """A controller parameter that cannot work (not finite, negative, out of its range)."""
+
+
 class QpFailedError(ControllerError):
     """The QP had no solution this tick."""
 
 
-__all__ = ["CommandRejectedError", "ControllerError", "QpFailedError"]
+__all__ = ["CommandRejectedError", "ControllerError", "InvalidParameterError", "QpFailedError"]

@@ -2,12 +2,29 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
+
+from robot.control.wholebody.controller_errors import InvalidParameterError
+
+# parameters that must be above zero; every other one must be at least zero
+_POSITIVE = (
+    "cmp_feedback_gain",
+    "joint_acceleration_weight",
+    "rho_weight",
+    "friction_coefficient",
+    "joint_acceleration_limit",
+    "joint_limit_horizon_s",
+)
 
 
 @dataclass(frozen=True)
 class ControllerParameters:
     """Everything tunable of the whole-body controller.
+
+    Checked when built: every value finite and not negative; the QP regularization, the friction,
+    the limits and the CMP gain above zero; the CMP gain above 1 (below it the capture point
+    diverges). A bad value raises ``InvalidParameterError`` naming the field.
 
     Weights are relative: the momentum rows are in N and N m, the motion-task rows in m/s^2 and
     rad/s^2, so a momentum weight counts about the mass squared more than the same task weight.
@@ -86,3 +103,23 @@ class ControllerParameters:
     joint_limit_horizon_s: float = 0.1
     hand_kp_nm_per_rad: float = 100.0
     hand_kd_nm_s_per_rad: float = 5.0
+
+    def __post_init__(self) -> None:
+        for spec in fields(self):
+            value = getattr(self, spec.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise InvalidParameterError(
+                    f"controller parameter {spec.name} must be a number, got {value!r}"
+                )
+            if not math.isfinite(value) or value < 0.0:
+                raise InvalidParameterError(
+                    f"controller parameter {spec.name} must be finite and not negative, "
+                    f"got {value!r}"
+                )
+            if spec.name in _POSITIVE and value == 0.0:
+                raise InvalidParameterError(f"controller parameter {spec.name} must be above 0")
+        if self.cmp_feedback_gain <= 1.0:
+            raise InvalidParameterError(
+                f"controller parameter cmp_feedback_gain must be above 1 (got "
+                f"{self.cmp_feedback_gain}): at or below it the capture point is not pulled back"
+            )
