@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from typing import Any
 
@@ -16,6 +15,11 @@ from robot.command_api.lcm_conversions import pose_message, vector_message
 from robot.estimation.estimation_errors import EstimationError
 from robot.estimation.foot_switch import FootSwitch
 from robot.model.model_errors import RobotModelError
+from robot.model.pinocchio_model import (
+    load_pinocchio_model,
+    rotation_imu_to_pelvis,
+    sensor_site,
+)
 from robot.model.robot_description import SIDES, RobotDescription
 
 FloatArray = npt.NDArray[np.float64]
@@ -26,22 +30,6 @@ _WRENCH_FIELDS = {"LEFT": "left_ankle_wrench", "RIGHT": "right_ankle_wrench"}
 _ANKLE_FORCE_SENSORS = {"LEFT": "left_ankle_force", "RIGHT": "right_ankle_force"}
 # a sender's rounding is fine; a zero or garbage quaternion is a bug worth refusing
 _UNIT_QUATERNION_TOLERANCE = 1e-2
-
-
-def _sensor_site(root: ET.Element, sensor_name: str) -> str:
-    # framequat names its site in objname, gyro/force/... in site
-    for element in root.iter():
-        if element.get("name") == sensor_name and element.tag in (
-            "framequat",
-            "gyro",
-            "accelerometer",
-            "force",
-            "torque",
-        ):
-            site = element.get("site") or element.get("objname")
-            if site:
-                return site
-    raise RobotModelError(f"sensor {sensor_name!r} on a site is not in the MJCF")
 
 
 def _vector(message: vector3d_t, what: str) -> FloatArray:
@@ -104,29 +92,17 @@ class StateEstimator:
         self.description = description
         self.initial_pelvis_xy_m = np.array(initial_pelvis_xy_m, dtype=float)
         self.velocity_time_constant_s = 1.0 / (2.0 * math.pi * velocity_cutoff_hz)
-        self.model = pin.buildModelFromMJCF(str(description.model_path))
-        if tuple(self.model.names[2:]) != description.joint_names:
-            raise RobotModelError(
-                f"{description.model_path.name}: pinocchio's joint order differs from the MJCF's"
-            )
+        self.model = load_pinocchio_model(description)
         self.data = self.model.createData()
-        root = ET.parse(description.model_path).getroot()
-        pelvis_frame = self._frame_id(description.frame("Pelvis").mjcf_names[0])
-        imu_frame = self._frame_id(_sensor_site(root, "imu_orientation"))
-        # the gyro and accelerometer must sit on the IMU site, or their frames would differ
-        for sensor in ("imu_angular_velocity", "imu_linear_acceleration"):
-            if _sensor_site(root, sensor) != self.model.frames[imu_frame].name:
-                raise RobotModelError(f"sensor {sensor!r} is not on the IMU site")
-        q_neutral = pin.neutral(self.model)
-        pin.framesForwardKinematics(self.model, self.data, q_neutral)
-        imu_in_pelvis = self.data.oMf[pelvis_frame].actInv(self.data.oMf[imu_frame])
-        self.rotation_imu_to_pelvis: FloatArray = np.array(imu_in_pelvis.rotation)
+        # the gyro and accelerometer sit on the IMU site (checked there), so their axes agree
+        self.rotation_imu_to_pelvis: FloatArray = rotation_imu_to_pelvis(description, self.model)
         self._sole_frames = {
             side: self._frame_id(description.frame(_SOLE_FRAMES[side]).mjcf_names[0])
             for side in SIDES
         }
         self._ankle_frames = {
-            side: self._frame_id(_sensor_site(root, _ANKLE_FORCE_SENSORS[side])) for side in SIDES
+            side: self._frame_id(sensor_site(description, _ANKLE_FORCE_SENSORS[side]))
+            for side in SIDES
         }
         weight_n = description.total_mass_kg * GRAVITY_M_PER_S2
         self.foot_switches = {

@@ -10,7 +10,8 @@ import pinocchio as pin
 
 from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME, ReferenceFrameTree
 from lcmtypes import robot_state_estimate_t
-from robot.model.model_errors import RobotModelError, UnknownNameError
+from robot.model.model_errors import UnknownNameError
+from robot.model.pinocchio_model import load_pinocchio_model
 from robot.model.robot_description import RobotDescription
 
 FloatArray = npt.NDArray[np.float64]
@@ -76,11 +77,7 @@ class RobotFrames:
 
     def __init__(self, description: RobotDescription) -> None:
         self.description = description
-        self.model = pin.buildModelFromMJCF(str(description.model_path))
-        if tuple(self.model.names[2:]) != description.joint_names:
-            raise RobotModelError(
-                f"{description.model_path.name}: pinocchio's joint order differs from the MJCF's"
-            )
+        self.model = load_pinocchio_model(description)
         self.data = self.model.createData()
         self._frame_ids = {
             name: [self.model.getFrameId(source) for source in spec.mjcf_names]

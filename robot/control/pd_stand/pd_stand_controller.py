@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -13,6 +12,7 @@ import pinocchio as pin
 
 from lcmtypes import joint_command_t
 from robot.control.pd_stand.pd_stand_errors import PdStandError
+from robot.model.pinocchio_model import load_pinocchio_model, rotation_imu_to_pelvis
 from robot.model.robot_description import SIDES, RobotDescription
 
 FloatArray = npt.NDArray[np.float64]
@@ -26,13 +26,6 @@ DEFAULT_GAINS: Mapping[str, tuple[float, float]] = {
 # kp [N*m/rad], kd [N*m*s/rad] of the joints in no group above (neck, arms, hands)
 DEFAULT_OTHER_GAINS = (100.0, 5.0)
 _SOLE_FRAMES = {"LEFT": "LeftSole", "RIGHT": "RightSole"}
-
-
-def _imu_site(model_path: str) -> str:
-    for element in ET.parse(model_path).getroot().iter("framequat"):
-        if element.get("name") == "imu_orientation" and element.get("objname"):
-            return str(element.get("objname"))
-    raise PdStandError(f"{model_path}: no framequat sensor 'imu_orientation' on a site")
 
 
 class PdStandController:
@@ -79,11 +72,7 @@ class PdStandController:
             for name in description.joint_group(group):
                 if name in actuated:
                     self.kp[actuated[name]], self.kd[actuated[name]] = kp, kd
-        self.model = pin.buildModelFromMJCF(str(description.model_path))
-        if tuple(self.model.names[2:]) != description.joint_names:
-            raise PdStandError(
-                f"{description.model_path.name}: pinocchio's joint order differs from the MJCF's"
-            )
+        self.model = load_pinocchio_model(description)
         self.data = self.model.createData()
         # pinocchio velocity index of each actuated joint (after the 6 free-flyer DoFs)
         self._dof_index = np.array([6 + i for i in self._joint_index])
@@ -91,11 +80,7 @@ class PdStandController:
             int(self.model.getFrameId(description.frame(_SOLE_FRAMES[side]).mjcf_names[0]))
             for side in SIDES
         ]
-        imu_frame = int(self.model.getFrameId(_imu_site(str(description.model_path))))
-        pelvis_frame = int(self.model.getFrameId(description.frame("Pelvis").mjcf_names[0]))
-        pin.framesForwardKinematics(self.model, self.data, pin.neutral(self.model))
-        imu_in_pelvis = self.data.oMf[pelvis_frame].actInv(self.data.oMf[imu_frame])
-        self.rotation_imu_to_pelvis: FloatArray = np.array(imu_in_pelvis.rotation)
+        self.rotation_imu_to_pelvis: FloatArray = rotation_imu_to_pelvis(description, self.model)
 
     def _measured(self, sensors: Any) -> tuple[FloatArray, FloatArray, FloatArray]:
         names = list(sensors.joint_names)

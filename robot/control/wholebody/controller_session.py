@@ -32,7 +32,7 @@ from robot.control.wholebody.safety_monitor import SafetyMonitor
 from robot.control.wholebody.walking_state_machine import WalkingStateMachine
 from robot.control.wholebody.whole_body_controller import TickResult, WholeBodyController
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import RobotFrames
+from robot.state.robot_frames import RobotFrames, mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -91,7 +91,7 @@ class ControllerSession:
         self.controller = WholeBodyController(description, **options)
         model = self.controller.model
         soles = {side: model.pose(f"{side.lower()}_sole") for side in SIDES}
-        mid = self.controller._mid_feet(soles)
+        mid = mid_feet_z_up(soles["LEFT"], soles["RIGHT"])
         self.intake = CommandIntake(
             description,
             mid.actInv(model.pose("pelvis")),

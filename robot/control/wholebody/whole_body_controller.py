@@ -35,7 +35,7 @@ from robot.control.wholebody.support_polygon import convex_hull, project_into, s
 from robot.control.wholebody.walking_state_machine import WalkingStateMachine, WalkingTargets
 from robot.control.wholebody.whole_body_model import GRAVITY_M_PER_S2, WholeBodyModel
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import yaw_of
+from robot.state.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -275,10 +275,8 @@ class WholeBodyController:
 
     @staticmethod
     def _mid_feet(soles: dict[str, pin.SE3]) -> pin.SE3:
-        yaw_left, yaw_right = yaw_of(soles["LEFT"].rotation), yaw_of(soles["RIGHT"].rotation)
-        yaw = yaw_left + 0.5 * math.remainder(yaw_right - yaw_left, 2.0 * math.pi)
-        middle = 0.5 * (soles["LEFT"].translation + soles["RIGHT"].translation)
-        return pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, yaw), middle)
+        # the stack's one MidFeetZUp; only its heading and horizontal position are used here
+        return mid_feet_z_up(soles["LEFT"], soles["RIGHT"])
 
     def _balance(
         self,

@@ -9,6 +9,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from robot.control.wholebody.controller_errors import ControllerError
+from robot.model.pinocchio_model import load_pinocchio_model
 from robot.model.robot_description import SIDES, RobotDescription
 
 FloatArray = npt.NDArray[np.float64]
@@ -39,11 +40,7 @@ class WholeBodyModel:
 
     def __init__(self, description: RobotDescription) -> None:
         self.description = description
-        self.model = pin.buildModelFromMJCF(str(description.model_path))
-        if tuple(self.model.names[2:]) != description.joint_names:
-            raise ControllerError(
-                f"{description.model_path.name}: pinocchio's joint order differs from the MJCF's"
-            )
+        self.model = load_pinocchio_model(description)
         self.data = self.model.createData()
         self.nv = int(self.model.nv)
         self.total_mass_kg = float(pin.computeTotalMass(self.model))
