@@ -79,27 +79,44 @@ def robot(url: str) -> Iterator[subprocess.Popen[str]]:
 
 
 def test_an_edit_through_one_client_is_shown_by_the_other(
-    url: str, robot: subprocess.Popen[str]
+    url: str, robot: subprocess.Popen[str], tmp_path: Path
 ) -> None:
-    watcher = start(
-        url,
-        "operator_ui.client.behavior_client_command",
-        "--timeout",
-        "20",
-        "watch",
-        "--duration",
-        "8",
+    log_path = tmp_path / "watch.log"
+    watcher = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "operator_ui.client.behavior_client_command",
+            "--timeout",
+            "20",
+            "watch",
+            "--duration",
+            "20",
+        ],
+        cwd=REPO,
+        env={**os.environ, "LCM_DEFAULT_URL": url},
+        stdout=log_path.open("w"),
+        stderr=subprocess.STDOUT,
+        text=True,
     )
     try:
-        time.sleep(3)
+        # the watcher's first view of the tree is what it prints changes against
+        deadline = time.monotonic() + 20
+        while "execution:" not in log_path.read_text() and time.monotonic() < deadline:
+            assert watcher.poll() is None, log_path.read_text()
+            time.sleep(0.05)
         edit = client(
             url, "--timeout", "20", "set", "/Approach door/Head up", "pitchInDegrees", "20.0"
         )
         assert edit.returncode == 0, edit.stdout + edit.stderr
         assert "the robot shows it" in edit.stdout
+        expected = "/Approach door/Head up: pitchInDegrees 0.0 -> 20.0"
+        while expected not in log_path.read_text() and time.monotonic() < deadline:
+            time.sleep(0.05)
     finally:
-        watched = stop(watcher) if watcher.poll() is None else watcher.communicate()[0]
-    assert "/Approach door/Head up: pitchInDegrees 0.0 -> 20.0" in watched, watched
+        stop(watcher)
+    watched = log_path.read_text()
+    assert expected in watched, watched
 
 
 def test_a_restarted_client_sees_earlier_edits_and_the_robot_stays_up(

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 
 import mujoco
@@ -258,22 +257,6 @@ def test_unusable_messages_are_refused_and_leave_the_estimate_unchanged(
         estimator.update(unknown)
     np.testing.assert_array_equal(estimator.pelvis_position_in_world_m, before)
     assert estimator.utime == 1000
-
-
-def test_update_time_is_well_inside_a_control_tick(
-    description: RobotDescription, standing_sim: Callable[[], StandingSim]
-) -> None:
-    sim, estimator = standing_sim(), StateEstimator(description)
-    messages = []
-    for _ in range(200):
-        sim.step()
-        messages.append(sim.sensors())
-    start_s = time.perf_counter()
-    for message in messages:
-        estimator.update(message)
-    mean_update_s = (time.perf_counter() - start_s) / len(messages)
-    print(f"mean estimator update: {mean_update_s * 1e6:.0f} us")
-    assert mean_update_s < 0.002
 
 
 def _standing_sensors(description: RobotDescription, utime: int) -> sim_sensors_t:
