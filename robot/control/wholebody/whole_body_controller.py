@@ -11,11 +11,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from robot.control.wholebody.body_part_targets import (
-    BodyPartTargets,
-    PoseTarget,
-    standing_targets,
-)
+from robot.command_api.body_part_targets import BodyPartTargets, PoseTarget, standing_targets
 from robot.control.wholebody.capture_point_planner import CapturePointReference
 from robot.control.wholebody.contact_basis import sole_wrench_basis
 from robot.control.wholebody.controller_errors import QpFailedError
@@ -40,7 +36,7 @@ from robot.control.wholebody.support_polygon import convex_hull, project_into, s
 from robot.control.wholebody.walking_state_machine import WalkingStateMachine, WalkingTargets
 from robot.control.wholebody.whole_body_model import GRAVITY_M_PER_S2, WholeBodyModel
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import yaw_of
+from robot.state.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -342,15 +338,9 @@ class WholeBodyController:
         return np.asarray(mid.act(targets.pelvis_offset.translation)[:2], dtype=float)
 
     @staticmethod
-    def _mid_feet_rotation(soles: dict[str, pin.SE3]) -> FloatArray:
-        yaw_left, yaw_right = yaw_of(soles["LEFT"].rotation), yaw_of(soles["RIGHT"].rotation)
-        yaw = yaw_left + 0.5 * math.remainder(yaw_right - yaw_left, 2.0 * math.pi)
-        cos, sin = math.cos(yaw), math.sin(yaw)
-        return np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
-
-    def _mid_feet(self, soles: dict[str, pin.SE3]) -> pin.SE3:
-        middle = 0.5 * (soles["LEFT"].translation + soles["RIGHT"].translation)
-        return pin.SE3(self._mid_feet_rotation(soles), middle)
+    def _mid_feet(soles: dict[str, pin.SE3]) -> pin.SE3:
+        # the stack's one MidFeetZUp; only its heading and horizontal position are used here
+        return mid_feet_z_up(soles["LEFT"], soles["RIGHT"])
 
     def _balance(
         self,
@@ -518,7 +508,7 @@ class WholeBodyController:
         feet = dict(soles)
         if walking.swing is not None and walking.swing_side is not None:
             feet[walking.swing_side] = walking.swing.pose
-        return self._mid_feet_rotation(feet)
+        return mid_feet_z_up(feet["LEFT"], feet["RIGHT"]).rotation
 
     def _joint_tasks(self, state: RobotState, targets: BodyPartTargets) -> list[JointTask]:
         c = self._task_constants()
