@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import signal
 import sys
@@ -26,6 +27,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rate", type=float, default=30.0, help="sync rate [Hz]")
     parser.add_argument("--duration", type=float, help="stop after this many seconds")
     parser.add_argument(
+        "--events",
+        type=Path,
+        metavar="FILE",
+        help="also write each leaf event to FILE as a JSON line (robot time, event, path)",
+    )
+    parser.add_argument(
+        "--automatic-after",
+        type=float,
+        metavar="SECONDS",
+        help="turn automatic execution on at this robot time (default: an operator does)",
+    )
+    parser.add_argument(
         "--dry-run",
         action="store_true",
         help="load and check the tree, print it, and exit without LCM",
@@ -47,10 +60,18 @@ def main(argv: list[str] | None = None) -> int:
     except LcmUnavailableError as error:
         print(f"behavior: {error}", file=sys.stderr)
         return 1
-    host = BehaviorHost(lc, loaded.root, rate_hz=args.rate)
-    signal.signal(signal.SIGTERM, lambda *_: host.stop())
-    signal.signal(signal.SIGINT, lambda *_: host.stop())
-    host.run(args.duration)
+    with contextlib.ExitStack() as stack:
+        events = stack.enter_context(args.events.open("w")) if args.events else None
+        host = BehaviorHost(
+            lc,
+            loaded.root,
+            rate_hz=args.rate,
+            event_log=events,
+            automatic_after_s=args.automatic_after,
+        )
+        signal.signal(signal.SIGTERM, lambda *_: host.stop())
+        signal.signal(signal.SIGINT, lambda *_: host.stop())
+        host.run(args.duration)
     return 0
 
 

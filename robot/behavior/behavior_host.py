@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import time
-from typing import Any
+from typing import IO, Any
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
@@ -36,9 +37,21 @@ class BehaviorHost:
         lc: the LCM handle.
         root: the tree to host.
         rate_hz: sync rate.
+        event_log: where each leaf event also goes as one JSON line (robot time, event, the
+            leaf's path, and a failed leaf's last log message), for harnesses and logs; also
+            ``finished`` (every leaf ran) and ``stopped`` (a failure ended automatic execution).
+        automatic_after_s: turn automatic execution on once robot time (from ROBOT_STATE)
+            reaches this [s]; None leaves it to operators.
     """
 
-    def __init__(self, lc: Any, root: NodeDefinition, rate_hz: float = SYNC_RATE_HZ) -> None:
+    def __init__(
+        self,
+        lc: Any,
+        root: NodeDefinition,
+        rate_hz: float = SYNC_RATE_HZ,
+        event_log: IO[str] | None = None,
+        automatic_after_s: float | None = None,
+    ) -> None:
         self.clock = RobotClock(lc)
         self.replica = TreeReplica(ReplicaRole.ROBOT, now_s=self.clock.now_s())
         self.replica.replace_root(root)
@@ -53,6 +66,10 @@ class BehaviorHost:
         self.lc = lc
         self.progress: list[tuple[float, str, str]] = []
         self.heartbeat = HeartbeatPublisher(lc, "behavior", rate_hz)
+        self.event_log = event_log
+        self.automatic_after_s = automatic_after_s
+        self._was_automatic = False
+        self._finished_logged = False
         self.stopped = False
 
     def _update_frames(self, state: Any) -> None:
@@ -67,6 +84,13 @@ class BehaviorHost:
         if self.executor is None or self.executor.tree is not tree:
             self.executor = RootExecutor(tree, replica.control)
         self.context.now_s = replica.now_s
+        if (
+            self.automatic_after_s is not None
+            and self.clock.from_robot_state
+            and replica.now_s >= self.automatic_after_s
+        ):
+            replica.set_execution("automaticExecution", True)
+            self.automatic_after_s = None
         self.context.preview = bool(replica.control.preview_mode)
         self.feedback.fill(self.context)
         self.ai2r_inbox.fill(self.context)
@@ -78,9 +102,27 @@ class BehaviorHost:
             path = tree.path_of(leaf) if leaf.id in tree else leaf.name
             self.progress.append((replica.now_s, event, path))
             LOG.info("%s %s", event, path)
+            message = ""
             if event == "failed" and leaf.recent_log_messages:
-                LOG.info("  %s", leaf.recent_log_messages[-1]["message"])
+                message = str(leaf.recent_log_messages[-1]["message"])
+                LOG.info("  %s", message)
+            record = {"time_s": replica.now_s, "event": event, "path": path}
+            if message:
+                record["message"] = message
+            self._log_event(record)
         self.executor.events.clear()
+        automatic = bool(replica.control.automatic_execution)
+        if self.executor.finished and not self._finished_logged:
+            self._finished_logged = True
+            self._log_event({"time_s": replica.now_s, "event": "finished", "path": "/"})
+        elif self._was_automatic and not automatic and not self.executor.finished:
+            self._log_event({"time_s": replica.now_s, "event": "stopped", "path": "/"})
+        self._was_automatic = automatic
+
+    def _log_event(self, record: dict[str, Any]) -> None:
+        if self.event_log is not None:
+            self.event_log.write(json.dumps(record) + "\n")
+            self.event_log.flush()
 
     def stop(self) -> None:
         """Make ``run`` return after the current tick."""

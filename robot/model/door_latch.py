@@ -4,16 +4,21 @@ The door world holds its panel closed with the MuJoCo equality ``door_latch`` (d
 its closed angle), active at load. MuJoCo has no latch element, so each physics step the sim calls
 ``next_latch_engaged`` with the lever and hinge angles and writes the result to
 ``data.eq_active[door_latch]``. The release angle is in the world's custom numeric
-``door_lever_release_angle_rad``.
+``door_lever_release_angle_rad``. The panel's angle at reset is in ``door_start_angle_rad``
+(0: closed, latched); a door that starts open starts unlatched.
 """
 
 from __future__ import annotations
+
+import math
 
 DOOR_HINGE_JOINT = "door_hinge"
 DOOR_LEVER_JOINT = "door_lever_hinge"
 DOOR_LATCH_EQUALITY = "door_latch"
 DOOR_LEVER_RELEASE_ANGLE_NUMERIC = "door_lever_release_angle_rad"
 DOOR_LEVER_RELEASE_ANGLE_RAD = 0.45
+DOOR_START_ANGLE_NUMERIC = "door_start_angle_rad"
+DOOR_OPEN_LIMIT_RAD = math.radians(100.0)
 DOOR_CLOSED_TOLERANCE_RAD = 0.02
 
 

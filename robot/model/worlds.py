@@ -17,12 +17,27 @@ from typing import Any
 
 import numpy as np
 
+from robot.model.door_geometry import (
+    DOOR_HEIGHT_M,
+    FRAME_DEPTH_M,
+    LEVER_LENGTH_M,
+    LEVER_STANDOFF_M,
+    PANEL_GAP_M,
+    PANEL_THICKNESS_M,
+    POST_WIDTH_M,
+    STOP_LIP_M,
+    door_layout,
+    hinge_sign,
+    opening_sign,
+)
 from robot.model.door_latch import (
     DOOR_HINGE_JOINT,
     DOOR_LATCH_EQUALITY,
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
     DOOR_LEVER_RELEASE_ANGLE_RAD,
+    DOOR_OPEN_LIMIT_RAD,
+    DOOR_START_ANGLE_NUMERIC,
 )
 from robot.model.model_errors import RobotModelError, UnknownNameError
 from robot.model.robot_description import HUMANOID_MJCF_PATH
@@ -80,16 +95,27 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
     hinge = _choice(params, "hinge", ("LEFT", "RIGHT"))
     opening = _choice(params, "opening", ("PUSH", "PULL"))
     width_m = _positive(params, "width_m")
+    lever_height_m = _positive(params, "lever_height_m")
+    friction_nm = float(params["hinge_friction_nm"])
+    if friction_nm < 0.0:
+        raise RobotModelError(f"hinge_friction_nm={friction_nm!r}; expected 0 or more")
+    start_open_rad = math.radians(float(params["start_open_deg"]))
+    if not 0.0 <= start_open_rad <= DOOR_OPEN_LIMIT_RAD:
+        raise RobotModelError(
+            f"start_open_deg={params['start_open_deg']!r}; expected 0 to "
+            f"{math.degrees(DOOR_OPEN_LIMIT_RAD):g}"
+        )
     jitter_m = float(params["pose_jitter_m"])
     jitter_rad = math.radians(float(params["yaw_jitter_deg"]))
+    layout = door_layout(hinge, opening, width_m, lever_height_m)
     # h: the hinge side in y (robot's left is +y); o: the opening direction in x (away is +x)
-    h = 1.0 if hinge == "LEFT" else -1.0
-    o = 1.0 if opening == "PUSH" else -1.0
+    h, o = hinge_sign(hinge), opening_sign(opening)
     x_m = float(params["distance_m"]) + rng.uniform(-jitter_m, jitter_m)
-    y_m = rng.uniform(-jitter_m, jitter_m)
-    yaw_rad = rng.uniform(-jitter_rad, jitter_rad)
+    y_m = float(params["lateral_m"]) + rng.uniform(-jitter_m, jitter_m)
+    yaw_rad = math.radians(float(params["yaw_deg"])) + rng.uniform(-jitter_rad, jitter_rad)
 
-    height_m, depth_m, post_m, thick_m, gap_m = 2.05, 0.12, 0.10, 0.04, 0.005
+    height_m, depth_m, post_m = DOOR_HEIGHT_M, FRAME_DEPTH_M, POST_WIDTH_M
+    thick_m, gap_m = PANEL_THICKNESS_M, PANEL_GAP_M
     frame = ET.SubElement(
         root.find("worldbody"),  # type: ignore[arg-type]
         "body",
@@ -115,10 +141,9 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
     )
     # The panel sits flush with the face it opens towards; the stop fills the rest of the depth
     # on the other face, so the push side shows a recess and the door cannot swing through.
-    panel_x = o * (depth_m / 2 - thick_m / 2)
     stop_depth_m = depth_m - thick_m - gap_m
     stop_x = -o * (depth_m / 2 - stop_depth_m / 2)
-    lip_m = 0.015
+    lip_m = STOP_LIP_M
     for side, sy in (("left", 1.0), ("right", -1.0)):
         _geom(
             frame,
@@ -140,11 +165,8 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
     # The hinge axis runs along the panel's edge on its opening face, so it clears the jamb.
     # MuJoCo skips parent-child contacts, so the panel never touches its frame: the hinge's
     # lower limit is the stop, and the stop geoms are there for perception.
-    panel_width_m = width_m - 2 * gap_m
-    hinge_x = o * depth_m / 2
-    panel = ET.SubElement(
-        frame, "body", {"name": "door_panel", "pos": _f(hinge_x, h * (width_m / 2 - gap_m), 0.0)}
-    )
+    panel_width_m = layout.panel_width_m
+    panel = ET.SubElement(frame, "body", {"name": "door_panel", "pos": _f(*layout.hinge_in_frame)})
     ET.SubElement(
         panel,
         "joint",
@@ -152,29 +174,29 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "name": DOOR_HINGE_JOINT,
             "type": "hinge",
             "axis": _f(0.0, 0.0, o * h),
-            "range": _f(0.0, math.radians(100.0)),
+            "range": _f(0.0, DOOR_OPEN_LIMIT_RAD),
             "limited": "true",
             "stiffness": str(_positive(params, "closing_stiffness_nm_per_rad")),
             "springref": "0",
             "damping": "8",
-            "frictionloss": "0.5",
+            "frictionloss": f"{friction_nm:.6g}",
             "armature": "0.1",
         },
     )
-    panel_cx = panel_x - hinge_x
     _geom(
         panel,
         "door_panel",
         type="box",
         mass="20",
         size=_f(thick_m / 2, panel_width_m / 2, (height_m - 2 * gap_m) / 2),
-        pos=_f(panel_cx, -h * panel_width_m / 2, height_m / 2),
+        pos=_f(*layout.panel_center_in_panel),
         rgba="0.8 0.75 0.6 1",
     )
 
-    # lever on both faces, pivot 7 cm from the free edge at 1 m; its arm points to the hinge
-    pivot_y = -h * (panel_width_m - 0.07)
-    lever = ET.SubElement(panel, "body", {"name": "door_lever", "pos": _f(panel_cx, pivot_y, 1.0)})
+    # lever on both faces, its pivot near the free edge; its arm points to the hinge
+    lever = ET.SubElement(
+        panel, "body", {"name": "door_lever", "pos": _f(*layout.lever_pivot_in_panel)}
+    )
     ET.SubElement(
         lever,
         "joint",
@@ -190,7 +212,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "armature": "0.001",
         },
     )
-    reach_m = thick_m / 2 + 0.06
+    reach_m = thick_m / 2 + LEVER_STANDOFF_M
     metal = {"rgba": "0.75 0.75 0.8 1", "mass": "0.1"}
     _geom(
         lever,
@@ -205,7 +227,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
         "door_lever",
         type="capsule",
         size="0.012",
-        fromto=_f(-reach_m, 0.0, 0.0, -reach_m, h * 0.12, 0.0),
+        fromto=_f(-reach_m, 0.0, 0.0, -reach_m, h * LEVER_LENGTH_M, 0.0),
         **metal,
     )
     _geom(
@@ -213,11 +235,11 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
         "door_lever_back",
         type="capsule",
         size="0.012",
-        fromto=_f(reach_m, 0.0, 0.0, reach_m, h * 0.12, 0.0),
+        fromto=_f(reach_m, 0.0, 0.0, reach_m, h * LEVER_LENGTH_M, 0.0),
         **metal,
     )
     ET.SubElement(
-        lever, "site", {"name": "door_handle", "pos": _f(-reach_m, h * 0.08, 0.0), "size": "0.01"}
+        lever, "site", {"name": "door_handle", "pos": _f(*layout.handle_in_lever), "size": "0.01"}
     )
 
     equality = _section(root, "equality")
@@ -239,6 +261,9 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "name": DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
             "data": str(DOOR_LEVER_RELEASE_ANGLE_RAD),
         },
+    )
+    ET.SubElement(
+        custom, "numeric", {"name": DOOR_START_ANGLE_NUMERIC, "data": f"{start_open_rad:.9g}"}
     )
 
 
@@ -322,10 +347,15 @@ WORLDS: Mapping[str, _WorldSpec] = MappingProxyType(
                 "hinge": "LEFT",
                 "opening": "PUSH",
                 "distance_m": 1.5,
+                "lateral_m": 0.0,
+                "yaw_deg": 0.0,
                 "width_m": 0.9,
+                "lever_height_m": 1.0,
                 "pose_jitter_m": 0.03,
                 "yaw_jitter_deg": 3.0,
                 "closing_stiffness_nm_per_rad": 10.0,
+                "hinge_friction_nm": 0.5,
+                "start_open_deg": 0.0,
             },
             "a latched, spring-closed lever door across the robot's path",
         ),
@@ -357,8 +387,10 @@ def build_world(
     """The MJCF text of a world with the humanoid merged in.
 
     Worlds: ``flat`` (friction); ``door`` (hinge LEFT|RIGHT as seen by the robot, opening
-    PUSH|PULL, distance_m to the door plane, width_m, pose_jitter_m and yaw_jitter_deg drawn from
-    the seed, closing_stiffness_nm_per_rad); ``table`` (height_m, distance_m, lateral_m, yaw_deg,
+    PUSH|PULL, the door frame at distance_m ahead, lateral_m to the left and turned yaw_deg, each
+    moved further by pose_jitter_m and yaw_jitter_deg drawn from the seed; width_m,
+    lever_height_m, closing_stiffness_nm_per_rad, hinge_friction_nm, start_open_deg: the panel's
+    angle at reset, 0 closed and latched); ``table`` (height_m, distance_m, lateral_m, yaw_deg,
     with_objects; object placement drawn from the seed). The door's latch is an equality the sim
     toggles, see ``robot.model.door_latch``.
 

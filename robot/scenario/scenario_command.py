@@ -13,6 +13,8 @@ import shutil
 import sys
 
 from robot.scenario.behavior_scenario import BEHAVIOR_STACK, BehaviorScenario
+from robot.scenario.door_scenario import DOOR_STACK
+from robot.scenario.door_scenario_runner import DoorScenarioRunner
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_registry import SCENARIOS, scenario
@@ -134,6 +136,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if definition.stack == BEHAVIOR_STACK:
             result = BehaviorScenario(definition, params, strings, seed=args.seed).run()
+        elif definition.stack == DOOR_STACK:
+            result = DoorScenarioRunner(definition, params, strings, seed=args.seed).run()
         else:
             result = ScenarioRunner(definition, params, seed=args.seed).run()
     except ScenarioError as error:

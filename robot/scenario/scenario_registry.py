@@ -12,6 +12,7 @@ from robot.scenario.controller_scenarios import (
     stand_commands,
     walk_commands,
 )
+from robot.scenario.door_scenario import DOOR_SCENARIO
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import UnknownScenarioError
 
@@ -186,6 +187,7 @@ SCENARIOS: Mapping[str, ScenarioDefinition] = MappingProxyType(
             ),
         ),
         "behavior": BEHAVIOR_SCENARIO,
+        "door": DOOR_SCENARIO,
     }
 )
 

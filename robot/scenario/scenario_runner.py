@@ -221,13 +221,7 @@ class ScenarioRunner:
     def run(self) -> ScenarioResult:
         """Runs the scenario to its end (or failure) and stops every child."""
         start_s = time.monotonic()
-        error = ""
-        try:
-            self._run()
-        except ScenarioError as failure:
-            error = str(failure)
-        finally:
-            self.stop_children()
+        error = self._run_then_stop()
         metrics = self.metrics.summary()
         if self.push_sent_at_s is not None:
             metrics["push_sent_at_s"] = self.push_sent_at_s
@@ -254,6 +248,50 @@ class ScenarioRunner:
         )
         self._logs.cleanup()
         return result
+
+    def _run_then_stop(self) -> str:
+        """Runs ``_run`` and stops every child; returns why the run could not go on, or ""."""
+        try:
+            self._run()
+        except ScenarioError as failure:
+            return str(failure)
+        finally:
+            self.stop_children()
+        return ""
+
+    def _check_progress(self, progress: tuple[float, int | None]) -> tuple[float, int | None]:
+        """Raises when ground truth stalled or a child died; returns the progress mark."""
+        progress_s, progress_utime = progress
+        if self.metrics.last_truth_utime != progress_utime:
+            progress_s, progress_utime = time.monotonic(), self.metrics.last_truth_utime
+        elif time.monotonic() - progress_s > STALL_TIMEOUT_S:
+            raise ScenarioError(
+                f"no ground-truth progress for {STALL_TIMEOUT_S:g} s at robot time "
+                f"{self.metrics.robot_time_s:.3f} s{self._dead_children()}"
+            )
+        if any(not child.running() for child in self.children):
+            raise ScenarioError(f"a child exited during the run{self._dead_children()}")
+        return progress_s, progress_utime
+
+    def _start_sim(self, world: str, world_params: Mapping[str, Any]) -> None:
+        """Starts the lockstep sim on a world (no camera) and notes when."""
+        params = [
+            arg for key, value in world_params.items() for arg in ("--param", f"{key}={value}")
+        ]
+        self._start(
+            "sim",
+            "robot.sim.sim_process",
+            "--world",
+            world,
+            "--seed",
+            str(self.seed),
+            *params,
+            "--camera-rate",
+            "0",
+            "--command-timeout",
+            str(SIM_COMMAND_TIMEOUT_S),
+        )
+        self.sim_started_s = time.monotonic()
 
     def _run(self) -> None:
         lc = open_lcm(self.url)
@@ -291,37 +329,16 @@ class ScenarioRunner:
         estimator = self._start("estimator", "robot.estimation.estimator_process")
         self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
         self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
-        self._start(
-            "sim",
-            "robot.sim.sim_process",
-            "--world",
-            "flat",
-            "--seed",
-            str(self.seed),
-            "--camera-rate",
-            "0",
-            "--command-timeout",
-            str(SIM_COMMAND_TIMEOUT_S),
-        )
-        self.sim_started_s = time.monotonic()
+        self._start_sim("flat", {})
         push = self.definition.push(self.params)
-        progress_s, progress_utime = time.monotonic(), metrics.last_truth_utime
+        progress = (time.monotonic(), metrics.last_truth_utime)
         while metrics.last_truth_utime is None or metrics.last_truth_utime < duration_utime:
             lc.handle_timeout(HANDLE_TIMEOUT_MS)
             if push is not None and self.push_sent_at_s is None:
                 if metrics.robot_time_s >= push.time_s:
                     self._send_push(lc, push)
             self._send_commands(lc)
-            if metrics.last_truth_utime != progress_utime:
-                progress_s, progress_utime = time.monotonic(), metrics.last_truth_utime
-            elif time.monotonic() - progress_s > STALL_TIMEOUT_S:
-                raise ScenarioError(
-                    f"no ground-truth progress for {STALL_TIMEOUT_S:g} s at robot time "
-                    f"{metrics.robot_time_s:.3f} s{self._dead_children()}"
-                )
-            dead = [child for child in self.children if not child.running()]
-            if dead:
-                raise ScenarioError(f"a child exited during the run{self._dead_children()}")
+            progress = self._check_progress(progress)
         drain_end_s = time.monotonic() + DRAIN_S
         while time.monotonic() < drain_end_s:
             lc.handle_timeout(HANDLE_TIMEOUT_MS)

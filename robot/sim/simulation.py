@@ -17,6 +17,7 @@ from robot.model.door_latch import (
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
     DOOR_LEVER_RELEASE_ANGLE_RAD,
+    DOOR_START_ANGLE_NUMERIC,
     next_latch_engaged,
 )
 from robot.model.model_errors import UnknownNameError
@@ -70,7 +71,8 @@ class Simulation:
     does not name get no torque) and is held until the next: every physics step recomputes
     ``torque + kp (position - q) + kd (velocity - qd)`` from the current state and clamps it to
     the motor's force range. The door world's latch rule (``robot.model.door_latch``) runs before
-    every physics step.
+    every physics step; a reset puts its panel at the world's start angle, latched only when
+    closed.
 
     Args:
         world: the world name, see ``robot.model.worlds.build_world``.
@@ -166,6 +168,14 @@ class Simulation:
             0.0,
         )
         qpos[self._qpos_adr] = self.description.standing_posture
+        if self._latch is not None:
+            eq_id, hinge_adr, _, _ = self._latch
+            numeric = mujoco.mj_name2id(
+                self.model, mujoco.mjtObj.mjOBJ_NUMERIC, DOOR_START_ANGLE_NUMERIC
+            )
+            if numeric >= 0:
+                qpos[hinge_adr] = float(self.model.numeric_data[self.model.numeric_adr[numeric]])
+            self.data.eq_active[eq_id] = next_latch_engaged(False, 0.0, float(qpos[hinge_adr]))
         self.tick = 0
         self._pushes: list[Push] = []
         self._torque_nm = np.zeros(self.model.nu)

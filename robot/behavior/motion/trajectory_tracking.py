@@ -104,6 +104,18 @@ def authored_pose(record: Mapping[str, Any]) -> Pose3D:
     )
 
 
+def pose_record(pose: Pose3D) -> dict[str, float]:
+    """The POSE record (metres and degrees) of a Pose3D, as definitions and scene objects hold."""
+    return {
+        "x": pose.x,
+        "y": pose.y,
+        "z": pose.z,
+        "yawInDegrees": pose.yaw_deg,
+        "pitchInDegrees": pose.pitch_deg,
+        "rollInDegrees": pose.roll_deg,
+    }
+
+
 def resolve_in_world(
     context: ExecutionContext, record: Mapping[str, Any], parent_frame_name: str
 ) -> pin.SE3:

@@ -19,6 +19,7 @@ from lcmtypes import channels, perception_config_t
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.behavior.motion.trajectory_tracking import authored_pose, pose_record
 
 COMPOSITE = ("APPROACH_FRAME", "HYBRID_FRAME")
 WORLD = "World"
@@ -99,7 +100,9 @@ class SceneActionExecutor(ActionExecutor):
                 )
                 return ActionOutcome.FAILED
             return ActionOutcome.RUNNING
-        self._put_frame(context, name, str(item.parent_frame_name), _pose(item.pose).to_se3())
+        self._put_frame(
+            context, name, str(item.parent_frame_name), authored_pose(item.pose).to_se3()
+        )
         self.state.object_established = True
         return ActionOutcome.SUCCEEDED
 
@@ -153,7 +156,7 @@ class SceneActionExecutor(ActionExecutor):
                 name,
                 object_type=spec["objectType"],
                 parent_frame_name=WORLD,
-                pose=_record(pose),
+                pose=pose_record(pose),
                 is_established=True,
             )
         self.state.object_established = True
@@ -170,25 +173,3 @@ class SceneActionExecutor(ActionExecutor):
             scene.remove(name)
         if context.frames.has(name):
             context.frames.remove(name, recursive=True)
-
-
-def _pose(record: Mapping[str, float]) -> Pose3D:
-    return Pose3D(
-        record["x"],
-        record["y"],
-        record["z"],
-        record["yawInDegrees"],
-        record["pitchInDegrees"],
-        record["rollInDegrees"],
-    )
-
-
-def _record(pose: Pose3D) -> dict[str, float]:
-    return {
-        "x": pose.x,
-        "y": pose.y,
-        "z": pose.z,
-        "yawInDegrees": pose.yaw_deg,
-        "pitchInDegrees": pose.pitch_deg,
-        "rollInDegrees": pose.roll_deg,
-    }

@@ -51,7 +51,9 @@ def test_unknown_world_lists_the_known_ones() -> None:
 
 
 def test_unknown_parameter_lists_the_valid_ones() -> None:
-    with pytest.raises(UnknownNameError, match="parameter of world 'door'.*hinge, opening"):
+    with pytest.raises(
+        UnknownNameError, match="parameter of world 'door'.*did you mean 'hinge'.*opening"
+    ):
         build_world("door", hnge="LEFT")
     assert "height_m" in world_parameters("table")
 
@@ -178,3 +180,35 @@ def test_table_without_objects(with_objects: object) -> None:
 def test_parameters_given_as_text_are_parsed() -> None:
     model = _load("door", hinge="right", opening="pull", width_m="1.0")
     assert model.geom("door_panel").size[1] == pytest.approx(0.495)
+
+
+def test_door_placement_lever_height_and_hinge_friction_follow_the_parameters() -> None:
+    model = _load(
+        "door",
+        hinge="RIGHT",
+        distance_m=2.4,
+        lateral_m=-0.12,
+        yaw_deg=8.0,
+        pose_jitter_m=0.0,
+        yaw_jitter_deg=0.0,
+        lever_height_m=1.08,
+        hinge_friction_nm=1.5,
+    )
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    frame = model.body("door_frame").id
+    assert np.allclose(data.xpos[frame][:2], (2.4, -0.12))
+    assert np.degrees(np.arctan2(data.xmat[frame][3], data.xmat[frame][0])) == pytest.approx(
+        8.0, abs=1e-3
+    )
+    assert data.xpos[model.body("door_lever").id][2] == pytest.approx(1.08)
+    assert model.dof_frictionloss[model.joint(DOOR_HINGE_JOINT).dofadr[0]] == pytest.approx(1.5)
+
+
+def test_door_start_angle_is_checked_and_kept_in_the_model() -> None:
+    model = _load("door", start_open_deg=30.0)
+    assert model.numeric("door_start_angle_rad").data[0] == pytest.approx(np.radians(30.0))
+    with pytest.raises(RobotModelError, match="start_open_deg"):
+        build_world("door", start_open_deg=120.0)
+    with pytest.raises(RobotModelError, match="hinge_friction_nm"):
+        build_world("door", hinge_friction_nm=-1.0)

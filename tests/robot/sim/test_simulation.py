@@ -174,3 +174,12 @@ def test_the_latch_holds_the_door_until_the_lever_is_turned(
     assert sim.joint_position(DOOR_HINGE_JOINT) > 0.2
     truth = sim.ground_truth_message()
     assert DOOR_HINGE_JOINT in truth.world_joint_names
+
+
+def test_a_door_that_starts_open_starts_unlatched_and_a_closed_one_latched() -> None:
+    sim = Simulation("door", seed=1, start_open_deg=25.0)
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(np.radians(25.0))
+    assert sim.latch_engaged is False
+    sim.reset()
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(np.radians(25.0))
+    assert Simulation("door", seed=1).latch_engaged is True

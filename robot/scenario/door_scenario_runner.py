@@ -1,0 +1,249 @@
+"""Runs the door scenario: sim, estimator, controller and behavior as processes, judged by truth."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lcmtypes import (
+    channels,
+    controller_mode_t,
+    controller_status_t,
+    ground_truth_t,
+    sim_sensors_t,
+)
+from lcmtypes.connection import open_lcm
+from robot.scenario.door_scenario import DOOR_TREE, door_world_parameters, draw_door
+from robot.scenario.door_traversal_judge import DoorTraversalJudge
+from robot.scenario.scenario_definition import ScenarioDefinition
+from robot.scenario.scenario_errors import ScenarioError
+from robot.scenario.scenario_runner import (
+    HANDLE_TIMEOUT_MS,
+    ScenarioResult,
+    ScenarioRunner,
+)
+
+BRANCHES = {
+    "door/LeftPushDoor.json": "LEFT_PUSH",
+    "door/LeftPullDoor.json": "LEFT_PULL",
+    "door/RightPushDoor.json": "RIGHT_PUSH",
+    "door/RightPullDoor.json": "RIGHT_PULL",
+}
+STOPPED_GRACE_S = 2.0
+"""Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
+EVENTS_PERIOD_S = 0.5
+"""Wall time between looks at the behavior's event file [s]."""
+WRIST_BASELINE_SAMPLES = 200
+"""Sensor ticks at the start whose mean wrist force counts as the hand's own weight."""
+
+
+def _norm(vector: Any) -> float:
+    return float(math.sqrt(vector.x**2 + vector.y**2 + vector.z**2))
+
+
+class DoorScenarioRunner(ScenarioRunner):
+    """The door scenario on separate processes over loopback multicast, in lockstep.
+
+    The controller, the estimator and the behavior host (``bin/behavior`` with automatic
+    execution from ``settle_s``; with ``detector=ground_truth_scene`` the development harness
+    ``robot.scenario.ground_truth_behavior_process``) start first, then the lockstep sim on the
+    door world drawn from the seed. Success is ``DoorTraversalJudge``'s: the pelvis through the
+    doorway, 0.5 m past the door plane and standing, within ``duration_s``, nothing fell and
+    the controller never damped. The behavior's leaf events say which branch it acted on, which
+    leaves failed (with their last message) and how many failures its fallbacks caught.
+
+    Args:
+        definition: ``DOOR_SCENARIO``.
+        params: its checked numeric parameters.
+        strings: hinge, opening, detector.
+        seed: the seed of the door's draws.
+    """
+
+    def __init__(
+        self,
+        definition: ScenarioDefinition,
+        params: Mapping[str, float],
+        strings: Mapping[str, str],
+        *,
+        seed: int = 0,
+    ) -> None:
+        super().__init__(definition, params, seed=seed)
+        self.strings = dict(strings)
+        self.drawn = draw_door(seed, params)
+        self.world = door_world_parameters(self.drawn, strings, params["start_open_deg"])
+        self.judge = DoorTraversalJudge(self.drawn["width_m"], params["min_pelvis_height_m"])
+        self.events_path = Path(self._logs.name) / "events.jsonl"
+        self.wrist_baseline_n: dict[str, list[float]] = {"left": [], "right": []}
+        self.max_hand_force_n = 0.0
+        self.controller_mode_reason = ""
+
+    def _behavior_command(self) -> tuple[str, list[str]]:
+        args = [DOOR_TREE, "--events", str(self.events_path)]
+        args += ["--automatic-after", f"{self.params['settle_s']:g}"]
+        detector = self.strings["detector"]
+        if detector == "ground_truth_scene":
+            door = {
+                key: self.world[key] for key in ("hinge", "opening", "width_m", "lever_height_m")
+            }
+            if self.params["miss_first_grasp"]:
+                door["miss_first_grasp_m"] = 0.06
+            for key, value in door.items():
+                args += ["--door", f"{key}={value}"]
+            return "robot.scenario.ground_truth_behavior_process", args
+        if self.params["miss_first_grasp"]:
+            raise ScenarioError("miss_first_grasp needs detector=ground_truth_scene for now")
+        raise ScenarioError(
+            f"detector={detector!r} needs the perception process (bin/perception), which is not "
+            "on this branch yet; detector=ground_truth_scene runs the door with objects from "
+            "ground truth (a development aid)"
+        )
+
+    def _on_sensors(self, data: bytes) -> None:
+        sensors = sim_sensors_t.decode(data)
+        for side in ("left", "right"):
+            force_n = _norm(getattr(sensors, f"{side}_wrist_wrench").force)
+            baseline = self.wrist_baseline_n[side]
+            if len(baseline) < WRIST_BASELINE_SAMPLES:
+                baseline.append(force_n)
+                continue
+            self.max_hand_force_n = max(self.max_hand_force_n, force_n - float(np.mean(baseline)))
+
+    def _events(self) -> list[dict[str, Any]]:
+        if not self.events_path.exists():
+            return []
+        lines = self.events_path.read_text().splitlines()
+        return [json.loads(line) for line in lines if line.strip()]
+
+    def run(self) -> ScenarioResult:
+        """Runs the traversal to success, a stop, a fall or ``duration_s``, then stops all."""
+        start_s = time.monotonic()
+        error = self._run_then_stop()
+        events = self._events()
+        self._logs.cleanup()
+        return self._result(events, error, time.monotonic() - start_s)
+
+    def _result(self, events: list[dict[str, Any]], error: str, wall_s: float) -> ScenarioResult:
+        judge = self.judge
+        started = [e for e in events if e["event"] == "started"]
+        branch = next(
+            (
+                kind
+                for e in started
+                for name, kind in BRANCHES.items()
+                if f"/{name}/" in e["path"] or e["path"].endswith(f"/{name}")
+            ),
+            "NONE",
+        )
+        failures = [e for e in events if e["event"] == "failed"]
+        # a failure is caught when execution went on: a later leaf started
+        caught = [
+            i
+            for i, e in enumerate(events)
+            if e["event"] == "failed" and any(s["event"] == "started" for s in events[i + 1 :])
+        ]
+        expected = f"{self.world['hinge']}_{self.world['opening']}"
+        rtf = 0.0
+        if self.sim_started_s is not None:
+            sim_wall_s = time.monotonic() - self.sim_started_s
+            rtf = judge.robot_time_s / sim_wall_s if sim_wall_s > 0 else 0.0
+        metrics = {
+            "robot_time_s": judge.robot_time_s,
+            "door_type_correct": float(branch == expected),
+            "retries": float(len(caught)),
+            "leaf_failures": float(len(failures)),
+            "max_hand_force_n": self.max_hand_force_n,
+            "fell": float(judge.fell),
+            "real_time_factor": rtf,
+            "pelvis_height_min_m": judge.pelvis_height_min_m,
+            "pelvis_past_door_plane_m": judge.beyond_m,
+            "controller_damping": float(bool(self.damping_reason)),
+        }
+        if self.damping_reason and not error:
+            error = f"the controller entered damping: {self.damping_reason}"
+        if not judge.succeeded and not error:
+            stopped = next((e for e in events if e["event"] in ("stopped", "finished")), None)
+            if stopped is not None:
+                error = f"the behavior {stopped['event']} at {stopped['time_s']:.1f} s robot time"
+            else:
+                error = f"not through the door after {judge.robot_time_s:.1f} s of robot time"
+        params: dict[str, float | str] = {
+            **self.strings,
+            "seed": float(self.seed),
+            **{k: v for k, v in self.params.items() if not math.isnan(v)},
+            **self.drawn,
+            "branch": branch,
+        }
+        return ScenarioResult(
+            scenario=self.definition.name,
+            params=params,
+            success=judge.succeeded and not error,
+            fell=judge.fell,
+            metrics=metrics,
+            robot_time_s=judge.robot_time_s,
+            wall_time_s=wall_s,
+            error=error,
+            child_pids=[child.popen.pid for child in self.children],
+            failures=[
+                f"{e['path']} at {e['time_s']:.1f} s: {e.get('message', '')}".rstrip(": ")
+                for e in failures
+            ],
+        )
+
+    def _run(self) -> None:
+        lc = open_lcm(self.url)
+        judge = self.judge
+        duration_s = self.params["duration_s"]
+
+        def on_truth(_: str, data: bytes) -> None:
+            truth = ground_truth_t.decode(data)
+            if truth.utime * 1e-6 <= duration_s:
+                judge.add(truth)
+                self.metrics.last_truth_utime = truth.utime
+
+        def on_status(_: str, data: bytes) -> None:
+            status = controller_status_t.decode(data)
+            if status.mode == controller_mode_t.DAMPING and not self.damping_reason:
+                self.damping_reason = status.mode_reason
+
+        lc.subscribe(channels.GROUND_TRUTH, on_truth)
+        lc.subscribe(channels.CONTROLLER_STATUS, on_status)
+        lc.subscribe(channels.SIM_SENSORS, lambda _, data: self._on_sensors(data))
+        control = self._start(
+            "controller", "robot.control.wholebody.controller_process", "--solver", "quadprog"
+        )
+        estimator = self._start("estimator", "robot.estimation.estimator_process")
+        module, args = self._behavior_command()
+        behavior = self._start("behavior", module, *args)
+        self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
+        self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
+        self._wait_ready(behavior, "hosting")
+        self._start_sim("door", self.world)
+        progress = (time.monotonic(), self.metrics.last_truth_utime)
+        ended_at_s: float | None = None
+        events_checked_s = 0.0
+        while judge.robot_time_s < duration_s:
+            lc.handle_timeout(HANDLE_TIMEOUT_MS)
+            if judge.succeeded or judge.fell or self.damping_reason:
+                break
+            if ended_at_s is None and time.monotonic() - events_checked_s > EVENTS_PERIOD_S:
+                events_checked_s = time.monotonic()
+                if any(e["event"] in ("stopped", "finished") for e in self._tail_events()):
+                    ended_at_s = judge.robot_time_s
+            if ended_at_s is not None and judge.robot_time_s - ended_at_s > STOPPED_GRACE_S:
+                break
+            progress = self._check_progress(progress)
+
+    def _tail_events(self) -> list[dict[str, Any]]:
+        # reading the whole file each loop would cost more as it grows; the end events are last
+        if not self.events_path.exists():
+            return []
+        with self.events_path.open() as handle:
+            handle.seek(max(0, self.events_path.stat().st_size - 2000))
+            tail = handle.read().splitlines()[1:]
+        return [json.loads(line) for line in tail if line.startswith("{") and line.endswith("}")]

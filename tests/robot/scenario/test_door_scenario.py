@@ -1,0 +1,76 @@
+"""Tests of the door scenario's parameters, draws and world."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from robot.scenario.door_scenario import (
+    DOOR_SCENARIO,
+    DRAWS,
+    door_world_parameters,
+    draw_door,
+)
+from robot.scenario.door_scenario_runner import DoorScenarioRunner
+from robot.scenario.scenario_errors import ScenarioError, ScenarioParameterError
+
+
+def test_draws_come_from_the_seed_within_the_issue_ranges() -> None:
+    params = DOOR_SCENARIO.parameters({})
+    for seed in range(20):
+        drawn = draw_door(seed, params)
+        assert drawn == draw_door(seed, params)
+        for key, (low, high) in DRAWS.items():
+            assert low <= drawn[key] <= high
+    assert draw_door(1, params) != draw_door(2, params)
+
+
+def test_a_given_value_replaces_its_draw_and_leaves_the_others() -> None:
+    drawn = draw_door(3, DOOR_SCENARIO.parameters({}))
+    given = draw_door(3, DOOR_SCENARIO.parameters({"width_m": "0.9"}))
+    assert given["width_m"] == 0.9
+    assert {k: v for k, v in given.items() if k != "width_m"} == {
+        k: v for k, v in drawn.items() if k != "width_m"
+    }
+
+
+def test_values_outside_the_ranges_and_bad_flags_are_refused() -> None:
+    with pytest.raises(ScenarioParameterError, match="width_m.*0.8, 0.95"):
+        DOOR_SCENARIO.parameters({"width_m": "1.2"})
+    with pytest.raises(ScenarioParameterError, match="miss_first_grasp"):
+        DOOR_SCENARIO.parameters({"miss_first_grasp": "2"})
+    with pytest.raises(ScenarioParameterError, match="detector.*ground_truth_scene"):
+        DOOR_SCENARIO.string_parameters({"detector": "yolo"})
+
+
+def test_a_start_heading_turns_the_door_about_the_robot() -> None:
+    drawn = {**draw_door(0, DOOR_SCENARIO.parameters({})), "lateral_m": 0.0, "yaw_deg": 0.0}
+    drawn["heading_deg"], drawn["distance_m"] = 10.0, 2.0
+    world = door_world_parameters(drawn, {"hinge": "LEFT", "opening": "PUSH"}, 0.0)
+    # the door is now 10 degrees to the robot's right and turned to face it
+    assert math.degrees(math.atan2(world["lateral_m"], world["distance_m"])) == pytest.approx(-10)
+    assert math.hypot(world["distance_m"], world["lateral_m"]) == pytest.approx(2.0)
+    assert world["yaw_deg"] == pytest.approx(-10.0)
+    assert world["pose_jitter_m"] == 0.0 and world["yaw_jitter_deg"] == 0.0
+
+
+def test_the_default_detector_says_perception_is_not_here_yet() -> None:
+    params = DOOR_SCENARIO.parameters({})
+    runner = DoorScenarioRunner(
+        DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0
+    )
+    with pytest.raises(ScenarioError, match="needs the perception process.*ground_truth_scene"):
+        runner._behavior_command()
+    runner._logs.cleanup()
+
+
+def test_ground_truth_scene_runs_the_harness_with_the_drawn_door() -> None:
+    params = DOOR_SCENARIO.parameters({"miss_first_grasp": "1"})
+    strings = DOOR_SCENARIO.string_parameters({"detector": "ground_truth_scene", "hinge": "RIGHT"})
+    runner = DoorScenarioRunner(DOOR_SCENARIO, params, strings, seed=4)
+    module, args = runner._behavior_command()
+    assert module == "robot.scenario.ground_truth_behavior_process"
+    assert "hinge=RIGHT" in args and f"width_m={runner.drawn['width_m']}" in args
+    assert "miss_first_grasp_m=0.06" in args
+    runner._logs.cleanup()
