@@ -384,9 +384,11 @@ class RootExecutor:
             return
         for span in spans:
             tried = range(span.first, span.try_end + 1)
+            # the try succeeded once none of its leaves is left to start or still running
             if (
                 span.state.phase == "TRYING"
                 and span.state.id not in self._try_failed
+                and not span.first <= self.next_index <= span.try_end
                 and not any(self.leaves[i].id in self.executing for i in tried)
             ):
                 span.state.phase = "SUCCEEDED"

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from typing import Any
 
 import lcm
 import pinocchio as pin
@@ -48,6 +50,7 @@ class DynamicSession(RobotSession):
         seed: seeds the world's random draws.
         solver: the controller's QP solver, ``quadprog`` or ``osqp``.
         settle_s: sim time the controller balances alone before the host starts [s].
+        world_params: parameters of the world (``robot.model.worlds.build_world``).
     """
 
     kind = "dynamic"
@@ -62,6 +65,7 @@ class DynamicSession(RobotSession):
         seed: int = 0,
         solver: str = "quadprog",
         settle_s: float = DEFAULT_SETTLE_S,
+        world_params: Mapping[str, Any] | None = None,
     ) -> None:
         if not settle_s >= 0.0:
             raise ValueError(f"settle time must not be negative, got {settle_s} s")
@@ -69,7 +73,7 @@ class DynamicSession(RobotSession):
         description = load_robot_description()
         self.sim_process = SimProcess(
             lc,
-            Simulation(world, seed, description=description),
+            Simulation(world, seed, description=description, **dict(world_params or {})),
             command_timeout_s=COMMAND_TIMEOUT_S,
             camera_rate_hz=0.0,
         )

@@ -180,6 +180,22 @@ def test_fallback_jumps_to_catch_when_try_fails() -> None:
     assert runner.tree.find("/fb").phase == "CATCHING"
 
 
+def test_a_try_sequence_failing_after_its_first_leaf_still_jumps_to_catch() -> None:
+    attempt = node("ActionSequence", "attempt", wait("first", 0.1), condition("second", "FAIL"))
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            node("FallbackNode", "fb", attempt, wait("catch")),
+            wait("after"),
+        ),
+        concurrency=False,
+    )
+    runner.run()
+    assert runner.started() == ["first", "second", "catch", "after"]
+    assert runner.tree.find("/fb").phase == "CATCHING"
+
+
 def test_nested_fallbacks_catch_at_the_innermost_level() -> None:
     inner = node("FallbackNode", "inner", condition("inner try", "FAIL"), wait("inner catch"))
     outer = node("FallbackNode", "outer", inner, wait("outer catch"))
