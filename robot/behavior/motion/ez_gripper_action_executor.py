@@ -26,15 +26,20 @@ EXPECTED_SPEED_M_PER_S = 0.05
 """Aperture change per second the expected duration assumes."""
 MIN_DURATION_S = 0.5
 """The shortest expected time of a gripper motion."""
+SETTLED_WINDOW_S = 0.2
+"""Once the controller's trajectory has ended, the fingers must have moved less than"""
+SETTLED_MOTION_M = 0.001
+"""this much over that window: closed on an object (or open) rather than still moving."""
 
 
 class EZGripperActionExecutor(ActionExecutor):
     """Opens or closes the parallel gripper to an aperture, stopping at a force limit.
 
     The aperture is the sum of the two finger slides; a target beyond the fingers' stroke is
-    refused. Done when the gripper task (``right_gripper``) reports our command at progress 1,
-    or when the measured aperture is within 5 mm of the target; a command of another node on
-    that task fails this one.
+    refused. Done when the measured aperture is within 5 mm of the target, or when the gripper
+    task (``right_gripper``) reports our command at progress 1 and the fingers have settled
+    (moved under 1 mm in 0.2 s: stopped on what they hold); a command of another node on that
+    task fails this one.
     """
 
     state: EZGripperActionState
@@ -45,6 +50,7 @@ class EZGripperActionExecutor(ActionExecutor):
         self.tracker: TaskTracker | None = None
         self.group = ""
         self.aperture_m = 0.0
+        self.samples: list[tuple[float, float]] = []
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
@@ -68,6 +74,7 @@ class EZGripperActionExecutor(ActionExecutor):
                 f"aperture {aperture_m:.3f} m is outside the gripper's stroke [0, {stroke_m:.3f}] m"
             )
         self.aperture_m = float(aperture_m)
+        self.samples = []
         measured_m = self._measured_m(context)
         distance_m = stroke_m if measured_m is None else abs(self.aperture_m - measured_m)
         self.state.nominal_execution_duration = max(
@@ -90,13 +97,21 @@ class EZGripperActionExecutor(ActionExecutor):
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
         assert self.tracker is not None
         outcome = self.tracker.update(self.state, context)
-        if outcome is not ActionOutcome.RUNNING:
+        if outcome is ActionOutcome.FAILED:
             return outcome
         measured_m = self._measured_m(context)
-        if measured_m is not None:
-            self.state.measured_aperture = measured_m
-            if abs(measured_m - self.aperture_m) <= APERTURE_TOLERANCE_M:
-                return ActionOutcome.SUCCEEDED
+        if measured_m is None:
+            return outcome
+        self.state.measured_aperture = measured_m
+        if abs(measured_m - self.aperture_m) <= APERTURE_TOLERANCE_M:
+            return ActionOutcome.SUCCEEDED
+        self.samples.append((context.now_s, measured_m))
+        window = [m for t, m in self.samples if context.now_s - t <= SETTLED_WINDOW_S]
+        self.samples = self.samples[-len(window) :]
+        covered = context.now_s - self.samples[0][0] >= SETTLED_WINDOW_S * 0.9
+        settled = covered and max(window) - min(window) < SETTLED_MOTION_M
+        if outcome is ActionOutcome.SUCCEEDED and settled:
+            return ActionOutcome.SUCCEEDED
         return ActionOutcome.RUNNING
 
     def _measured_m(self, context: ExecutionContext) -> float | None:

@@ -34,6 +34,11 @@ class ControllerParameters:
         palm_linear_weight: a commanded palm's position [-].
         palm_angular_weight: a commanded palm's orientation [-].
         palm_kp: [1/s^2].
+        palm_linear_ki: integral gain on a commanded palm's position error, so a steady load
+            at the hand (a lever, a door) leaves no steady error [1/s^3].
+        palm_linear_integral_limit: the largest acceleration it adds per axis [m/s^2].
+        palm_angular_ki: the same on the palm's orientation error [1/s^3].
+        palm_angular_integral_limit: [rad/s^2].
         arm_joint_weight: arm joints in joint space [-].
         neck_joint_weight: [-].
         spine_joint_weight: [-].
@@ -49,6 +54,9 @@ class ControllerParameters:
             at its position limits within this time [s].
         hand_kp_nm_per_rad: position gain of the finger and gripper motors (PD in the drive).
         hand_kd_nm_s_per_rad: their velocity gain.
+        gripper_kp_n_per_m: position gain of the gripper's finger slides: stiff, so that a
+            gripper closed on an object squeezes it at the commanded force limit.
+        gripper_kd_n_s_per_m: their velocity gain.
     """
 
     momentum_linear_weight_xy: float = 0.05
@@ -72,6 +80,10 @@ class ControllerParameters:
     palm_linear_weight: float = 10.0
     palm_angular_weight: float = 5.0
     palm_kp: float = 150.0
+    palm_linear_ki: float = 600.0
+    palm_linear_integral_limit: float = 10.0
+    palm_angular_ki: float = 300.0
+    palm_angular_integral_limit: float = 40.0
     arm_joint_weight: float = 1.0
     neck_joint_weight: float = 1.0
     spine_joint_weight: float = 0.2
@@ -86,3 +98,5 @@ class ControllerParameters:
     joint_limit_horizon_s: float = 0.1
     hand_kp_nm_per_rad: float = 100.0
     hand_kd_nm_s_per_rad: float = 5.0
+    gripper_kp_n_per_m: float = 4000.0
+    gripper_kd_n_s_per_m: float = 40.0

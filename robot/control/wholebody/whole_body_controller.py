@@ -16,6 +16,7 @@ from robot.control.wholebody.capture_point_planner import CapturePointReference
 from robot.control.wholebody.contact_basis import contact_force_map, friction_basis
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.controller_parameters import ControllerParameters
+from robot.control.wholebody.integral_feedback import IntegralFeedback
 from robot.control.wholebody.momentum_qp import (
     MomentumObjective,
     Regularization,
@@ -159,6 +160,13 @@ class WholeBodyController:
         self._position_upper = np.asarray(description.position_upper, dtype=float)
         self._last_time_s: float | None = None
         self.icp_error_m = 0.0
+        p = self.parameters
+        self._palm_linear_integral = IntegralFeedback(
+            p.palm_linear_ki, p.palm_linear_integral_limit
+        )
+        self._palm_angular_integral = IntegralFeedback(
+            p.palm_angular_ki, p.palm_angular_integral_limit
+        )
 
     # -------------------------------------------------------------------------------- tick
 
@@ -200,7 +208,7 @@ class WholeBodyController:
 
         balance = self._balance(walking, soles, support, targets, hull)
         momentum = self._momentum_objective(balance, soles, support, targets)
-        motion_tasks = self._motion_tasks(walking, soles, support, targets, lifted)
+        motion_tasks = self._motion_tasks(walking, soles, support, targets, lifted, dt_s)
         joint_tasks = self._joint_tasks(state, targets)
         lower, upper = self._acceleration_bounds(state)
         problem = build_qp(
@@ -250,9 +258,12 @@ class WholeBodyController:
         # light fingers are driven by joint PD rather than through the QP
         p = self.parameters
         joints = self._actuated[self.hand_actuators]
-        torques = p.hand_kp_nm_per_rad * (
-            targets.joint_positions[joints] - state.q[7:][joints]
-        ) + p.hand_kd_nm_s_per_rad * (targets.joint_velocities[joints] - state.v[6:][joints])
+        # the gripper is stiff so that, closed on an object, it squeezes at its force limit
+        kp = np.where(self._gripper_among_hands, p.gripper_kp_n_per_m, p.hand_kp_nm_per_rad)
+        kd = np.where(self._gripper_among_hands, p.gripper_kd_n_s_per_m, p.hand_kd_nm_s_per_rad)
+        torques = kp * (targets.joint_positions[joints] - state.q[7:][joints]) + kd * (
+            targets.joint_velocities[joints] - state.v[6:][joints]
+        )
         limits = self._effort[self.hand_actuators].copy()
         limits[self._gripper_among_hands] = np.minimum(
             limits[self._gripper_among_hands], targets.gripper_force_limit_n
@@ -355,6 +366,7 @@ class WholeBodyController:
         support: tuple[str, ...],
         targets: BodyPartTargets,
         lifted: str | None,
+        dt_s: float,
     ) -> list[MotionTask]:
         p = self.parameters
         model = self.model
@@ -433,6 +445,8 @@ class WholeBodyController:
                 )
             )
         palm_gains = critically_damped(p.palm_kp)
+        self._palm_linear_integral.reset(keep=set(targets.palms))
+        self._palm_angular_integral.reset(keep=set(targets.palms))
         palm_weights = np.array([p.palm_linear_weight] * 3 + [p.palm_angular_weight] * 3)
         for side, target in targets.palms.items():
             frame = f"{side.lower()}_palm"
@@ -445,6 +459,13 @@ class WholeBodyController:
             velocity[:3] += np.cross(velocity[3:], offset)
             acceleration = pose_feedback(
                 target.pose, actual, velocity, palm_gains, palm_gains, target.velocity
+            )
+            # world axes, as pose_feedback's: the load a hand holds is fixed in the world
+            acceleration[:3] += self._palm_linear_integral.update(
+                side, target.pose.translation - actual.translation, dt_s
+            )
+            acceleration[3:] += self._palm_angular_integral.update(
+                side, actual.rotation @ pin.log3(actual.rotation.T @ target.pose.rotation), dt_s
             )
             jacobian = model.jacobian(frame).copy()
             jacobian[:3] -= pin.skew(offset) @ jacobian[3:]

@@ -48,6 +48,20 @@ def test_succeeds_when_the_task_reports_our_command_done(context, report, tick) 
     assert tick(executor, context) == [SUCCEEDED]
 
 
+def test_closing_on_an_object_waits_for_the_fingers_to_stop(context, report, tick) -> None:
+    measure(context, 0.09)
+    executor = gripper(aperture=0.0)
+    executor.start(context)
+    command_id = context.outbox[0][1].command_id
+    report(context, "right_gripper", command_id, 1.0, 0.03)  # the trajectory has ended
+    for aperture_m in (0.07, 0.05, 0.035, 0.026):  # the fingers still closing on the bar
+        measure(context, aperture_m)
+        assert tick(executor, context) == [RUNNING]
+    measure(context, 0.0245)
+    outcomes = tick(executor, context, 3)
+    assert outcomes[0] is RUNNING and outcomes[-1] is SUCCEEDED
+
+
 def test_succeeds_when_the_measured_aperture_is_within_5_mm(context, tick) -> None:
     measure(context, 0.08)
     executor = gripper(aperture=0.03)
