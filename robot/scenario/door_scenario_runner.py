@@ -37,6 +37,8 @@ BRANCHES = {
 }
 STOPPED_GRACE_S = 2.0
 """Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
+MISS_OFFSET_M = 0.08
+"""How high ``miss_first_grasp`` puts the first door panel estimate [m]."""
 EVENTS_PERIOD_S = 0.5
 """Wall time between looks at the behavior's event file [s]."""
 WRIST_BASELINE_SAMPLES = 200
@@ -92,7 +94,7 @@ class DoorScenarioRunner(ScenarioRunner):
                 key: self.world[key] for key in ("hinge", "opening", "width_m", "lever_height_m")
             }
             if self.params["miss_first_grasp"]:
-                door["miss_first_grasp_m"] = 0.06
+                door["miss_first_grasp_m"] = MISS_OFFSET_M
             for key, value in door.items():
                 args += ["--door", f"{key}={value}"]
             return "robot.scenario.ground_truth_behavior_process", args

@@ -72,5 +72,26 @@ def test_ground_truth_scene_runs_the_harness_with_the_drawn_door() -> None:
     module, args = runner._behavior_command()
     assert module == "robot.scenario.ground_truth_behavior_process"
     assert "hinge=RIGHT" in args and f"width_m={runner.drawn['width_m']}" in args
-    assert "miss_first_grasp_m=0.06" in args
+    assert "miss_first_grasp_m=0.08" in args
     runner._logs.cleanup()
+
+
+def test_the_result_names_the_branch_the_failed_leaves_and_the_caught_retries() -> None:
+    params = DOOR_SCENARIO.parameters({})
+    strings = DOOR_SCENARIO.string_parameters({"detector": "ground_truth_scene"})
+    runner = DoorScenarioRunner(DOOR_SCENARIO, params, strings, seed=0)
+    branch = "/door/LeftPushDoor.json/Unlatch (left push)"
+    events = [
+        {"time_s": 1.0, "event": "started", "path": "/Identify door/Look at door"},
+        {"time_s": 9.0, "event": "started", "path": f"{branch}/Grasp and turn lever/Reach"},
+        {"time_s": 12.0, "event": "failed", "path": f"{branch}/Door moved", "message": "no"},
+        {"time_s": 12.1, "event": "started", "path": f"{branch}/Let go of lever (left push)"},
+        {"time_s": 30.0, "event": "failed", "path": f"{branch}/Retries left (left push)"},
+        {"time_s": 30.0, "event": "stopped", "path": "/"},
+    ]
+    result = runner._result(events, "", 60.0)
+    runner._logs.cleanup()
+    assert result.params["branch"] == "LEFT_PUSH" and result.metrics["door_type_correct"] == 1.0
+    assert result.metrics["leaf_failures"] == 2.0 and result.metrics["retries"] == 1.0
+    assert result.failures[0] == f"{branch}/Door moved at 12.0 s: no"
+    assert not result.success and "stopped at 30.0 s" in result.error
