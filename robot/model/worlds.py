@@ -32,12 +32,12 @@ from robot.model.door_geometry import (
 )
 from robot.model.door_latch import (
     DOOR_HINGE_JOINT,
+    DOOR_INITIAL_ANGLE_NUMERIC,
     DOOR_LATCH_EQUALITY,
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
     DOOR_LEVER_RELEASE_ANGLE_RAD,
     DOOR_OPEN_LIMIT_RAD,
-    DOOR_START_ANGLE_NUMERIC,
 )
 from robot.model.model_errors import RobotModelError, UnknownNameError
 from robot.model.robot_description import HUMANOID_MJCF_PATH
@@ -108,6 +108,11 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
     jitter_m = float(params["pose_jitter_m"])
     jitter_rad = math.radians(float(params["yaw_jitter_deg"]))
     layout = door_layout(hinge, opening, width_m, lever_height_m)
+    open_rad = math.radians(float(params["open_angle_deg"]))
+    if not 0.0 <= open_rad <= DOOR_OPEN_LIMIT_RAD:
+        raise RobotModelError(f"open_angle_deg={params['open_angle_deg']!r}; expected 0 to 100")
+    # a door given a start angle starts there and swings toward its rest angle
+    initial_rad = start_open_rad if start_open_rad > 0.0 else open_rad
     # h: the hinge side in y (robot's left is +y); o: the opening direction in x (away is +x)
     h, o = hinge_sign(hinge), opening_sign(opening)
     x_m = float(params["distance_m"]) + rng.uniform(-jitter_m, jitter_m)
@@ -177,7 +182,8 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "range": _f(0.0, DOOR_OPEN_LIMIT_RAD),
             "limited": "true",
             "stiffness": str(_positive(params, "closing_stiffness_nm_per_rad")),
-            "springref": "0",
+            # an open door is held open by its spring, as by a door stop
+            "springref": _f(open_rad),
             "damping": "8",
             "frictionloss": f"{friction_nm:.6g}",
             "armature": "0.1",
@@ -250,7 +256,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
             "name": DOOR_LATCH_EQUALITY,
             "joint1": DOOR_HINGE_JOINT,
             "polycoef": "0 0 0 0 0",
-            "active": "true",
+            "active": "true" if initial_rad == 0.0 else "false",
         },
     )
     custom = _section(root, "custom")
@@ -263,7 +269,7 @@ def _build_door(root: ET.Element, rng: np.random.Generator, params: Mapping[str,
         },
     )
     ET.SubElement(
-        custom, "numeric", {"name": DOOR_START_ANGLE_NUMERIC, "data": f"{start_open_rad:.9g}"}
+        custom, "numeric", {"name": DOOR_INITIAL_ANGLE_NUMERIC, "data": f"{initial_rad:.9g}"}
     )
 
 
@@ -355,6 +361,7 @@ WORLDS: Mapping[str, _WorldSpec] = MappingProxyType(
                 "yaw_jitter_deg": 3.0,
                 "closing_stiffness_nm_per_rad": 10.0,
                 "hinge_friction_nm": 0.5,
+                "open_angle_deg": 0.0,
                 "start_open_deg": 0.0,
             },
             "a latched, spring-closed lever door across the robot's path",
@@ -389,10 +396,12 @@ def build_world(
     Worlds: ``flat`` (friction); ``door`` (hinge LEFT|RIGHT as seen by the robot, opening
     PUSH|PULL, the door frame at distance_m ahead, lateral_m to the left and turned yaw_deg, each
     moved further by pose_jitter_m and yaw_jitter_deg drawn from the seed; width_m,
-    lever_height_m, closing_stiffness_nm_per_rad, hinge_friction_nm, start_open_deg: the panel's
-    angle at reset, 0 closed and latched); ``table`` (height_m, distance_m, lateral_m, yaw_deg,
-    with_objects; object placement drawn from the seed). The door's latch is an equality the sim
-    toggles, see ``robot.model.door_latch``.
+    lever_height_m, closing_stiffness_nm_per_rad, hinge_friction_nm, open_angle_deg: the hinge
+    angle it rests at (held there by its spring, as by a door stop) and starts at, unlatched when
+    above 0; start_open_deg: a start angle instead, from which the spring swings it back toward
+    its rest angle, where a closed door latches again); ``table`` (height_m, distance_m,
+    lateral_m, yaw_deg, with_objects; object placement drawn from the seed). The door's latch
+    is an equality the sim toggles, see ``robot.model.door_latch``.
 
     Args:
         name: the world.

@@ -26,9 +26,9 @@ import numpy as np
 import pinocchio as pin
 
 from behaviors.frames.pose3d import Pose3D
-from robot.behavior.motion.trajectory_tracking import pose_record
 from robot.model.door_geometry import door_layout
 from robot.model.door_latch import DOOR_HINGE_JOINT
+from robot.scene.detection_scene_writer import pose_record
 
 UPDATE_PERIOD_S = 0.1
 """Robot time between updates of the objects [s]."""

@@ -13,11 +13,11 @@ import numpy.typing as npt
 from lcmtypes import ground_truth_t, joint_command_t, sim_sensors_t, twist3d_t
 from robot.model.door_latch import (
     DOOR_HINGE_JOINT,
+    DOOR_INITIAL_ANGLE_NUMERIC,
     DOOR_LATCH_EQUALITY,
     DOOR_LEVER_JOINT,
     DOOR_LEVER_RELEASE_ANGLE_NUMERIC,
     DOOR_LEVER_RELEASE_ANGLE_RAD,
-    DOOR_START_ANGLE_NUMERIC,
     next_latch_engaged,
 )
 from robot.model.model_errors import UnknownNameError
@@ -153,6 +153,13 @@ class Simulation:
                 int(model.jnt_qposadr[model.joint(DOOR_LEVER_JOINT).id]),
                 release_rad,
             )
+        initial = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, DOOR_INITIAL_ANGLE_NUMERIC)
+        self._door_initial: tuple[int, float] | None = None
+        if initial >= 0:
+            self._door_initial = (
+                int(model.jnt_qposadr[model.joint(DOOR_HINGE_JOINT).id]),
+                float(model.numeric_data[model.numeric_adr[initial]]),
+            )
         self._reset_state()
 
     def _reset_state(self) -> None:
@@ -168,14 +175,14 @@ class Simulation:
             0.0,
         )
         qpos[self._qpos_adr] = self.description.standing_posture
+        if self._door_initial is not None:
+            hinge_adr, angle_rad = self._door_initial
+            qpos[hinge_adr] = angle_rad
         if self._latch is not None:
-            eq_id, hinge_adr, _, _ = self._latch
-            numeric = mujoco.mj_name2id(
-                self.model, mujoco.mjtObj.mjOBJ_NUMERIC, DOOR_START_ANGLE_NUMERIC
+            # a door that starts open starts unlatched, a closed one latched
+            self.data.eq_active[self._latch[0]] = next_latch_engaged(
+                False, 0.0, float(qpos[self._latch[1]])
             )
-            if numeric >= 0:
-                qpos[hinge_adr] = float(self.model.numeric_data[self.model.numeric_adr[numeric]])
-            self.data.eq_active[eq_id] = next_latch_engaged(False, 0.0, float(qpos[hinge_adr]))
         self.tick = 0
         self._pushes: list[Push] = []
         self._torque_nm = np.zeros(self.model.nu)

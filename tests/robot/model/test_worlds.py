@@ -63,6 +63,8 @@ def test_bad_parameter_values_are_rejected() -> None:
         build_world("door", hinge="UP")
     with pytest.raises(RobotModelError, match="positive"):
         build_world("table", height_m=-1.0)
+    with pytest.raises(RobotModelError, match="open_angle_deg.*0 to 100"):
+        build_world("door", open_angle_deg=120.0)
 
 
 def test_door_pose_stays_within_the_jitter() -> None:
@@ -207,7 +209,7 @@ def test_door_placement_lever_height_and_hinge_friction_follow_the_parameters() 
 
 def test_door_start_angle_is_checked_and_kept_in_the_model() -> None:
     model = _load("door", start_open_deg=30.0)
-    assert model.numeric("door_start_angle_rad").data[0] == pytest.approx(np.radians(30.0))
+    assert model.numeric("door_initial_angle_rad").data[0] == pytest.approx(np.radians(30.0))
     with pytest.raises(RobotModelError, match="start_open_deg"):
         build_world("door", start_open_deg=120.0)
     with pytest.raises(RobotModelError, match="hinge_friction_nm"):

@@ -57,9 +57,7 @@ def test_a_start_heading_turns_the_door_about_the_robot() -> None:
 
 def test_the_default_detector_says_perception_is_not_here_yet() -> None:
     params = DOOR_SCENARIO.parameters({})
-    runner = DoorScenarioRunner(
-        DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0
-    )
+    runner = DoorScenarioRunner(DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0)
     with pytest.raises(ScenarioError, match="needs the perception process.*ground_truth_scene"):
         runner._behavior_command()
     runner._logs.cleanup()

@@ -183,3 +183,15 @@ def test_a_door_that_starts_open_starts_unlatched_and_a_closed_one_latched() -> 
     sim.reset()
     assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(np.radians(25.0))
     assert Simulation("door", seed=1).latch_engaged is True
+
+
+def test_an_open_door_starts_unlatched_at_its_angle_and_rests_there(standing_hold) -> None:
+    sim = Simulation("door", seed=1, hinge="RIGHT", opening="PULL", open_angle_deg=40.0)
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0))
+    sim.apply(standing_hold(sim, 0))
+    for _ in range(250):
+        sim.step()
+    assert sim.latch_engaged is False
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0), abs=0.01)
+    sim.reset()
+    assert sim.joint_position(DOOR_HINGE_JOINT) == pytest.approx(math.radians(40.0))
