@@ -14,8 +14,15 @@ from robot.scenario.scenario_errors import ScenarioParameterError
 DOOR_STACK = "door"
 DOOR_TREE = "door/DoorTraversal.json"
 DETECTORS = ("sim_segmentation", "learned", "ground_truth_scene")
-"""Where the door objects of the behavior scene come from. ``ground_truth_scene`` is a
+"""Where the door objects of the behavior scene come from: perception (``bin/perception``) with
+the sim's segmentation render or the project's learned net, or ``ground_truth_scene``, a
 development aid (``robot.scenario.ground_truth_door_scene``), never the default."""
+PERCEPTION_MODELS = MappingProxyType(
+    {"sim_segmentation": "sim_segmentation", "learned": "door_segmentation_net"}
+)
+"""The perception model each perceiving detector runs."""
+CAMERA_RATE_HZ = 10.0
+"""Head camera frames per second of robot time when perception runs."""
 DRAWN = "drawn from the seed"
 
 # what the seed draws, and from where: (low, high) of a uniform draw

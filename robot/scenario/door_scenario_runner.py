@@ -19,7 +19,13 @@ from lcmtypes import (
     sim_sensors_t,
 )
 from lcmtypes.connection import open_lcm
-from robot.scenario.door_scenario import DOOR_TREE, door_world_parameters, draw_door
+from robot.scenario.door_scenario import (
+    CAMERA_RATE_HZ,
+    DOOR_TREE,
+    PERCEPTION_MODELS,
+    door_world_parameters,
+    draw_door,
+)
 from robot.scenario.door_traversal_judge import DoorTraversalJudge
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
@@ -52,13 +58,15 @@ def _norm(vector: Any) -> float:
 class DoorScenarioRunner(ScenarioRunner):
     """The door scenario on separate processes over loopback multicast, in lockstep.
 
-    The controller, the estimator and the behavior host (``bin/behavior`` with automatic
-    execution from ``settle_s``; with ``detector=ground_truth_scene`` the development harness
-    ``robot.scenario.ground_truth_behavior_process``) start first, then the lockstep sim on the
-    door world drawn from the seed. Success is ``DoorTraversalJudge``'s: the pelvis through the
-    doorway, 0.5 m past the door plane and standing, within ``duration_s``, nothing fell and
-    the controller never damped. The behavior's leaf events say which branch it acted on, which
-    leaves failed (with their last message) and how many failures its fallbacks caught.
+    The controller, the estimator, the behavior host (``bin/behavior`` with automatic
+    execution from ``settle_s``) and perception (``bin/perception`` with the detector's model;
+    the sim renders the head camera) start first, then the lockstep sim on the door world drawn
+    from the seed. With ``detector=ground_truth_scene`` no perception runs: the development
+    harness ``robot.scenario.ground_truth_behavior_process`` hosts the tree instead. Success is
+    ``DoorTraversalJudge``'s: the pelvis through the doorway, 0.5 m past the door plane and
+    standing, within ``duration_s``, nothing fell and the controller never damped. The
+    behavior's leaf events say which branch it acted on, which leaves failed (with their last
+    message) and how many failures its fallbacks caught.
 
     Args:
         definition: ``DOOR_SCENARIO``.
@@ -99,12 +107,11 @@ class DoorScenarioRunner(ScenarioRunner):
                 args += ["--door", f"{key}={value}"]
             return "robot.scenario.ground_truth_behavior_process", args
         if self.params["miss_first_grasp"]:
-            raise ScenarioError("miss_first_grasp needs detector=ground_truth_scene for now")
-        raise ScenarioError(
-            f"detector={detector!r} needs the perception process (bin/perception), which is not "
-            "on this branch yet; detector=ground_truth_scene runs the door with objects from "
-            "ground truth (a development aid)"
-        )
+            raise ScenarioError(
+                "miss_first_grasp needs detector=ground_truth_scene for now: the miss is put "
+                "into the ground-truth scene, not into perception"
+            )
+        return "robot.behavior.behavior_command", args
 
     def _on_sensors(self, data: bytes) -> None:
         sensors = sim_sensors_t.decode(data)
@@ -222,10 +229,23 @@ class DoorScenarioRunner(ScenarioRunner):
         estimator = self._start("estimator", "robot.estimation.estimator_process")
         module, args = self._behavior_command()
         behavior = self._start("behavior", module, *args)
+        detector = self.strings["detector"]
+        camera_rate_hz = 0.0
+        if detector in PERCEPTION_MODELS:
+            camera_rate_hz = CAMERA_RATE_HZ
+            perception = self._start(
+                "perception",
+                "robot.perception.perception_process",
+                "--model",
+                PERCEPTION_MODELS[detector],
+                "--seed",
+                str(self.seed),
+            )
+            self._wait_ready(perception, "detector")
         self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
         self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
         self._wait_ready(behavior, "hosting")
-        self._start_sim("door", self.world)
+        self._start_sim("door", self.world, camera_rate_hz)
         progress = (time.monotonic(), self.metrics.last_truth_utime)
         ended_at_s: float | None = None
         events_checked_s = 0.0

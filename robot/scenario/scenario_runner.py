@@ -273,8 +273,10 @@ class ScenarioRunner:
             raise ScenarioError(f"a child exited during the run{self._dead_children()}")
         return progress_s, progress_utime
 
-    def _start_sim(self, world: str, world_params: Mapping[str, Any]) -> None:
-        """Starts the lockstep sim on a world (no camera) and notes when."""
+    def _start_sim(
+        self, world: str, world_params: Mapping[str, Any], camera_rate_hz: float = 0.0
+    ) -> None:
+        """Starts the lockstep sim on a world (camera at ``camera_rate_hz``) and notes when."""
         params = [
             arg for key, value in world_params.items() for arg in ("--param", f"{key}={value}")
         ]
@@ -287,7 +289,7 @@ class ScenarioRunner:
             str(self.seed),
             *params,
             "--camera-rate",
-            "0",
+            f"{camera_rate_hz:g}",
             "--command-timeout",
             str(SIM_COMMAND_TIMEOUT_S),
         )

@@ -55,11 +55,17 @@ def test_a_start_heading_turns_the_door_about_the_robot() -> None:
     assert world["pose_jitter_m"] == 0.0 and world["yaw_jitter_deg"] == 0.0
 
 
-def test_the_default_detector_says_perception_is_not_here_yet() -> None:
+def test_the_default_detector_runs_the_plain_behavior_process() -> None:
     params = DOOR_SCENARIO.parameters({})
     runner = DoorScenarioRunner(DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0)
-    with pytest.raises(ScenarioError, match="needs the perception process.*ground_truth_scene"):
-        runner._behavior_command()
+    module, args = runner._behavior_command()
+    assert module == "robot.behavior.behavior_command" and "--automatic-after" in args
+    with pytest.raises(ScenarioError, match="miss_first_grasp needs detector=ground_truth"):
+        DoorScenarioRunner(
+            DOOR_SCENARIO,
+            DOOR_SCENARIO.parameters({"miss_first_grasp": "1"}),
+            DOOR_SCENARIO.string_parameters({}),
+        )._behavior_command()
     runner._logs.cleanup()
 
 
