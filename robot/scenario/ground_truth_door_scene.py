@@ -13,7 +13,7 @@ The objects, all in ``World`` (the sim's world, which the estimator's world star
   panel toward its centroid (the hinge side), z up.
 - ``DoorFrame`` (DOOR_FRAME): origin on the floor on the hinge axis, +x the closed door's normal
   pointing away from the robot's side of the doorway, z up; its door type and open angle are
-  the world's.
+  the world's (the angle counter-clockwise positive seen from above, as perception's).
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from behaviors.frames.pose3d import Pose3D
-from robot.model.door_geometry import door_layout
+from robot.model.door_geometry import door_layout, hinge_sign, opening_sign
 from robot.model.door_latch import DOOR_HINGE_JOINT
 from robot.scene.detection_scene_writer import pose_record
 
@@ -67,7 +67,10 @@ def door_objects_in_world(
     frame_in_world = _se3(bodies["door_frame"])
     panel_in_world = _se3(bodies["door_panel"])
     joints = dict(zip(truth.world_joint_names, truth.world_joint_positions))
-    angle_deg = math.degrees(float(joints[DOOR_HINGE_JOINT]))
+    # counter-clockwise positive seen from above, as perception reports it: a left-hinged door
+    # opens positive when pushed, a right-hinged one negative
+    turn = hinge_sign(hinge) * opening_sign(opening)
+    angle_deg = turn * math.degrees(float(joints[DOOR_HINGE_JOINT]))
     layout = door_layout(hinge, opening, width_m, lever_height_m)
     handle_in_world = panel_in_world.act(layout.lever_pivot_in_panel + layout.handle_in_lever)
     centroid_in_world = panel_in_world.act(layout.panel_center_in_panel)

@@ -58,7 +58,10 @@ def test_open_angle_follows_the_hinge_and_frozen_objects_stay() -> None:
     assert not door.update(scene, sim.ground_truth_message(utime=int(0.05e6)))
     assert door.update(scene, sim.ground_truth_message())
     assert scene.objects["DoorPanel"].pose == frozen_pose
-    assert scene.objects["DoorFrame"].open_angle_in_degrees < 30.0
+    assert 0.0 < scene.objects["DoorFrame"].open_angle_in_degrees < 30.0
+    pull = _sim("LEFT", "PULL", start_open_deg=30.0)
+    angle = door_objects_in_world(pull.ground_truth_message(), "LEFT", "PULL", 0.85, 1.05)
+    assert angle["DoorFrame"][2]["open_angle_in_degrees"] == pytest.approx(-30.0, abs=0.01)
 
 
 def test_an_injected_miss_lifts_the_panel_until_cleared() -> None:
