@@ -32,6 +32,9 @@ from robot.scene.detection_scene_writer import pose_record
 
 UPDATE_PERIOD_S = 0.1
 """Robot time between updates of the objects [s]."""
+DERIVED = ("DOOR_PANEL", "DOOR_FRAME")
+"""Object types a scene action derives from perception unless the object is frozen: the aid
+puts them frozen, so the actions take the ground truth as given, and keeps them on it."""
 HISTORY_SIZE = 30
 """The detection history the objects claim (like a stable persistent detection)."""
 
@@ -103,7 +106,9 @@ class GroundTruthDoorScene:
     """Keeps the door objects of a behavior scene on the ground truth (a development aid).
 
     Every ``UPDATE_PERIOD_S`` of robot time it (re)creates the objects that are missing and
-    moves those not frozen; a frozen object keeps its pose, as with perception.
+    moves them: a frozen detected object keeps its pose, as with perception; the derived door
+    panel and door frame are put frozen (so scene actions take them as given rather than
+    deriving them from perception) and always follow the ground truth.
 
     With ``miss_first_grasp_m`` the door panel and lever objects are put that much too high
     until ``clear_miss`` (the harness calls it at the behavior's first leaf failure), as a
@@ -141,7 +146,8 @@ class GroundTruthDoorScene:
         )
         for name, (object_type, pose_in_world, extra) in objects.items():
             existing = scene.objects.get(name)
-            if existing is not None and existing.frozen:
+            derived = object_type in DERIVED
+            if existing is not None and existing.frozen and not derived:
                 continue
             if name in ("DoorPanel", "door_lever") and self.miss_m:
                 pose_in_world = pin.SE3(
@@ -157,6 +163,7 @@ class GroundTruthDoorScene:
                 history_size=HISTORY_SIZE,
                 confidence=1.0,
                 last_seen_time=now_s,
+                **({"frozen": True} if derived else {}),
                 **extra,
             )
         return True

@@ -41,7 +41,7 @@ def test_door_panel_sits_on_the_lever_handle_and_points_to_the_hinge(
     assert frame.rotation[0, 0] > 0.9 and abs(extra["open_angle_in_degrees"]) < 1e-6
 
 
-def test_open_angle_follows_the_hinge_and_frozen_objects_stay() -> None:
+def test_open_angle_follows_the_hinge_frozen_detections_stay_derived_objects_follow() -> None:
     sim = _sim("LEFT", "PUSH", start_open_deg=30.0)
     tree = TreeReplica(ReplicaRole.ROBOT)
     scene = SceneReplica(tree)
@@ -50,14 +50,16 @@ def test_open_angle_follows_the_hinge_and_frozen_objects_stay() -> None:
     )
     assert door.update(scene, sim.ground_truth_message())
     assert scene.objects["DoorFrame"].open_angle_in_degrees == pytest.approx(30.0, abs=0.01)
-    assert scene.objects["DoorPanel"].is_established
-    scene.objects["DoorPanel"].frozen = True
-    frozen_pose = dict(scene.objects["DoorPanel"].pose)
+    assert scene.objects["DoorPanel"].is_established and scene.objects["DoorPanel"].frozen
+    scene.objects["door_panel"].frozen = True
+    frozen_pose = dict(scene.objects["door_panel"].pose)
+    panel_pose = dict(scene.objects["DoorPanel"].pose)
     for _ in range(200):
         sim.step()
     assert not door.update(scene, sim.ground_truth_message(utime=int(0.05e6)))
     assert door.update(scene, sim.ground_truth_message())
-    assert scene.objects["DoorPanel"].pose == frozen_pose
+    assert scene.objects["door_panel"].pose == frozen_pose
+    assert scene.objects["DoorPanel"].pose != panel_pose
     assert 0.0 < scene.objects["DoorFrame"].open_angle_in_degrees < 30.0
     pull = _sim("LEFT", "PULL", start_open_deg=30.0)
     angle = door_objects_in_world(pull.ground_truth_message(), "LEFT", "PULL", 0.85, 1.05)
