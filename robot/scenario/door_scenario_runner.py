@@ -43,6 +43,10 @@ BRANCHES = {
 }
 STOPPED_GRACE_S = 2.0
 """Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
+LOCKSTEP_WAIT_S = 5.0
+"""Wall time the lockstep sim waits for a joint command, and the controller for a state, before
+either gives up. Five processes share the host's cores here, and in lockstep nothing moves
+while one of them is late, so a late answer is waited for rather than damped [s]."""
 MISS_OFFSET_M = 0.08
 """How high ``miss_first_grasp`` puts the first door panel estimate [m]."""
 EVENTS_PERIOD_S = 0.5
@@ -224,7 +228,12 @@ class DoorScenarioRunner(ScenarioRunner):
         lc.subscribe(channels.CONTROLLER_STATUS, on_status)
         lc.subscribe(channels.SIM_SENSORS, lambda _, data: self._on_sensors(data))
         control = self._start(
-            "controller", "robot.control.wholebody.controller_process", "--solver", "quadprog"
+            "controller",
+            "robot.control.wholebody.controller_process",
+            "--solver",
+            "quadprog",
+            "--state-timeout",
+            f"{LOCKSTEP_WAIT_S:g}",
         )
         estimator = self._start("estimator", "robot.estimation.estimator_process")
         module, args = self._behavior_command()
@@ -245,7 +254,7 @@ class DoorScenarioRunner(ScenarioRunner):
         self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
         self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
         self._wait_ready(behavior, "hosting")
-        self._start_sim("door", self.world, camera_rate_hz)
+        self._start_sim("door", self.world, camera_rate_hz, LOCKSTEP_WAIT_S)
         progress = (time.monotonic(), self.metrics.last_truth_utime)
         ended_at_s: float | None = None
         events_checked_s = 0.0

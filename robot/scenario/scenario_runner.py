@@ -274,7 +274,11 @@ class ScenarioRunner:
         return progress_s, progress_utime
 
     def _start_sim(
-        self, world: str, world_params: Mapping[str, Any], camera_rate_hz: float = 0.0
+        self,
+        world: str,
+        world_params: Mapping[str, Any],
+        camera_rate_hz: float = 0.0,
+        command_timeout_s: float = SIM_COMMAND_TIMEOUT_S,
     ) -> None:
         """Starts the lockstep sim on a world (camera at ``camera_rate_hz``) and notes when."""
         params = [
@@ -291,7 +295,7 @@ class ScenarioRunner:
             "--camera-rate",
             f"{camera_rate_hz:g}",
             "--command-timeout",
-            str(SIM_COMMAND_TIMEOUT_S),
+            f"{command_timeout_s:g}",
         )
         self.sim_started_s = time.monotonic()
 
