@@ -70,7 +70,7 @@ class DoorScenarioRunner(ScenarioRunner):
     ``DoorTraversalJudge``'s: the pelvis through the doorway, 0.5 m past the door plane and
     standing, within ``duration_s``, nothing fell and the controller never damped. The
     behavior's leaf events say which branch it acted on, which leaves failed (with their last
-    message) and how many failures its fallbacks caught.
+    message) and how many retries it made (failures in the door branch its fallbacks caught).
 
     Args:
         definition: ``DOOR_SCENARIO``.
@@ -154,11 +154,14 @@ class DoorScenarioRunner(ScenarioRunner):
             "NONE",
         )
         failures = [e for e in events if e["event"] == "failed"]
-        # a failure is caught when execution went on: a later leaf started
+        # a retry is a failure in a door branch that the branch's own fallback caught:
+        # execution went on, a later leaf started
         caught = [
             i
             for i, e in enumerate(events)
-            if e["event"] == "failed" and any(s["event"] == "started" for s in events[i + 1 :])
+            if e["event"] == "failed"
+            and any(f"/{name}/" in e["path"] for name in BRANCHES)
+            and any(s["event"] == "started" for s in events[i + 1 :])
         ]
         expected = f"{self.world['hinge']}_{self.world['opening']}"
         rtf = 0.0

@@ -58,7 +58,7 @@ def snapshot_content(snapshot: TreeSnapshot) -> dict[str, Any]:
 def make_robot() -> TreeReplica:
     """A robot with a varied tree (door traversal: every kind of value) and some status."""
     robot = TreeReplica(ReplicaRole.ROBOT, ROBOT_ID, now_s=50.0)
-    robot.replace_root(BehaviorFileLoader().load("door/RightPullDoor.json").root)
+    robot.replace_root(BehaviorFileLoader().load("door/RightPushDoor.json").root)
     leaf = robot.tree.leaves()[1]
     leaf.is_executing = True
     leaf.log("ERROR", "grip lost", 49.5)
@@ -103,7 +103,7 @@ def first_payload(message: Any) -> tuple[str, Any]:
 
 def test_snapshot_with_payloads_round_trips_through_bytes(good) -> None:
     snapshot, data = good
-    assert len(snapshot.payloads) == len(snapshot.headers) == 33
+    assert len(snapshot.payloads) == len(snapshot.headers) == len(list(make_robot().tree))
     assert snapshot.all_headers and len(snapshot.tombstones) == 1
 
     decoded = codec.decode(data)
