@@ -110,8 +110,9 @@ class GroundTruthDoorScene:
     panel and door frame are put frozen (so scene actions take them as given rather than
     deriving them from perception) and always follow the ground truth.
 
-    With ``miss_first_grasp_m`` the door panel and lever objects are put that much too high
-    until ``clear_miss`` (the harness calls it at the behavior's first leaf failure), as a
+    With ``miss_first_grasp_m`` the door panel and lever objects are put that far off along the
+    panel, away from the hinge (past the lever's pivot, where the lever has no arm), until
+    ``clear_miss`` (the harness calls it at the behavior's first leaf failure), as a
     perception error would, so the first grasp misses and the tree's own retry must recover.
 
     Args:
@@ -150,8 +151,10 @@ class GroundTruthDoorScene:
             if existing is not None and existing.frozen and not derived:
                 continue
             if name in ("DoorPanel", "door_lever") and self.miss_m:
+                # along the panel away from the hinge: past the lever's pivot, where it has no arm
+                away = -objects["DoorPanel"][1].rotation[:, 0]
                 pose_in_world = pin.SE3(
-                    pose_in_world.rotation, pose_in_world.translation + [0.0, 0.0, self.miss_m]
+                    pose_in_world.rotation, pose_in_world.translation + self.miss_m * away
                 )
             pose = Pose3D.from_se3(pose_in_world)
             scene.put(
