@@ -13,6 +13,15 @@ from robot.scenario.scenario_errors import ScenarioParameterError
 
 DOOR_STACK = "door"
 DOOR_TREE = "door/DoorTraversal.json"
+BRANCHES: Mapping[str, str] = MappingProxyType(
+    {
+        "door/LeftPushDoor.json": "LEFT_PUSH",
+        "door/LeftPullDoor.json": "LEFT_PULL",
+        "door/RightPushDoor.json": "RIGHT_PUSH",
+        "door/RightPullDoor.json": "RIGHT_PULL",
+    }
+)
+"""The door branch files of the traversal and the door type each acts on."""
 DETECTORS = ("sim_segmentation", "learned", "ground_truth_scene")
 """Where the door objects of the behavior scene come from: perception (``bin/perception``) with
 the sim's segmentation render or the project's learned net, or ``ground_truth_scene``, a

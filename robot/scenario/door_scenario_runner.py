@@ -20,6 +20,7 @@ from lcmtypes import (
 )
 from lcmtypes.connection import open_lcm
 from robot.scenario.door_scenario import (
+    BRANCHES,
     CAMERA_RATE_HZ,
     DOOR_TREE,
     PERCEPTION_MODELS,
@@ -35,12 +36,6 @@ from robot.scenario.scenario_runner import (
     ScenarioRunner,
 )
 
-BRANCHES = {
-    "door/LeftPushDoor.json": "LEFT_PUSH",
-    "door/LeftPullDoor.json": "LEFT_PULL",
-    "door/RightPushDoor.json": "RIGHT_PUSH",
-    "door/RightPullDoor.json": "RIGHT_PULL",
-}
 STOPPED_GRACE_S = 2.0
 """Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
 LOCKSTEP_WAIT_S = 5.0

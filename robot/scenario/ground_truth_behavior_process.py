@@ -20,6 +20,7 @@ from behaviors.io.load_problem import BehaviorFileError
 from lcmtypes import channels, ground_truth_t
 from lcmtypes.connection import LcmUnavailableError, open_lcm
 from robot.behavior.behavior_host import BehaviorHost
+from robot.scenario.door_scenario import BRANCHES
 from robot.scenario.ground_truth_door_scene import GroundTruthDoorScene
 
 LOG = logging.getLogger(__name__)
@@ -37,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
         default=[],
         metavar="KEY=VALUE",
         help="door world parameter: hinge, opening, width_m, lever_height_m; and "
-        "miss_first_grasp_m (the door panel put that much too high until the first failure)",
+        "miss_first_grasp_m (the door panel put that far off until a door branch leaf fails)",
     )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="behavior: %(message)s")
@@ -74,7 +75,11 @@ def main(argv: list[str] | None = None) -> int:
                 decode_failures += 1
                 LOG.warning("undecodable GROUND_TRUTH dropped (%d so far)", decode_failures)
                 return
-            if door_scene.miss_m and any(event == "failed" for _, event, _ in host.progress):
+            # the approach's own checks may fail by design; the miss lasts until the branch fails
+            if door_scene.miss_m and any(
+                event == "failed" and any(f"/{name}/" in path for name in BRANCHES)
+                for _, event, path in host.progress
+            ):
                 door_scene.clear_miss()
             door_scene.update(host.scene, truth)
 

@@ -112,7 +112,7 @@ class GroundTruthDoorScene:
 
     With ``miss_first_grasp_m`` the door panel and lever objects are put that far off along the
     panel, away from the hinge (past the lever's pivot, where the lever has no arm), until
-    ``clear_miss`` (the harness calls it at the behavior's first leaf failure), as a
+    ``clear_miss`` (the harness calls it when a leaf of the door branch first fails), as a
     perception error would, so the first grasp misses and the tree's own retry must recover.
 
     Args:
