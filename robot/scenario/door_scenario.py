@@ -91,7 +91,7 @@ DOOR_SCENARIO = ScenarioDefinition(
             "duration_s": "robot time the traversal may take [s]",
             "min_pelvis_height_m": "a true pelvis below this height means the robot fell [m]",
             "start_open_deg": "the panel's angle at the start; 0 is closed and latched [deg]",
-            "miss_first_grasp": "1 puts the first door panel estimate 15 cm off along the panel, "
+            "miss_first_grasp": "1 puts the first door panel estimate 10 cm low, "
             "so the first grasp misses (ground_truth_scene only)",
             "settle_s": "robot time the controller balances before the behavior starts [s]",
             **{

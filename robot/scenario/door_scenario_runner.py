@@ -42,9 +42,8 @@ LOCKSTEP_WAIT_S = 5.0
 """Wall time the lockstep sim waits for a joint command, and the controller for a state, before
 either gives up. Five processes share the host's cores here, and in lockstep nothing moves
 while one of them is late, so a late answer is waited for rather than damped [s]."""
-MISS_OFFSET_M = 0.15
-"""How far along the panel, away from the hinge, ``miss_first_grasp`` puts the first door panel
-estimate: past the lever's pivot, where the lever has no arm to grasp [m]."""
+MISS_OFFSET_M = 0.10
+"""How far below the lever ``miss_first_grasp`` puts the first door panel estimate [m]."""
 EVENTS_PERIOD_S = 0.5
 """Wall time between looks at the behavior's event file [s]."""
 WRIST_BASELINE_SAMPLES = 200

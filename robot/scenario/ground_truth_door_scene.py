@@ -110,10 +110,10 @@ class GroundTruthDoorScene:
     panel and door frame are put frozen (so scene actions take them as given rather than
     deriving them from perception) and always follow the ground truth.
 
-    With ``miss_first_grasp_m`` the door panel and lever objects are put that far off along the
-    panel, away from the hinge (past the lever's pivot, where the lever has no arm), until
-    ``clear_miss`` (the harness calls it when a leaf of the door branch first fails), as a
-    perception error would, so the first grasp misses and the tree's own retry must recover.
+    With ``miss_first_grasp_m`` the door panel object is put that much too low (the lever's own
+    detection stays true) until ``clear_miss`` (the harness calls it when a leaf of the door
+    branch first fails), as a perception error would, so the first grasp misses and the tree's
+    own retry must recover.
 
     Args:
         params: the door world's parameters (``hinge``, ``opening``, ``width_m``,
@@ -150,11 +150,10 @@ class GroundTruthDoorScene:
             derived = object_type in DERIVED
             if existing is not None and existing.frozen and not derived:
                 continue
-            if name in ("DoorPanel", "door_lever") and self.miss_m:
-                # along the panel away from the hinge: past the lever's pivot, where it has no arm
-                away = -objects["DoorPanel"][1].rotation[:, 0]
+            if name == "DoorPanel" and self.miss_m:
+                # below the lever: the hand closes on nothing and the lever stays up
                 pose_in_world = pin.SE3(
-                    pose_in_world.rotation, pose_in_world.translation + self.miss_m * away
+                    pose_in_world.rotation, pose_in_world.translation - [0.0, 0.0, self.miss_m]
                 )
             pose = Pose3D.from_se3(pose_in_world)
             scene.put(

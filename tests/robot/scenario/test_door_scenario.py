@@ -76,7 +76,7 @@ def test_ground_truth_scene_runs_the_harness_with_the_drawn_door() -> None:
     module, args = runner._behavior_command()
     assert module == "robot.scenario.ground_truth_behavior_process"
     assert "hinge=RIGHT" in args and f"width_m={runner.drawn['width_m']}" in args
-    assert "miss_first_grasp_m=0.15" in args
+    assert "miss_first_grasp_m=0.1" in args
     runner._logs.cleanup()
 
 

@@ -66,18 +66,16 @@ def test_open_angle_follows_the_hinge_frozen_detections_stay_derived_objects_fol
     assert angle["DoorFrame"][2]["open_angle_in_degrees"] == pytest.approx(-30.0, abs=0.01)
 
 
-def test_an_injected_miss_moves_the_panel_past_the_pivot_until_cleared() -> None:
+def test_an_injected_miss_lowers_the_door_panel_until_cleared() -> None:
     sim = _sim("RIGHT", "PULL")
     tree = TreeReplica(ReplicaRole.ROBOT)
     scene = SceneReplica(tree)
     params = {"hinge": "RIGHT", "opening": "PULL", "width_m": 0.85, "lever_height_m": 1.05}
-    door = GroundTruthDoorScene({**params, "miss_first_grasp_m": 0.15})
+    door = GroundTruthDoorScene({**params, "miss_first_grasp_m": 0.1})
     door.update(scene, sim.ground_truth_message())
-    missed = np.array([scene.objects["DoorPanel"].pose[k] for k in "xyz"])
+    missed = dict(scene.objects["DoorPanel"].pose)
+    lever = dict(scene.objects["door_lever"].pose)
     door.clear_miss()
     door.update(scene, sim.ground_truth_message())
-    true = np.array([scene.objects["DoorPanel"].pose[k] for k in "xyz"])
-    assert np.linalg.norm(missed - true) == pytest.approx(0.15)
-    # away from the hinge: further from the door frame's origin, which is on the hinge axis
-    hinge = np.array([scene.objects["DoorFrame"].pose[k] for k in "xy"])
-    assert np.linalg.norm(missed[:2] - hinge) > np.linalg.norm(true[:2] - hinge) + 0.14
+    assert scene.objects["DoorPanel"].pose["z"] - missed["z"] == pytest.approx(0.1)
+    assert scene.objects["door_lever"].pose == lever
