@@ -212,13 +212,24 @@ class RootExecutor:
         if not self.control.concurrency_enabled or isinstance(self.leaves[start], GotoNodeState):
             return group
         for index in range(start + 1, end + 1):
-            waited = self._waited[index]
+            waited = self._waited_active(index)
             if waited is not None and waited >= start or self._inactive(self.leaves[index]):
                 break
             group.append(index)
             if isinstance(self.leaves[index], GotoNodeState):
                 break
         return group
+
+    def _waited_active(self, index: int) -> int | None:
+        """The leaf ``index`` waits for; past a skipped (inactive) one, the leaf that one waits
+        for, so a branch's first leaf waits for what precedes the branches, not for the last
+        leaf of a branch not taken."""
+        waited = self._waited[index]
+        for _ in range(len(self.leaves)):
+            if waited is None or not self._inactive(self.leaves[waited]):
+                return waited
+            waited = self._waited[waited]
+        return waited
 
     def _entry_index(self, index: int, context: ExecutionContext) -> int:
         """The next leaf after skipping inactive branches and following redirects of ancestors."""
@@ -294,8 +305,8 @@ class RootExecutor:
         if not self.control.concurrency_enabled and self.executing:
             return False
         if any(self.leaves[member].id in self.executing for member in group) or any(
-            self._waited[member] is not None
-            and self.leaves[self._waited[member]].id in self.executing  # type: ignore[index]
+            (waited := self._waited_active(member)) is not None
+            and self.leaves[waited].id in self.executing
             for member in group
         ):
             return False

@@ -483,6 +483,7 @@ def test_door_traversal_walks_the_branch_of_a_synthetic_door() -> None:
             object_type="DOOR_FRAME",
             door_type="RIGHT_PULL",
             open_angle_in_degrees=0.0,
+            frozen=True,  # taken as given: a scene action derives an unfrozen one from the cloud
         ),
     )
     assert_succeeded(session)

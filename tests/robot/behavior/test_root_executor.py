@@ -196,6 +196,15 @@ def test_a_try_sequence_failing_after_its_first_leaf_still_jumps_to_catch() -> N
     assert runner.tree.find("/fb").phase == "CATCHING"
 
 
+def test_a_leaf_after_a_skipped_branch_waits_for_what_came_before_the_branches() -> None:
+    root = node("ActionSequence", "root", wait("before", 0.3), wait("skipped"), wait("taken"))
+    runner = Runner(root)
+    runner.leaf("skipped").is_active = False
+    runner.run()
+    assert runner.started() == ["before", "taken"]
+    assert not any(running == {"before", "taken"} for running in runner.history)
+
+
 def test_nested_fallbacks_catch_at_the_innermost_level() -> None:
     inner = node("FallbackNode", "inner", condition("inner try", "FAIL"), wait("inner catch"))
     outer = node("FallbackNode", "outer", inner, wait("outer catch"))
