@@ -41,7 +41,8 @@ class BehaviorHost:
         rate_hz: sync rate.
         event_log: where each leaf event also goes as one JSON line (robot time, event, the
             leaf's path, and a failed leaf's last log message), for harnesses and logs; also
-            ``finished`` (every leaf ran) and ``stopped`` (a failure ended automatic execution).
+            ``finished`` (every leaf ran) and ``stopped`` (a failure ended automatic execution);
+            each leaf event names the leaf's type (``GotoNodeDefinition``, ...).
         automatic_after_s: turn automatic execution on once robot time (from ROBOT_STATE)
             reaches this [s]; None leaves it to operators.
     """
@@ -110,7 +111,12 @@ class BehaviorHost:
             if event == "failed" and leaf.recent_log_messages:
                 message = str(leaf.recent_log_messages[-1]["message"])
                 LOG.info("  %s", message)
-            record = {"time_s": replica.now_s, "event": event, "path": path}
+            record = {
+                "time_s": replica.now_s,
+                "event": event,
+                "path": path,
+                "type": type(leaf.definition).__name__,
+            }
             if message:
                 record["message"] = message
             self._log_event(record)

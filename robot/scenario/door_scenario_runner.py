@@ -65,7 +65,7 @@ class DoorScenarioRunner(ScenarioRunner):
     ``DoorTraversalJudge``'s: the pelvis through the doorway, 0.5 m past the door plane and
     standing, within ``duration_s``, nothing fell and the controller never damped. The
     behavior's leaf events say which branch it acted on, which leaves failed (with their last
-    message) and how many retries it made (failures in the door branch its fallbacks caught).
+    message) and how many retries it made (gotos of the door branch that ran).
 
     Args:
         definition: ``DOOR_SCENARIO``.
@@ -149,14 +149,12 @@ class DoorScenarioRunner(ScenarioRunner):
             "NONE",
         )
         failures = [e for e in events if e["event"] == "failed"]
-        # a retry is a failure in a door branch that the branch's own fallback caught:
-        # execution went on, a later leaf started
+        # a retry is the door branch going back to try again: one of its gotos ran
         caught = [
-            i
-            for i, e in enumerate(events)
-            if e["event"] == "failed"
+            e
+            for e in started
+            if e.get("type") == "GotoNodeDefinition"
             and any(f"/{name}/" in e["path"] for name in BRANCHES)
-            and any(s["event"] == "started" for s in events[i + 1 :])
         ]
         expected = f"{self.world['hinge']}_{self.world['opening']}"
         rtf = 0.0

@@ -90,6 +90,12 @@ def test_the_result_names_the_branch_the_failed_leaves_and_the_caught_retries() 
         {"time_s": 9.0, "event": "started", "path": f"{branch}/Grasp and turn lever/Reach"},
         {"time_s": 12.0, "event": "failed", "path": f"{branch}/Door moved", "message": "no"},
         {"time_s": 12.1, "event": "started", "path": f"{branch}/Let go of lever (left push)"},
+        {
+            "time_s": 14.0,
+            "event": "started",
+            "path": f"{branch}/Retry grasp (left push)",
+            "type": "GotoNodeDefinition",
+        },
         {"time_s": 30.0, "event": "failed", "path": f"{branch}/Retries left (left push)"},
         {"time_s": 30.0, "event": "stopped", "path": "/"},
     ]
