@@ -11,9 +11,12 @@ from pathlib import Path
 import dearpygui.dearpygui as dpg
 import lcm
 import pytest
+from operator_ui.app import window_tags
 from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
+from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
 from operator_ui.app.snapshot_writer import SCREENSHOT, STATE
+from operator_ui.teleop.keyboard_walk import WalkDirection
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
@@ -22,6 +25,16 @@ from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
+from lcmtypes import (
+    camera_image_t,
+    channels,
+    controller_status_t,
+    detection_list_t,
+    detection_t,
+    footstep_list_t,
+    heartbeat_t,
+    robot_state_estimate_t,
+)
 from tests.operator.conftest import run_scenario
 
 TREE = "look/LookAround.json"
@@ -103,7 +116,7 @@ def test_the_tree_its_status_and_edits_both_ways(display: str, tmp_path: Path) -
 def tree_and_edits(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     robot = Robot(lc)
     run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
-    assert app.state()["connection"]["state"] == "connected"
+    run_until(app, lambda: app.state()["connection"]["state"] == "connected", robot)
     tree = robot.replica.tree
     assert tree is not None
     look_left, look_right = tree.find("/Look left"), tree.find("/Look right")
@@ -215,7 +228,9 @@ def layouts(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     for _ in range(3):
         app.step()
     app.save_layout()
-    assert "DockId=0x00000031" in window_section(path.read_text(), 102)  # docked on the right
+    assert "DockId=0x00000031" in window_section(
+        path.read_text(), window_tags.INSPECTOR
+    )  # docked on the right
     app.ui.view.reset_layout_requested = True
     app.step()
     assert restarts == [True]
@@ -226,7 +241,7 @@ def restored_layout(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     for _ in range(3):
         app.step()
     app.save_layout()
-    restored = window_section((tmp_path / "layout.ini").read_text(), 102)
+    restored = window_section((tmp_path / "layout.ini").read_text(), window_tags.INSPECTOR)
     assert "Pos=700,300" in restored and "DockId" not in restored, restored
 
 
@@ -234,6 +249,121 @@ def test_a_restarted_app_keeps_the_saved_layout(display: str, tmp_path: Path) ->
     path = tmp_path / "layout.ini"
     # the operator dragged the inspector out of its dock: a floating window at 700,300
     default = DEFAULT_LAYOUT.read_text()
-    floating = "[Window][###102]\nPos=700,300\nSize=300,200\nCollapsed=0"
-    path.write_text(default.replace(window_section(default, 102), floating))
+    floating = f"[Window][###{window_tags.INSPECTOR}]\nPos=700,300\nSize=300,200\nCollapsed=0"
+    path.write_text(default.replace(window_section(default, window_tags.INSPECTOR), floating))
     run_scenario(__file__, "restored_layout", tmp_path)
+
+
+def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced(), robot)
+    beat = heartbeat_t()
+    beat.process_name, beat.hostname, beat.pid = "controller", "robot-host", 42
+    beat.rate_hz, beat.expected_rate_hz, beat.health = 498.0, 500.0, 0
+    lc.publish(channels.HEARTBEAT, beat.encode())
+    image = camera_image_t()
+    image.camera_name, image.width, image.height, image.encoding = "head", 8, 6, "rgb8"
+    image.data = bytes([255, 0, 0] * 48)
+    image.data_size, image.utime = len(image.data), 7
+    lc.publish(channels.CAMERA_COLOR, image.encode())
+    detections = detection_list_t()
+    detections.utime, detections.image_width, detections.image_height = 7, 8, 6
+    door = detection_t()
+    door.class_name, door.confidence = "door_panel", 0.9
+    door.x_min, door.y_min, door.x_max, door.y_max = 1.0, 1.0, 5.0, 4.0
+    detections.detections, detections.num_detections = [door], 1
+    lc.publish(channels.DETECTIONS, detections.encode())
+    for mode, rejected in ((0, 0), (1, 2)):
+        status = controller_status_t()
+        status.mode, status.mode_reason = mode, "fall: pelvis at 0.41 m" if mode else ""
+        status.commands_rejected, status.last_rejection = rejected, "CONTROLLER_ARM: NaN"
+        status.qp_solve_time_s = 0.0002
+        lc.publish(channels.CONTROLLER_STATUS, status.encode())
+        deadline = time.monotonic() + HISTORY_STEP_S * 2
+        while time.monotonic() < deadline:
+            app.step()
+    state_message = robot_state_estimate_t()
+    state_message.utime = 5
+    state_message.pelvis_pose.position.x, state_message.pelvis_pose.position.z = 0.5, 0.9
+    state_message.pelvis_pose.orientation.w = 1.0
+    state_message.joint_names, state_message.position = ["neck_yaw"], [0.3]
+    state_message.velocity, state_message.num_joints = [0.0], 1
+    lc.publish(channels.ROBOT_STATE, state_message.encode())
+    robot.scene.put("DoorFrame", object_type="DOOR_FRAME", door_type="LEFT_PUSH")
+    assert robot.replica.tree is not None
+    robot.replica.tree.find("/Look left").log("WARN", "neck slow", 1.5)
+    run_until(app, lambda: "DoorFrame" in app.state()["ScenePanel"]["objects"], robot)
+    run_until(
+        app, lambda: any("neck slow" in line for line in app.state()["LogsPanel"]["lines"]), robot
+    )
+    lc.publish(channels.HEARTBEAT, beat.encode())  # fresh: this host may be slow
+    app.step()
+    state = app.state()
+    system = state["SystemPanel"]["processes"]
+    assert [(row["process"], row["state"], row["health"]) for row in system] == [
+        ("controller", "alive", "ok")
+    ]
+    camera = state["CameraPanel"]
+    assert camera["image_size"] == [8, 6] and camera["mean_intensity"] == pytest.approx(1 / 3)
+    assert camera["detections"] == [{"class": "door_panel", "box": [1.0, 1.0, 5.0, 4.0]}]
+    lines = state["LogsPanel"]["lines"]
+    assert any("Look left: neck slow" in line for line in lines)
+    assert any("mode DAMPING: fall: pelvis at 0.41 m" in line for line in lines)
+    assert any("refused 2 command(s): CONTROLLER_ARM: NaN" in line for line in lines)
+    assert "LEFT_PUSH" in state["ScenePanel"]["objects"]["DoorFrame"]["text"]
+    enter("scene-frozen-DoorFrame", True)
+    run_until(app, lambda: robot.scene.objects["DoorFrame"].frozen, robot)
+    assert state["PlotsPanel"]["qp/QP solve"] >= 1
+    run_until(app, lambda: "robot at (0.50, 0.00) m" in app.state()["TwinPanel"]["status"], robot)
+    run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.01, robot)
+    twin = app.state()["TwinPanel"]
+    assert twin["error"] == "" and twin["frames_rendered"] >= 1
+
+    sent: list[footstep_list_t] = []
+    lc.subscribe(
+        channels.CONTROLLER_FOOTSTEPS, lambda _c, data: sent.append(footstep_list_t.decode(data))
+    )
+    app.step()
+    assert app.state()["TeleopPanel"]["status"] == "arm keyboard walking first"
+    dpg.set_value("teleop-armed", True)
+    app.step()
+    assert app.state()["TeleopPanel"]["status"] == "armed: hold a key to walk"
+    teleop = next(panel for panel in app.panels if type(panel).__name__ == "TeleopPanel")
+    teleop.walk(WalkDirection(forward=1), app.inbox.latest(channels.ROBOT_STATE))  # W held
+    teleop.walk(WalkDirection(), app.inbox.latest(channels.ROBOT_STATE))  # W released
+    app.step()
+    assert [message.num_footsteps for message in sent] == [2, 0]
+    assert sent[0].footsteps[1].sole_pose.position.x == pytest.approx(0.7)
+    robot.replica.set_execution("automaticExecution", True)
+    run_until(
+        app, lambda: "automatic execution is on" in app.state()["TeleopPanel"]["status"], robot
+    )
+
+
+def test_system_camera_logs_scene_plots_twin_and_teleop_panels(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "other_panels", tmp_path)
+
+
+def robot_silence(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
+    node = app.client.find("/Look left")
+    deadline = time.monotonic() + 60.0  # the robot says nothing; every frame still returns
+    while app.state()["connection"]["state"] != "robot lost":
+        assert time.monotonic() < deadline, "the app never noticed the silent robot"
+        app.step()
+    app.ui.write_field(node.id, "pitchInDegrees", 9.0)  # an edit while the robot is away
+    app.step()
+    assert app.state()["BehaviorTreePanel"]["rows"], "the tree stays while the robot is away"
+    assert robot.replica.tree is not None
+    robot_node = robot.replica.tree.node(node.id)
+    run_until(app, lambda: robot_node.definition.pitch_in_degrees == 9.0, robot)
+    run_until(app, lambda: app.state()["connection"]["state"] == "connected", robot)
+
+
+def test_a_silent_robot_never_stops_frames_and_local_edits_reach_it_later(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "robot_silence", tmp_path)
