@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import signal
 import sys
@@ -39,6 +40,18 @@ def main(argv: list[str] | None = None) -> int:
         "--no-operator-link",
         action="store_true",
         help="no bridge: operators must be on the robot's own network (unauthenticated)",
+    )
+    parser.add_argument(
+        "--events",
+        type=Path,
+        metavar="FILE",
+        help="also write each leaf event to FILE as a JSON line (robot time, event, path)",
+    )
+    parser.add_argument(
+        "--automatic-after",
+        type=float,
+        metavar="SECONDS",
+        help="turn automatic execution on at this robot time (default: an operator does)",
     )
     parser.add_argument(
         "--dry-run",
@@ -79,10 +92,19 @@ def main(argv: list[str] | None = None) -> int:
             f"(key {bridge.verifier.key_id})",
             flush=True,
         )
-    host = BehaviorHost(edge, loaded.root, rate_hz=args.rate, bridge=bridge)
-    signal.signal(signal.SIGTERM, lambda *_: host.stop())
-    signal.signal(signal.SIGINT, lambda *_: host.stop())
-    host.run(args.duration)
+    with contextlib.ExitStack() as stack:
+        events = stack.enter_context(args.events.open("w")) if args.events else None
+        host = BehaviorHost(
+            edge,
+            loaded.root,
+            rate_hz=args.rate,
+            bridge=bridge,
+            event_log=events,
+            automatic_after_s=args.automatic_after,
+        )
+        signal.signal(signal.SIGTERM, lambda *_: host.stop())
+        signal.signal(signal.SIGINT, lambda *_: host.stop())
+        host.run(args.duration)
     return 0
 
 

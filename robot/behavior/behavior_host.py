@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import logging
 import time
-from typing import Any
+from typing import IO, Any
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
@@ -43,6 +44,12 @@ class BehaviorHost:
         rate_hz: sync rate.
         bridge: the operator link bridge, served by the same loop; None: operators must be on
             the robot's network (tests, in-process sessions).
+        event_log: where each leaf event also goes as one JSON line (robot time, event, the
+            leaf's path, and a failed leaf's last log message), for harnesses and logs; also
+            ``finished`` (every leaf ran) and ``stopped`` (a failure ended automatic execution);
+            each leaf event names the leaf's type (``GotoNodeDefinition``, ...).
+        automatic_after_s: turn automatic execution on once robot time (from ROBOT_STATE)
+            reaches this [s]; None leaves it to operators.
     """
 
     def __init__(
@@ -51,6 +58,8 @@ class BehaviorHost:
         root: NodeDefinition,
         rate_hz: float = SYNC_RATE_HZ,
         bridge: OperatorBridge | None = None,
+        event_log: IO[str] | None = None,
+        automatic_after_s: float | None = None,
     ) -> None:
         self.edge = GuardedEdge.of(lc)
         self.clock = RobotClock(self.edge)
@@ -75,6 +84,10 @@ class BehaviorHost:
         self.perception = PerceptionFeed(self.edge)
         self.progress: list[tuple[float, str, str]] = []
         self.heartbeat = HeartbeatPublisher(self.edge, "behavior", rate_hz)
+        self.event_log = event_log
+        self.automatic_after_s = automatic_after_s
+        self._was_automatic = False
+        self._finished_logged = False
         self.stopped = False
 
     def _update_frames(self, state: Any) -> None:
@@ -89,6 +102,13 @@ class BehaviorHost:
         if self.executor is None or self.executor.tree is not tree:
             self.executor = RootExecutor(tree, replica.control)
         self.context.now_s = replica.now_s
+        if (
+            self.automatic_after_s is not None
+            and self.clock.from_robot_state
+            and replica.now_s >= self.automatic_after_s
+        ):
+            replica.set_execution("automaticExecution", True)
+            self.automatic_after_s = None
         self.context.preview = bool(replica.control.preview_mode)
         self.feedback.fill(self.context)
         self.perception.fill(self.context)
@@ -101,9 +121,32 @@ class BehaviorHost:
             path = tree.path_of(leaf) if leaf.id in tree else leaf.name
             self.progress.append((replica.now_s, event, path))
             LOG.info("%s %s", event, path)
+            message = ""
             if event == "failed" and leaf.recent_log_messages:
-                LOG.info("  %s", leaf.recent_log_messages[-1]["message"])
+                message = str(leaf.recent_log_messages[-1]["message"])
+                LOG.info("  %s", message)
+            record = {
+                "time_s": replica.now_s,
+                "event": event,
+                "path": path,
+                "type": type(leaf.definition).__name__,
+            }
+            if message:
+                record["message"] = message
+            self._log_event(record)
         self.executor.events.clear()
+        automatic = bool(replica.control.automatic_execution)
+        if self.executor.finished and not self._finished_logged:
+            self._finished_logged = True
+            self._log_event({"time_s": replica.now_s, "event": "finished", "path": "/"})
+        elif self._was_automatic and not automatic and not self.executor.finished:
+            self._log_event({"time_s": replica.now_s, "event": "stopped", "path": "/"})
+        self._was_automatic = automatic
+
+    def _log_event(self, record: dict[str, Any]) -> None:
+        if self.event_log is not None:
+            self.event_log.write(json.dumps(record) + "\n")
+            self.event_log.flush()
 
     def stop(self) -> None:
         """Make ``run`` return after the current tick."""

@@ -14,6 +14,8 @@ import sys
 
 from robot.scenario.behavior_scenario import BEHAVIOR_STACK, BehaviorScenario
 from robot.scenario.door_perception_scenario import DOOR_PERCEPTION_STACK, DoorPerceptionScenario
+from robot.scenario.door_scenario import DOOR_STACK
+from robot.scenario.door_scenario_runner import DoorScenarioRunner
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_registry import SCENARIOS, scenario
@@ -135,6 +137,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if definition.stack == BEHAVIOR_STACK:
             result = BehaviorScenario(definition, params, strings, seed=args.seed).run()
+        elif definition.stack == DOOR_STACK:
+            result = DoorScenarioRunner(definition, params, strings, seed=args.seed).run()
         elif definition.stack == DOOR_PERCEPTION_STACK:
             result = DoorPerceptionScenario(definition, params, strings, seed=args.seed).run()
         else:

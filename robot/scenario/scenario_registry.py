@@ -13,6 +13,7 @@ from robot.scenario.controller_scenarios import (
     walk_commands,
 )
 from robot.scenario.door_perception_scenario import DOOR_PERCEPTION_SCENARIO
+from robot.scenario.door_scenario import DOOR_SCENARIO
 from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import UnknownScenarioError
 
@@ -187,6 +188,7 @@ SCENARIOS: Mapping[str, ScenarioDefinition] = MappingProxyType(
             ),
         ),
         "behavior": BEHAVIOR_SCENARIO,
+        "door": DOOR_SCENARIO,
         "door_perception": DOOR_PERCEPTION_SCENARIO,
     }
 )

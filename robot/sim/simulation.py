@@ -71,7 +71,8 @@ class Simulation:
     does not name get no torque) and is held until the next: every physics step recomputes
     ``torque + kp (position - q) + kd (velocity - qd)`` from the current state and clamps it to
     the motor's force range. The door world's latch rule (``robot.model.door_latch``) runs before
-    every physics step.
+    every physics step; a reset puts its panel at the world's start angle, latched only when
+    closed.
 
     Args:
         world: the world name, see ``robot.model.worlds.build_world``.
@@ -177,6 +178,11 @@ class Simulation:
         if self._door_initial is not None:
             hinge_adr, angle_rad = self._door_initial
             qpos[hinge_adr] = angle_rad
+        if self._latch is not None:
+            # a door that starts open starts unlatched, a closed one latched
+            self.data.eq_active[self._latch[0]] = next_latch_engaged(
+                False, 0.0, float(qpos[self._latch[1]])
+            )
         self.tick = 0
         self._pushes: list[Push] = []
         self._torque_nm = np.zeros(self.model.nu)

@@ -16,6 +16,7 @@ from robot.control.wholebody.capture_point_planner import CapturePointReference
 from robot.control.wholebody.contact_basis import sole_wrench_basis
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.controller_parameters import ControllerParameters
+from robot.control.wholebody.integral_feedback import IntegralFeedback
 from robot.control.wholebody.momentum_qp import (
     MomentumObjective,
     Regularization,
@@ -182,6 +183,13 @@ class WholeBodyController:
         self._position_upper = np.asarray(description.position_upper, dtype=float)
         self._last_time_s: float | None = None
         self.icp_error_m = 0.0
+        p = self.parameters
+        self._palm_linear_integral = IntegralFeedback(
+            p.palm_linear_ki, p.palm_linear_integral_limit
+        )
+        self._palm_angular_integral = IntegralFeedback(
+            p.palm_angular_ki, p.palm_angular_integral_limit
+        )
 
     def _task_constants(self) -> _TaskConstants:
         p = self.parameters
@@ -257,7 +265,7 @@ class WholeBodyController:
 
         balance = self._balance(walking, soles, support, targets, hull)
         momentum = self._momentum_objective(balance, soles, support, targets)
-        motion_tasks = self._motion_tasks(walking, soles, support, targets, lifted)
+        motion_tasks = self._motion_tasks(walking, soles, support, targets, lifted, dt_s)
         joint_tasks = self._joint_tasks(state, targets)
         lower, upper = self._acceleration_bounds(state)
         problem = build_qp(
@@ -310,9 +318,12 @@ class WholeBodyController:
         # light fingers are driven by joint PD rather than through the QP
         p = self.parameters
         joints = self._hand_joints
-        torques = p.hand_kp_nm_per_rad * (
-            targets.joint_positions[joints] - state.q[7:][joints]
-        ) + p.hand_kd_nm_s_per_rad * (targets.joint_velocities[joints] - state.v[6:][joints])
+        # the gripper is stiff so that, closed on an object, it squeezes at its force limit
+        kp = np.where(self._gripper_among_hands, p.gripper_kp_n_per_m, p.hand_kp_nm_per_rad)
+        kd = np.where(self._gripper_among_hands, p.gripper_kd_n_s_per_m, p.hand_kd_nm_s_per_rad)
+        torques = kp * (targets.joint_positions[joints] - state.q[7:][joints]) + kd * (
+            targets.joint_velocities[joints] - state.v[6:][joints]
+        )
         limits = self._hand_effort
         if targets.gripper_force_limit_n < math.inf:
             limits = limits.copy()
@@ -406,6 +417,7 @@ class WholeBodyController:
         support: tuple[str, ...],
         targets: BodyPartTargets,
         lifted: str | None,
+        dt_s: float,
     ) -> list[MotionTask]:
         p = self.parameters
         c = self._task_constants()
@@ -454,8 +466,10 @@ class WholeBodyController:
             tasks.append(
                 self._orientation_task("chest", chest_desired, c.chest_gains, c.chest_weights)
             )
+        self._palm_linear_integral.reset(keep=set(targets.palms))
+        self._palm_angular_integral.reset(keep=set(targets.palms))
         for side, target in targets.palms.items():
-            tasks.append(self._palm_task(side, target, targets, c))
+            tasks.append(self._palm_task(side, target, targets, c, dt_s))
         return tasks
 
     def _orientation_task(
@@ -471,7 +485,12 @@ class WholeBodyController:
         )
 
     def _palm_task(
-        self, side: str, target: PoseTarget, targets: BodyPartTargets, c: _TaskConstants
+        self,
+        side: str,
+        target: PoseTarget,
+        targets: BodyPartTargets,
+        c: _TaskConstants,
+        dt_s: float,
     ) -> MotionTask:
         model = self.model
         frame = f"{side.lower()}_palm"
@@ -485,6 +504,13 @@ class WholeBodyController:
         velocity[:3] += np.cross(velocity[3:], offset)
         acceleration = pose_feedback(
             target.pose, actual, velocity, c.palm_gains, c.palm_gains, target.velocity
+        )
+        # world axes, as pose_feedback's: the load a hand holds is fixed in the world
+        acceleration[:3] += self._palm_linear_integral.update(
+            side, target.pose.translation - actual.translation, dt_s
+        )
+        acceleration[3:] += self._palm_angular_integral.update(
+            side, actual.rotation @ pin.log3(actual.rotation.T @ target.pose.rotation), dt_s
         )
         jacobian = model.jacobian(frame).copy()
         jacobian[:3] -= pin.skew(offset) @ jacobian[3:]
