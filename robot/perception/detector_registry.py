@@ -16,6 +16,9 @@ from robot.perception.sim_segmentation_detector import (
 DetectorFactory = Callable[[SegmentationNoise, int], Detector]
 
 
+LEARNED_MODEL_NAME = "door_segmentation_net"
+
+
 def _learned(noise: SegmentationNoise, seed: int) -> Detector:
     # torch is imported only when the learned model is asked for
     from robot.perception.learned_segmentation_detector import LearnedSegmentationDetector
@@ -26,7 +29,7 @@ def _learned(noise: SegmentationNoise, seed: int) -> Detector:
 DETECTORS: Mapping[str, DetectorFactory] = MappingProxyType(
     {
         SIM_SEGMENTATION: lambda noise, seed: SimSegmentationDetector(noise, seed),
-        "door_segmentation_net": _learned,
+        LEARNED_MODEL_NAME: _learned,
     }
 )
 """Model name -> factory (noise of the sim backend, seed)."""

@@ -1,0 +1,37 @@
+"""``bin/train-detector``: regenerate the renders and retrain the segmentation net from scratch."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from robot.perception.detector_training import REPORT_PATH, WEIGHTS_PATH, train_detector
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run bin/train-detector."""
+    parser = argparse.ArgumentParser(prog="train-detector", description=__doc__.split(": ", 1)[1])
+    parser.add_argument("--seed", type=int, default=12, help="seeds renders and training")
+    parser.add_argument("--images", type=int, default=1200, help="training renders")
+    parser.add_argument("--held-out", type=int, default=160, help="held-out renders")
+    parser.add_argument("--budget", type=float, default=300.0, help="training time [s]")
+    parser.add_argument("--threads", type=int, default=2, help="CPU threads")
+    parser.add_argument("--device", choices=("cpu", "cuda"), help="default: CUDA when present")
+    args = parser.parse_args(argv)
+    start = time.monotonic()
+    report = train_detector(
+        args.seed, args.images, args.held_out, args.budget, args.threads, args.device
+    )
+    print(
+        f"train-detector: mean object IoU {report['mean_object_iou']:.3f} on "
+        f"{report['held_out_images']} held-out renders; {time.monotonic() - start:.0f} s in all "
+        f"(render {report['render_seconds']:.0f} s, train {report['train_seconds']:.0f} s); "
+        f"wrote {WEIGHTS_PATH} and {REPORT_PATH}",
+        flush=True,
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,95 @@
+"""Door panel and door frame from what the camera sees, judged by the simulator's door."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from robot.scenario.door_perception_metrics import DoorTruth, door_metrics
+from robot.scene.door_frame_estimate import LatchPostNotFound, estimate_door_frame
+from robot.scene.door_panel_estimate import estimate_door_panel
+from tests.robot.scene.conftest import View
+
+
+@pytest.mark.parametrize(
+    ("hinge", "opening", "angle_deg", "distance_m"),
+    [
+        ("LEFT", "PUSH", 0.0, 1.6),
+        ("RIGHT", "PULL", 0.0, 1.6),
+        ("RIGHT", "PUSH", 18.0, 1.6),
+        # a pull door ajar toward the robot hides its latch post from closer up
+        ("LEFT", "PULL", 18.0, 1.9),
+        ("LEFT", "PUSH", 60.0, 1.6),
+        ("RIGHT", "PUSH", 85.0, 1.6),
+    ],
+)
+def test_the_door_frame_is_found_within_the_done_bounds(
+    door_view: Callable[..., View], hinge: str, opening: str, angle_deg: float, distance_m: float
+) -> None:
+    view = door_view(
+        2,
+        hinge=hinge,
+        opening=opening,
+        open_angle_deg=angle_deg,
+        distance_m=distance_m,
+        pose_jitter_m=0.1,
+        yaw_jitter_deg=8.0,
+    )
+    lever = view.centroids["door_lever"]
+    panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
+    assert panel.hinge_side == hinge
+    # the library's door frame threshold (door/DoorTraversal.json, "Set up door frame")
+    frame = estimate_door_frame(panel, view.points_m, view.camera_m, 0.0, 60)
+    metrics = door_metrics(
+        DoorTruth(view.sim),
+        view.camera_m,
+        frame.door_type,
+        frame.hinge_side,
+        frame.open_angle_deg,
+        frame.pose_in_world,
+        lever,
+    )
+    assert frame.door_type == f"{hinge}_{opening}"
+    assert metrics["open_angle_error_deg"] < 5.0
+    assert metrics["door_frame_position_error_m"] < 0.03
+    assert metrics["door_frame_yaw_error_deg"] < 3.0
+    assert metrics["lever_position_error_m"] < 0.02
+
+
+def test_the_panel_frame_is_at_the_lever_and_points_at_the_hinge(
+    door_view: Callable[..., View],
+) -> None:
+    view = door_view(1, hinge="LEFT", pose_jitter_m=0.0, yaw_jitter_deg=0.0)
+    lever = view.centroids["door_lever"]
+    panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
+    x_axis = panel.pose_in_world.rotation[:, 0]
+    # a left-hinged door across the robot's path: from the lever, the hinge is toward +y
+    assert x_axis[1] > 0.999
+    assert panel.away_normal[0] > 0.999
+    assert panel.face_offset_m is not None and 0.03 < panel.face_offset_m < 0.09
+
+
+def test_no_post_and_no_header_in_the_cloud_is_said(door_view: Callable[..., View]) -> None:
+    view = door_view(1)
+    lever = view.centroids["door_lever"]
+    panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
+    far_away = view.points_m + [0.0, 0.0, 10.0]
+    with pytest.raises(LatchPostNotFound, match="no latch post.*no door header"):
+        estimate_door_frame(panel, far_away, view.camera_m, 0.0, 60)
+
+
+def test_a_latch_post_hidden_by_the_door_is_not_guessed(door_view: Callable[..., View]) -> None:
+    view = door_view(
+        2,
+        hinge="LEFT",
+        opening="PULL",
+        open_angle_deg=18.0,
+        distance_m=1.6,
+        pose_jitter_m=0.1,
+        yaw_jitter_deg=8.0,
+    )
+    lever = view.centroids["door_lever"]
+    panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
+    with pytest.raises(LatchPostNotFound, match="no latch post"):
+        estimate_door_frame(panel, view.points_m, view.camera_m, 0.0, 60)
