@@ -67,8 +67,16 @@ def measure(solver: str) -> dict[str, float]:
 
 def real_time_factor() -> float:
     command = [
-        sys.executable, "-m", "robot.scenario.scenario_command", "walk", "--isolated", "--json",
-        "--param", "steps=4", "--param", "duration_s=8",
+        sys.executable,
+        "-m",
+        "robot.scenario.scenario_command",
+        "walk",
+        "--isolated",
+        "--json",
+        "--param",
+        "steps=4",
+        "--param",
+        "duration_s=8",
     ]
     completed = subprocess.run(command, cwd=REPO, capture_output=True, text=True, check=False)
     lines = [line for line in completed.stdout.splitlines() if line.startswith("{")]
@@ -92,14 +100,20 @@ def main() -> None:
     for stage in STAGES:
         key = stage[:-2]
         q, o = rows["quadprog"], rows["osqp"]
-        print(f"{key:<18} {q[key + '_median_ms']:>12.3f} {q[key + '_p99_ms']:>7.3f} "
-              f"{o[key + '_median_ms']:>9.3f} {o[key + '_p99_ms']:>7.3f}")
+        print(
+            f"{key:<18} {q[key + '_median_ms']:>12.3f} {q[key + '_p99_ms']:>7.3f} "
+            f"{o[key + '_median_ms']:>9.3f} {o[key + '_p99_ms']:>7.3f}"
+        )
     for solver, row in rows.items():
         ratio = row["total_median_ms"] / row["physics_step_median_ms"]
-        print(f"{solver}: tick / MuJoCo step ({row['physics_step_median_ms']:.3f} ms) = "
-              f"{ratio:.1f}; fell: {bool(row['fell'])}")
-    print(f"full stack (sim + estimator + controller processes, lockstep) real-time factor: "
-          f"{factor:.2f}")
+        print(
+            f"{solver}: tick / MuJoCo step ({row['physics_step_median_ms']:.3f} ms) = "
+            f"{ratio:.1f}; fell: {bool(row['fell'])}"
+        )
+    print(
+        f"full stack (sim + estimator + controller processes, lockstep) real-time factor: "
+        f"{factor:.2f}"
+    )
 
 
 if __name__ == "__main__":

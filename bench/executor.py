@@ -87,9 +87,11 @@ def main() -> None:
         if args.json:
             print(json.dumps({"leaves": leaves, **{k: round(v, 4) for k, v in row.items()}}))
             continue
-        print(f"{leaves:>6} {row['median_ms']:>10.3f} {row['p99_ms']:>8.3f} "
-              f"{row['baseline_median_ms']:>13.3f} "
-              f"{row['median_ms'] / row['baseline_median_ms']:>6.1f}")
+        print(
+            f"{leaves:>6} {row['median_ms']:>10.3f} {row['p99_ms']:>8.3f} "
+            f"{row['baseline_median_ms']:>13.3f} "
+            f"{row['median_ms'] / row['baseline_median_ms']:>6.1f}"
+        )
 
 
 if __name__ == "__main__":

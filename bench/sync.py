@@ -76,8 +76,10 @@ def main() -> None:
     parser.add_argument("--json", action="store_true", help="one JSON object per row")
     args = parser.parse_args()
     if not args.json:
-        print(f"{'nodes':>6} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} {'ratio':>6} "
-              f"{'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
+        print(
+            f"{'nodes':>6} {'edited':>7} {'bytes/tick':>11} {'full bytes':>11} {'ratio':>6} "
+            f"{'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}"
+        )
     for nodes in SIZES:
         for fraction in FRACTIONS:
             delta = measure(nodes, fraction, everything=False)
@@ -93,11 +95,13 @@ def main() -> None:
             if args.json:
                 print(json.dumps(row))
                 continue
-            print(f"{nodes:>6} {fraction:>7.0%} {row['bytes_per_tick']:>11} "
-                  f"{row['full_snapshot_bytes_per_tick']:>11} "
-                  f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.2f} "
-                  f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
-                  f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.2f}")
+            print(
+                f"{nodes:>6} {fraction:>7.0%} {row['bytes_per_tick']:>11} "
+                f"{row['full_snapshot_bytes_per_tick']:>11} "
+                f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.2f} "
+                f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
+                f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.2f}"
+            )
 
 
 if __name__ == "__main__":

@@ -62,6 +62,7 @@ class PerceptionFeed:
     def fill(self, context: ExecutionContext) -> None:
         """Feed the received detections into the scene and the newest cloud into the context."""
         received, self._detections = self._detections, []
+        images = []
         for message in received:
             observations = [
                 Observation(
@@ -72,9 +73,9 @@ class PerceptionFeed:
                 for d in message.detections
                 if d.has_centroid
             ]
-            self.tracker.add(message.utime / 1e6, observations)
+            images.append((message.utime / 1e6, observations))
             self.last_detections_time_s = message.utime / 1e6
         if context.scene is not None:
-            self.writer.write(context.scene, context.now_s)
+            self.writer.write(context.scene, context.now_s, images)
         context.point_cloud = self.point_cloud
         context.last_detections_time_s = self.last_detections_time_s

@@ -59,6 +59,12 @@ def intersection_over_union(
     }
 
 
+def _spent_s(device: str, cpu_start_s: float, wall_start_s: float) -> float:
+    if device == "cpu":
+        return time.process_time() - cpu_start_s
+    return time.monotonic() - wall_start_s
+
+
 def train_detector(
     seed: int = 12,
     train_images: int = 1200,
@@ -78,7 +84,8 @@ def train_detector(
         seed: seeds the training renders, the held-out ones (seed + 1000) and the training.
         train_images: training renders.
         held_out_images: held-out renders.
-        budget_s: training time [s].
+        budget_s: training time: CPU time of this process on the CPU (all its threads), wall
+            time on CUDA [s].
         threads: CPU threads for torch.
         device: ``cuda`` or ``cpu``; None picks CUDA when present.
         log: where progress lines go.
@@ -105,8 +112,10 @@ def train_detector(
     generator = torch.Generator().manual_seed(seed)
     batch, steps = 16, 0
     train_start = time.monotonic()
+    cpu_start = time.process_time()
     net.train()
-    while (elapsed := time.monotonic() - train_start) < budget_s:
+    # the budget is this process's CPU time, so a loaded machine trains as much, only slower
+    while (elapsed := _spent_s(device, cpu_start, train_start)) < budget_s:
         for group in optimizer.param_groups:
             group["lr"] = 3e-3 * 0.5 * (1.0 + math.cos(math.pi * min(elapsed / budget_s, 1.0)))
         index = torch.randint(len(train), (batch,), generator=generator)
@@ -123,6 +132,7 @@ def train_detector(
         if steps % 100 == 0:
             log(f"step {steps}  {elapsed:.0f} s  loss {float(loss):.3f}")
     train_s = time.monotonic() - train_start
+    train_cpu_s = time.process_time() - cpu_start
     net = net.cpu()
     iou = intersection_over_union(net, held_out)
     objects = [iou[name] for name in LEARNED_CLASSES[1:]]
@@ -139,6 +149,7 @@ def train_detector(
         "batch": batch,
         "render_seconds": round(render_s, 1),
         "train_seconds": round(train_s, 1),
+        "train_cpu_seconds": round(train_cpu_s, 1),
         "device": device,
         "torch": torch.__version__,
         "parameters": sum(p.numel() for p in net.parameters()),

@@ -15,7 +15,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=12, help="seeds renders and training")
     parser.add_argument("--images", type=int, default=1200, help="training renders")
     parser.add_argument("--held-out", type=int, default=160, help="held-out renders")
-    parser.add_argument("--budget", type=float, default=300.0, help="training time [s]")
+    parser.add_argument(
+        "--budget", type=float, default=300.0, help="training CPU time (wall time on CUDA) [s]"
+    )
     parser.add_argument("--threads", type=int, default=2, help="CPU threads")
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: CUDA when present")
     args = parser.parse_args(argv)
@@ -26,7 +28,8 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"train-detector: mean object IoU {report['mean_object_iou']:.3f} on "
         f"{report['held_out_images']} held-out renders; {time.monotonic() - start:.0f} s in all "
-        f"(render {report['render_seconds']:.0f} s, train {report['train_seconds']:.0f} s); "
+        f"(render {report['render_seconds']:.0f} s, train {report['train_seconds']:.0f} s, "
+        f"{report['train_cpu_seconds']:.0f} s of CPU); "
         f"wrote {WEIGHTS_PATH} and {REPORT_PATH}",
         flush=True,
     )

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 from behaviors.frames.pose3d import Pose3D
-from robot.scene.persistent_detections import PersistentDetections
+from robot.scene.persistent_detections import Observation, PersistentDetections
 
 DETECTED_ONLY = "YOLO_ONLY"
 WORLD = "World"
@@ -40,18 +41,34 @@ class DetectionSceneWriter:
         self.tracker = tracker
         self._written: set[str] = set()
 
-    def write(self, scene: Any, now_s: float) -> None:
-        """Ages the tracker to ``now_s`` and brings the scene up to date."""
+    def write(
+        self,
+        scene: Any,
+        now_s: float,
+        detections: Iterable[tuple[float, Sequence[Observation]]] = (),
+    ) -> None:
+        """Feeds new detections, ages the tracker to ``now_s`` and brings the scene up to date.
+
+        Args:
+            scene: the robot's ``SceneReplica``.
+            now_s: robot time [s].
+            detections: (capture time [s], observations) of each image since the last call.
+        """
         for name in sorted(self._written - set(scene.objects)):
             self.tracker.forget(name)
+        # what was frozen in the scene is frozen before new detections can move it
+        for name, item in self.tracker.named():
+            existing = scene.objects.get(name)
+            if name in self._written and existing is not None and existing.frozen:
+                item.frozen = True
+        for time_s, observations in detections:
+            self.tracker.add(time_s, observations)
         self.tracker.update(now_s)
         current: set[str] = set()
         for name, item in self.tracker.named():
             existing = scene.objects.get(name)
             if existing is not None and name not in self._written:
                 continue  # a derived object of that name, not ours to overwrite
-            if existing is not None and existing.frozen:
-                item.frozen = True
             x, y, z = (float(v) for v in item.position_m)
             scene.put(
                 name,

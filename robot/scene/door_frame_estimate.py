@@ -167,7 +167,7 @@ def estimate_door_frame(
     z_low = float(lever[2]) - model.capsule_half_height_m
     z_high = float(lever[2]) + model.capsule_half_height_m
     counts = count_in_vertical_capsules(
-        points, centers, z_low, z_high, model.capsule_radius_m, backend
+        points, centers, z_low, z_high, model.capsule_radius_m, backend, pivot[:2]
     )
     best = int(np.argmax(counts))
     found_post = bool(counts[best] >= point_threshold)

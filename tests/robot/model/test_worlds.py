@@ -51,7 +51,9 @@ def test_unknown_world_lists_the_known_ones() -> None:
 
 
 def test_unknown_parameter_lists_the_valid_ones() -> None:
-    with pytest.raises(UnknownNameError, match="parameter of world 'door'.*hinge, open_angle_deg, opening"):
+    with pytest.raises(
+        UnknownNameError, match="parameter of world 'door'.*hinge, open_angle_deg, opening"
+    ):
         build_world("door", hnge="LEFT")
     assert "height_m" in world_parameters("table")
 

@@ -16,7 +16,10 @@ def test_an_unknown_scenario_lists_the_valid_ones_and_exits_2(
 ) -> None:
     assert main(["pd_stnad"]) == 2
     error = capsys.readouterr().err
-    assert "unknown scenario 'pd_stnad'; valid: behavior, door_perception, hand_reach, pd_stand, " in error
+    assert (
+        "unknown scenario 'pd_stnad'; valid: behavior, door_perception, hand_reach, pd_stand, "
+        in error
+    )
 
 
 def test_an_unknown_parameter_lists_the_valid_ones_and_exits_2(

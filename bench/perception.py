@@ -1,0 +1,125 @@
+"""Perception timings: detector latency, the point-cloud step, and the latch-post capsule sweep.
+
+Detectors run on a 320 x 240 door render (the learned one only when its weights are present).
+The point-cloud step is back-projection to world plus open3d's voxel downsampling. The sweep
+is the door frame's: 97 yaw samples (pi/96 steps over +-90 deg) of a vertical capsule about a
+hinge, over the ~375k points of a 960 x 720 depth render; torch (CUDA when present) and the
+numpy crop-and-broadcast are compared with the plain numpy loop over capsules, all in this run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from robot.perception.depth_point_cloud import camera_in_world, depth_array, points_in_world
+from robot.perception.detector import DetectorInput
+from robot.perception.detector_registry import LEARNED_MODEL_NAME, make_detector
+from robot.perception.perception_errors import DetectorError
+from robot.perception.perception_pipeline import PerceptionPipeline
+from robot.perception.sim_segmentation_detector import SimSegmentationDetector
+from robot.perception.voxel_filter import voxel_downsample
+from robot.scene.capsule_counter import (
+    count_in_vertical_capsules,
+    count_in_vertical_capsules_loop,
+    torch_device,
+)
+from robot.sim.camera_renderer import CameraRenderer
+from robot.sim.simulation import Simulation
+
+
+def median_ms(function: Callable[[], object], repeats: int) -> float:
+    function()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times) * 1e3
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--repeats", type=int, default=30)
+    args = parser.parse_args()
+    sim = Simulation("door", 1)
+    renderer = CameraRenderer(sim.model)
+    frame = renderer.render(sim.data)
+    color, depth = renderer.messages(frame, 0)
+    segmentation = renderer.segmentation_message(frame, 0)
+    renderer.close()
+    camera = camera_in_world(depth)
+    depth_m = depth_array(depth)
+    inputs = DetectorInput(frame.color, depth_m, frame.segmentation, segmentation.class_names)
+    results: dict[str, float] = {}
+    sim_detector = SimSegmentationDetector()
+    results["sim_segmentation_detect_ms"] = median_ms(
+        lambda: sim_detector.detect(inputs), args.repeats
+    )
+    try:
+        learned = make_detector(LEARNED_MODEL_NAME)
+        results["learned_detect_ms"] = median_ms(lambda: learned.detect(inputs), args.repeats)
+    except DetectorError as error:
+        print(f"learned detector skipped: {error}")
+    pipeline = PerceptionPipeline(sim_detector)
+    results["pipeline_sim_segmentation_ms"] = median_ms(
+        lambda: pipeline.process(color, depth, segmentation, camera), args.repeats
+    )
+    results["back_projection_ms"] = median_ms(lambda: points_in_world(depth), args.repeats)
+    cloud = points_in_world(depth)
+    results["voxel_downsample_1cm_ms"] = median_ms(
+        lambda: voxel_downsample(cloud, 0.01), args.repeats
+    )
+
+    big = CameraRenderer(sim.model, width_px=960, height_px=720)
+    _, big_depth = big.messages(big.render(sim.data), 0)
+    big.close()
+    points = points_in_world(big_depth)
+    hinge = np.array([1.5, 0.445])
+    yaws = np.arange(-48, 49) * math.pi / 96
+    centers = hinge + 0.945 * np.stack([np.cos(yaws - math.pi / 2), np.sin(yaws - math.pi / 2)], 1)
+    sweep = (points, centers, 0.7, 1.3, 0.07)
+    results["sweep_points"] = float(len(points))
+    results["sweep_capsules"] = float(len(centers))
+    results["sweep_torch_ms"] = median_ms(
+        lambda: count_in_vertical_capsules(*sweep, backend="torch", pivot_xy_m=hinge),
+        args.repeats,
+    )
+    results["sweep_numpy_broadcast_ms"] = median_ms(
+        lambda: count_in_vertical_capsules(*sweep, backend="numpy", pivot_xy_m=hinge),
+        args.repeats,
+    )
+    results["sweep_numpy_loop_ms"] = median_ms(
+        lambda: count_in_vertical_capsules_loop(*sweep), max(3, args.repeats // 10)
+    )
+    if args.json:
+        print(json.dumps({**results, "torch_device": torch_device()}))
+        return
+    print(f"detectors and point cloud on a 320x240 door render (median of {args.repeats}):")
+    for key in (
+        "sim_segmentation_detect_ms",
+        "learned_detect_ms",
+        "pipeline_sim_segmentation_ms",
+        "back_projection_ms",
+        "voxel_downsample_1cm_ms",
+    ):
+        if key in results:
+            print(f"  {key:32} {results[key]:8.2f} ms")
+    loop = results["sweep_numpy_loop_ms"]
+    print(
+        f"latch-post sweep: {int(results['sweep_capsules'])} capsules over "
+        f"{int(results['sweep_points'])} points (torch on {torch_device()}):"
+    )
+    for key in ("sweep_torch_ms", "sweep_numpy_broadcast_ms", "sweep_numpy_loop_ms"):
+        print(f"  {key:32} {results[key]:8.2f} ms   x{loop / results[key]:6.1f} vs the loop")
+
+
+if __name__ == "__main__":
+    main()
