@@ -57,6 +57,8 @@ class DoorModel:
         header_min_points: fewer header points are no header [-].
         header_agreement_deg: a latch post further than this off the header's line is not the
             post (a door swung toward the robot hides it) [deg].
+        intersect_angle_deg: beyond this open angle the hinge is where the panel's line meets
+            the header's, not a fixed offset from the lever [deg].
     """
 
     hinge_along_panel_m: float = 0.755
@@ -75,6 +77,7 @@ class DoorModel:
     header_reach_m: float = 1.3
     header_min_points: int = 80
     header_agreement_deg: float = 15.0
+    intersect_angle_deg: float = 20.0
 
 
 class DoorFrameEstimate(NamedTuple):
@@ -171,7 +174,8 @@ def estimate_door_frame(
     )
     best = int(np.argmax(counts))
     found_post = bool(counts[best] >= point_threshold)
-    header = _header_direction(points, pivot, ground_z_m, model)
+    header_line = _header_line(points, pivot, ground_z_m, model)
+    header = None if header_line is None else header_line[1]
     if header is not None and float(np.dot(header, toward_latch)) < 0.0:
         header = -header
     if (
@@ -231,7 +235,16 @@ def estimate_door_frame(
     behind_face = model.panel_thickness_m if push == sees_near_face else 0.0
     hinge = hinge_on_face + behind_face * normal
 
-    if use_header and header is not None:
+    if use_header and header is not None and header_line is not None:
+        if abs(math.degrees(open_angle)) > model.intersect_angle_deg and panel.face_points:
+            # the hinge axis is where the panel's opening face meets the doorway's hinge line
+            # (the frame's face the door opens toward): no lever offset needed, and the lever
+            # of a door swung wide is seen edge-on, both handles at once
+            face_line = hinge_on_face + behind_face * normal
+            hinge_line = header_line[0] + (model.post_face_depth_m if push else 0.0) * x_frame
+            matrix = np.array([[x_panel[0], -header[0]], [x_panel[1], -header[1]]])
+            along, _ = np.linalg.solve(matrix, (hinge_line - face_line)[:2])
+            hinge = face_line + along * x_panel
         return _result(hinge, header, away, toward_latch, push, ground_z_m, counts[best], -1)
     # the closed direction from the true hinge to the post's visible face, corrected for how far
     # that face stands toward the approach side
@@ -273,10 +286,10 @@ def _result(
     )
 
 
-def _header_direction(
+def _header_line(
     points: FloatArray, pivot: FloatArray, ground_z_m: float, model: DoorModel
-) -> FloatArray | None:
-    """The door header's direction seen from above (a line fitted to its face), or None."""
+) -> tuple[FloatArray, FloatArray] | None:
+    """The door header's front face seen from above: a point on it and its direction, or None."""
     low, high = model.header_heights_m
     relative = points - pivot
     near = (
@@ -294,4 +307,5 @@ def _header_direction(
         flat = flat[np.abs(residual) < 0.03]
     if len(flat) < model.header_min_points or singular[1] > 0.2 * singular[0]:
         return None
-    return np.array([vt[0][0], vt[0][1], 0.0])
+    center = flat.mean(axis=0) + pivot[:2]
+    return np.array([center[0], center[1], 0.0]), np.array([vt[0][0], vt[0][1], 0.0])
