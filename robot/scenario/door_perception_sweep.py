@@ -97,7 +97,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--angles", default=",".join(f"{a:g}" for a in OPEN_ANGLES_DEG), help="open angles [deg]"
     )
+    parser.add_argument(
+        "--table-of", metavar="FILE", help="print the table of the JSON rows a sweep printed"
+    )
     args = parser.parse_args(argv)
+    if args.table_of:
+        with open(args.table_of, encoding="utf-8") as lines:
+            saved = [json.loads(line) for line in lines if line.startswith("{")]
+        print(table(saved))
+        return 0 if all(r["success"] for r in saved) else 1
     angles = [float(a) for a in args.angles.split(",")]
     rows = sweep(args.detector, args.poses, angles)
     print(table(rows), flush=True)
