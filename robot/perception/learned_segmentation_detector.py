@@ -51,7 +51,8 @@ class LearnedSegmentationDetector(Detector):
         self.device = "cuda" if torch.cuda.is_available() else "cpu"
         if self.device == "cpu":
             torch.set_num_threads(threads)
-        self.net: nn.Module = net.eval().to(self.device, memory_format=torch.channels_last)
+        self.net: nn.Module = net.eval().to(self.device)
+        self.net.to(memory_format=torch.channels_last)  # type: ignore[call-overload]
         self._traced: dict[tuple[int, int], torch.jit.ScriptModule] = {}
         report = weights_path.with_suffix(".json")
         self.report = json.loads(report.read_text()) if report.is_file() else {}

@@ -16,6 +16,7 @@ from typing import Any
 
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.nodes.scene.scene_action_definition import SceneActionDefinition
 from behaviors.registry.node_registry import by_json_type
 from lcmtypes import controller_mode_t
 from robot.demo.dynamic_session import DEFAULT_SETTLE_S, DynamicSession
@@ -108,24 +109,24 @@ def identification_tree(detector: str) -> NodeDefinition:
     library = BehaviorFileLoader().load("door/DoorTraversal.json").root
     sequences = {child.name: child for child in library.children}
     root = by_json_type("ActionSequenceDefinition").definition_class(name="Identify door")
-    configure = by_json_type("SceneActionDefinition").definition_class(
-        name="Configure detection",
-        scene_action_type="CONFIGURE_DETECTION",
+    configure = SceneActionDefinition(
+        name="Configure detection", scene_action_type="CONFIGURE_DETECTION"
     )
-    spec = dict(configure.scene_object_definition)
-    spec["yoloModelName"] = detector
-    configure.scene_object_definition = spec
+    configure.scene_object_definition = {
+        **configure.scene_object_definition,
+        "yoloModelName": detector,
+    }
     root.children.append(configure)
     for sequence, name in _NODES:
         # the library tree is loaded afresh and thrown away, so its nodes can move here
-        node = next(child for child in sequences[sequence].children if child.name == name)
-        if (
-            hasattr(node, "scene_object_definition")
-            and node.scene_object_definition["yoloModelName"]
-        ):
-            spec = dict(node.scene_object_definition)
-            spec["yoloModelName"] = detector
-            node.scene_object_definition = spec
+        node: Any = next(child for child in sequences[sequence].children if child.name == name)
+        if isinstance(node, SceneActionDefinition) and node.scene_object_definition[
+            "yoloModelName"
+        ]:
+            node.scene_object_definition = {
+                **node.scene_object_definition,
+                "yoloModelName": detector,
+            }
         node.execute_after_action = "Previous"
         root.children.append(node)
     return root
