@@ -47,6 +47,8 @@ class SceneActionExecutor(ActionExecutor):
       sources: a DOOR_PANEL for the mechanism (frameNameA) and panel (frameNameB) detections, a
       DOOR_FRAME for the door panel object (frameNameA) and a point cloud newer than the action's
       start, an APPROACH_TABLE for such a cloud; the action then writes the object into the scene.
+      Until its sources are there, SETUP_OBJECT takes an established object of that name and
+      type the scene already holds (REFRESH_OBJECT always perceives anew).
       Either way the object's frame goes into the frame tree, where composite frames can layer
       on it; a frozen object keeps the pose it has. After ``timeout`` the action fails with what
       was missing, and whether perception is running at all.
@@ -101,7 +103,23 @@ class SceneActionExecutor(ActionExecutor):
             existing = scene.objects.get(name)
             if existing is not None:
                 self.state.history_size = int(existing.history_size)
-            if object_type == "YOLO_ONLY" or (existing is not None and existing.frozen):
+            if object_type != "YOLO_ONLY" and not (existing is not None and existing.frozen):
+                try:
+                    perceived = self._perceive(context, object_type, spec)
+                except NotPerceivedYet:
+                    # setting up an object the scene already holds (made by another action or
+                    # given by an operator) takes it as it is; a refresh must perceive it anew
+                    if not (
+                        action == "SETUP_OBJECT"
+                        and existing is not None
+                        and existing.is_established
+                        and existing.object_type == object_type
+                    ):
+                        raise
+                    perceived = None
+            else:
+                perceived = None
+            if perceived is None:
                 if existing is None or not existing.is_established:
                     raise NotPerceivedYet(f"no established '{name}' in the behavior scene")
                 if existing.history_size < definition.minimum_history_size:
@@ -111,7 +129,6 @@ class SceneActionExecutor(ActionExecutor):
                     )
                 parent, pose = str(existing.parent_frame_name), _pose(existing.pose).to_se3()
             else:
-                perceived = self._perceive(context, object_type, spec)
                 pose_in_world = Pose3D.from_se3(perceived.pose_in_world)
                 scene.put(
                     name,
