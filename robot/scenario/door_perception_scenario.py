@@ -120,9 +120,10 @@ def identification_tree(detector: str) -> NodeDefinition:
     for sequence, name in _NODES:
         # the library tree is loaded afresh and thrown away, so its nodes can move here
         node: Any = next(child for child in sequences[sequence].children if child.name == name)
-        if isinstance(node, SceneActionDefinition) and node.scene_object_definition[
-            "yoloModelName"
-        ]:
+        if (
+            isinstance(node, SceneActionDefinition)
+            and node.scene_object_definition["yoloModelName"]
+        ):
             node.scene_object_definition = {
                 **node.scene_object_definition,
                 "yoloModelName": detector,
