@@ -130,7 +130,7 @@ def train_detector(
         optimizer.step()
         steps += 1
         if steps % 100 == 0:
-            log(f"step {steps}  {elapsed:.0f} s  loss {float(loss):.3f}")
+            log(f"step {steps}  {elapsed:.0f} s  loss {loss.item():.3f}")
     train_s = time.monotonic() - train_start
     train_cpu_s = time.process_time() - cpu_start
     net = net.cpu()
