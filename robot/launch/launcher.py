@@ -12,7 +12,8 @@ import time
 from collections.abc import Callable
 from typing import IO, Any
 
-from lcmtypes import channels, heartbeat_t
+from lcmtypes import channels
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.launch.process_spec import ProcessSpec
 from robot.launch.supervisor import Supervisor
 from robot.process.child_process import die_with_parent
@@ -47,7 +48,7 @@ class Launcher:
         print_line: Callable[[str], None] = lambda line: print(line, flush=True),
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
-        self.lc = lc
+        self.lc = GuardedEdge.of(lc)
         self.supervisor = supervisor
         self.env = env
         self.print_line = print_line
@@ -58,7 +59,7 @@ class Launcher:
         self._output: queue.Queue[tuple[str, str]] = queue.Queue()
         self._stopping = False
         self._hostname = socket.gethostname()
-        self._subscription = lc.subscribe(channels.HEARTBEAT, self._on_heartbeat)
+        self._subscription = self.lc.subscribe(channels.HEARTBEAT, self._on_heartbeat)
 
     def stop(self) -> None:
         """Ask ``run`` to stop everything (safe from a signal handler)."""
@@ -117,11 +118,7 @@ class Launcher:
             self.supervisor.output(name, line)
             self.print_line(f"[{name}] {line}")
 
-    def _on_heartbeat(self, channel: str, data: bytes) -> None:
-        try:
-            message = heartbeat_t.decode(data)
-        except ValueError:
-            return
+    def _on_heartbeat(self, channel: str, message: Any) -> None:
         if message.hostname != self._hostname:
             return
         self._say(

@@ -12,7 +12,8 @@ from typing import Any
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.sync.tree_message_sender import peek_sender
-from lcmtypes import channels, heartbeat_t
+from lcmtypes import channels
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.logs.log_sidecar import LogSidecar, SeenProcess
 from robot.process.child_process import die_with_parent
 from robot.process.heartbeat_publisher import HeartbeatPublisher
@@ -48,21 +49,26 @@ class LogRecorder:
         sidecar: LogSidecar,
         wall_clock: Callable[[], float] = time.time,
     ) -> None:
-        self.lc = lc
+        self.lc = GuardedEdge.of(lc)
         self.logger_binary = logger_binary
         self.log_path = log_path
         self.sidecar = sidecar
         self.sidecar_path = LogSidecar.path_for(log_path)
         self.wall_clock = wall_clock
-        self.undecodable = 0
         self._seen: set[tuple[str, str, int]] = set()
         self._stopping = False
         self._logger: subprocess.Popen[bytes] | None = None
-        self.heartbeat = HeartbeatPublisher(lc, "record", LOOP_RATE_HZ)
+        self.heartbeat = HeartbeatPublisher(self.lc, "record", LOOP_RATE_HZ)
         self._subscriptions = [
-            lc.subscribe(channels.HEARTBEAT, self._on_heartbeat),
-            lc.subscribe(channels.BEHAVIOR_TREE, self._on_tree),
+            self.lc.subscribe(channels.HEARTBEAT, self._on_heartbeat),
+            # only the sender is read, without decoding the whole tree
+            self.lc.subscribe(channels.BEHAVIOR_TREE, self._on_tree, decode=_tree_sender),
         ]
+
+    @property
+    def undecodable(self) -> int:
+        """Heartbeats and tree messages the recorder could not read (they are logged anyway)."""
+        return self.lc.rejections.total
 
     def stop(self) -> None:
         """Ask the loop in ``run`` to finish (safe from a signal handler)."""
@@ -119,22 +125,20 @@ class LogRecorder:
         # lcm-logger ends with SIGINT's status when asked to stop: that is success
         return 0 if logger.returncode in (0, -signal.SIGINT) else logger.returncode
 
-    def _on_heartbeat(self, channel: str, data: bytes) -> None:
-        try:
-            message = heartbeat_t.decode(data)
-        except ValueError:
-            self.undecodable += 1
-            return
+    def _on_heartbeat(self, channel: str, message: Any) -> None:
         key = (message.process_name, message.hostname, message.pid)
         if key not in self._seen:
             self._seen.add(key)
             self.sidecar.processes.append(SeenProcess(*key, first_heard_s=self.wall_clock()))
 
-    def _on_tree(self, channel: str, data: bytes) -> None:
-        sender = peek_sender(data)
-        if sender is None:
-            self.undecodable += 1
-            return
+    def _on_tree(self, channel: str, sender: tuple[int, ReplicaRole]) -> None:
         sender_id, role = sender
         if role is ReplicaRole.ROBOT and sender_id not in self.sidecar.robot_ids:
             self.sidecar.robot_ids.append(sender_id)
+
+
+def _tree_sender(data: bytes) -> tuple[int, ReplicaRole]:
+    sender = peek_sender(data)
+    if sender is None:
+        raise ValueError("not a behavior_tree_t message: no sender to read")
+    return sender

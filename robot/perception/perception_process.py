@@ -8,20 +8,13 @@ import logging
 import signal
 import sys
 import time
-from collections import Counter
 from collections.abc import Callable
 from typing import Any
 
 from behaviors.errors import StackError
-from lcmtypes import (
-    camera_image_t,
-    channels,
-    depth_image_t,
-    perception_config_t,
-    robot_state_estimate_t,
-    segmentation_image_t,
-)
+from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.model.robot_description import load_robot_description
 from robot.perception.depth_point_cloud import optical_in_world
 from robot.perception.detector_registry import make_detector
@@ -38,6 +31,8 @@ PROCESS_NAME = "perception"
 STATE_HISTORY = 200
 # captures waiting for their parts or their state; older ones are dropped, counted
 PENDING_CAPTURES = 4
+CAPTURE = "capture"
+"""What drops of a whole capture (color, depth and segmentation of one utime) count under."""
 LOOP_PERIOD_MS = 50
 
 
@@ -49,12 +44,12 @@ class PerceptionProcess:
     utime have arrived; the camera pose is the estimated ``Camera`` frame of that state. Every
     capture gives a DETECTIONS message; every ``point_cloud_period``-th a POINT_CLOUD.
     PERCEPTION_CONFIG changes the model and what is reported at run time. Every bad input (an
-    undecodable message, a malformed image, an unknown model name) is logged, counted by reason
-    in ``rejected`` and in the heartbeat, and changes nothing else: perception keeps running with
-    what it had.
+    undecodable message, a malformed image, an unknown model name) is logged, counted by
+    channel and reason on the process's guarded edge (``edge.rejections``, reported by the
+    heartbeat), and changes nothing else: perception keeps running with what it had.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle (or the process's guarded edge).
         config: the starting configuration.
         noise: the noise of the ``sim_segmentation`` backend.
         seed: seeds the detectors' randomness.
@@ -69,27 +64,27 @@ class PerceptionProcess:
         seed: int = 0,
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
-        self.lc = lc
+        self.edge = GuardedEdge.of(lc)
         self.noise = noise
         self.seed = seed
         self._monotonic = monotonic
         self.pipeline = PerceptionPipeline(make_detector(config.model_name, noise, seed), config)
         self.frames = RobotFrames(load_robot_description())
-        self.heartbeat = HeartbeatPublisher(lc, PROCESS_NAME, 10.0)
-        self.rejected: Counter[str] = Counter()
+        self.heartbeat = HeartbeatPublisher(self.edge, PROCESS_NAME, 10.0)
         self.published_detections = 0
         self.published_clouds = 0
         self.stopped = False
         self._states: collections.deque[Any] = collections.deque(maxlen=STATE_HISTORY)
         self._captures: dict[int, dict[str, Any]] = {}
         self._subscriptions = [
-            lc.subscribe(channels.CAMERA_COLOR, self._decoded(camera_image_t, "color")),
-            lc.subscribe(channels.CAMERA_DEPTH, self._decoded(depth_image_t, "depth")),
-            lc.subscribe(
-                channels.CAMERA_SEGMENTATION, self._decoded(segmentation_image_t, "segmentation")
-            ),
-            lc.subscribe(channels.ROBOT_STATE, self._decoded(robot_state_estimate_t, "state")),
-            lc.subscribe(channels.PERCEPTION_CONFIG, self._decoded(perception_config_t, "config")),
+            self.edge.subscribe(channel, self._handler(kind))
+            for channel, kind in (
+                (channels.CAMERA_COLOR, "color"),
+                (channels.CAMERA_DEPTH, "depth"),
+                (channels.CAMERA_SEGMENTATION, "segmentation"),
+                (channels.ROBOT_STATE, "state"),
+                (channels.PERCEPTION_CONFIG, "config"),
+            )
         ]
 
     @property
@@ -99,24 +94,16 @@ class PerceptionProcess:
 
     # -- the guarded edge ----------------------------------------------------------------------
 
-    def _reject(self, reason: str, detail: str) -> None:
-        self.rejected[reason] += 1
-        count = self.rejected[reason]
-        if count <= 10 or count % 100 == 0:
-            LOG.warning("%s (%d so far): %s", reason, count, detail)
-        self.heartbeat.error(f"{reason}: {detail}")
+    def _reject(self, channel: str, reason: str, detail: str) -> None:
+        self.edge.reject(channel, reason, detail)
+        self.heartbeat.error(f"{channel} {reason}: {detail}")
 
-    def _decoded(self, message_type: Any, kind: str) -> Callable[[str, bytes], None]:
-        def receive(channel: str, data: bytes) -> None:
-            try:
-                message = message_type.decode(data)
-            except ValueError as error:
-                self._reject(f"undecodable {channel}", str(error))
-                return
+    def _handler(self, kind: str) -> Callable[[str, Any], None]:
+        def receive(channel: str, message: Any) -> None:
             try:
                 self._on_message(kind, message)
             except StackError as error:
-                self._reject(f"bad {channel}", str(error))
+                self._reject(channel, "refused", str(error))
 
         return receive
 
@@ -134,7 +121,9 @@ class PerceptionProcess:
             while len(self._captures) > PENDING_CAPTURES:
                 oldest = min(self._captures)
                 del self._captures[oldest]
-                self._reject("incomplete capture", f"capture at utime {oldest} never completed")
+                self._reject(
+                    CAPTURE, "incomplete", f"capture at utime {oldest} never completed"
+                )
         self._process_ready()
 
     def _configure(self, message: Any) -> None:
@@ -176,12 +165,12 @@ class PerceptionProcess:
                 self._camera_at(utime),
             )
         except StackError as error:
-            self._reject("bad capture", f"capture at utime {utime}: {error}")
+            self._reject(CAPTURE, "refused", f"capture at utime {utime}: {error}")
             return
-        self.lc.publish(channels.DETECTIONS, output.detections.encode())
+        self.edge.publish(channels.DETECTIONS, output.detections.encode())
         self.published_detections += 1
         if output.point_cloud is not None:
-            self.lc.publish(channels.POINT_CLOUD, output.point_cloud.encode())
+            self.edge.publish(channels.POINT_CLOUD, output.point_cloud.encode())
             self.published_clouds += 1
         self.heartbeat.iteration(self._monotonic(), utime)
 
@@ -190,7 +179,7 @@ class PerceptionProcess:
     def handle_pending(self) -> int:
         """Handles every message already received; returns how many."""
         handled = 0
-        while self.lc.handle_timeout(0) > 0:
+        while self.edge.handle_timeout(0) > 0:
             handled += 1
         return handled
 
@@ -203,14 +192,14 @@ class PerceptionProcess:
         end_s = None if duration_s is None else self._monotonic() + duration_s
         while not self.stopped and (end_s is None or self._monotonic() < end_s):
             try:
-                self.lc.handle_timeout(LOOP_PERIOD_MS)
+                self.edge.handle_timeout(LOOP_PERIOD_MS)
             except OSError:
                 continue  # a signal interrupted select; stop() was called first
 
     def close(self) -> None:
         """Unsubscribes everything."""
         for subscription in self._subscriptions:
-            self.lc.unsubscribe(subscription)
+            self.edge.unsubscribe(subscription)
         self._subscriptions.clear()
 
 
@@ -265,7 +254,8 @@ def main(argv: list[str] | None = None) -> int:
     process.close()
     print(
         f"{PROCESS_NAME}: stopped after {process.published_detections} detection lists, "
-        f"{process.published_clouds} clouds; rejected: {dict(process.rejected) or 'none'}",
+        f"{process.published_clouds} clouds; "
+        f"rejected: {process.edge.rejections.summary() or 'none'}",
         flush=True,
     )
     return 0

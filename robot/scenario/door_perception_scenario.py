@@ -215,7 +215,7 @@ class DoorPerceptionScenario:
             "setup_wall_time_s": setup_s,
             "pelvis_height_min_m": pelvis_min_m,
             "detection_lists": float(perception.published_detections),
-            "perception_rejected": float(sum(perception.rejected.values())),
+            "perception_rejected": float(perception.edge.rejections.total),
         }
         frame, panel = scene.get(DOOR_FRAME_OBJECT), scene.get(DOOR_PANEL_OBJECT)
         judged = frame is not None and panel is not None and session.succeeded

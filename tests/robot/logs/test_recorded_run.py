@@ -103,7 +103,8 @@ def test_replay_shows_the_same_status_transitions_as_live(
     lc = lcm.LCM(processes.url)
     heard: list[bytes] = []
     lc.subscribe("BEHAVIOR_TREE", lambda _, data: heard.append(data))
-    watcher = processes.start("watch", CLIENT, "--timeout", "60", "watch")
+    # a log holds the robot network's traffic: no bridge replays it onto the operator link
+    watcher = processes.start("watch", CLIENT, "--robot-network", "--timeout", "60", "watch")
 
     def watcher_publishes() -> bool:  # then it is subscribed too
         lc.handle_timeout(50)

@@ -18,7 +18,7 @@ from lcmtypes import (
     segmentation_image_t,
 )
 from robot.estimation.estimator_process import EstimatorProcess
-from robot.perception.perception_process import PerceptionProcess
+from robot.perception.perception_process import CAPTURE, PerceptionProcess
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.sim_process import SimProcess
 from robot.sim.simulation import Simulation
@@ -74,7 +74,7 @@ def test_every_capture_gives_detections_from_the_estimated_camera(stack: Stack) 
     names = {d.class_name for d in stack.detections[-1].detections}
     assert {"door_panel", "door_lever", "door_frame"} <= names
     assert stack.perception.published_clouds == 1
-    assert not stack.perception.rejected
+    assert stack.perception.edge.rejections.total == 0
 
 
 def capture_of(stack: Stack, utime: int) -> dict[str, object]:
@@ -118,7 +118,7 @@ def test_a_bad_capture_is_refused_with_its_reason_and_perception_goes_on(
         depth.data = values.tobytes()
     publish(stack, messages)
     stack.run(1)  # the state of the next tick completes the capture
-    assert stack.perception.rejected["bad capture"] == 1
+    assert stack.perception.edge.rejections.of(CAPTURE, "refused") == 1
     assert reason in stack.perception.heartbeat.last_error
     published = stack.perception.published_detections
     stack.run(20)
@@ -131,8 +131,8 @@ def test_an_unknown_model_name_keeps_the_detector_in_force(stack: Stack) -> None
     stack.lc.publish(channels.PERCEPTION_CONFIG, unknown.encode())
     stack.lc.publish(channels.CAMERA_COLOR, b"not a message")
     stack.run(11)
-    rejected = stack.perception.rejected
-    assert rejected["bad PERCEPTION_CONFIG"] == 1
-    assert rejected["undecodable CAMERA_COLOR"] == 1
+    rejections = stack.perception.edge.rejections
+    assert rejections.of(channels.PERCEPTION_CONFIG, "refused") == 1
+    assert rejections.of(channels.CAMERA_COLOR) == 1
     assert stack.perception.config.model_name == "sim_segmentation"
     assert stack.perception.published_detections == 2
