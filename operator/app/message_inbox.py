@@ -1,17 +1,15 @@
-"""The app's one LCM edge besides the replica's: decode, check, count, keep latest; publish."""
+"""The panels' messages besides the replica's, behind the link's guarded edge: keep latest."""
 
 from __future__ import annotations
 
-import importlib
-import logging
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 from lcmtypes import channels
+from lcmtypes.guarded_edge import GuardedEdge
 
-LOG = logging.getLogger(__name__)
 HISTORY_S = 30.0
 """How far back the rolling histories reach (the plots' window) [s]."""
 HISTORY_CHANNELS = (channels.CONTROLLER_STATUS,)
@@ -26,18 +24,14 @@ class ChannelRecord:
     """What arrived on one channel.
 
     Attributes:
-        latest: the newest decoded message, or None.
+        latest: the newest message, or None.
         received_s: local time it arrived [s].
-        count: messages received (high-rate ones are decoded only when shown).
-        rejected: messages that failed to decode (dropped).
-        last_error: why the latest rejected one failed.
+        count: messages received (those the edge passed).
     """
 
     latest: Any = None
     received_s: float = 0.0
     count: int = 0
-    rejected: int = 0
-    last_error: str = ""
 
 
 @dataclass
@@ -47,18 +41,19 @@ class MessageInbox:
     Attributes:
         events: (local time [s], source, text) of controller mode changes and refusals.
 
-    Every message goes through ``_receive`` and is counted; high-rate channels keep only the
-    newest bytes and decode them when a panel asks (``latest``), with the channel's generated
-    type from ``channels.CHANNEL_TYPES``; heartbeats (per process) and the history samples are
-    decoded on arrival. A message that fails to decode is counted and dropped.
+    Every message comes through the guarded edge (``GuardedEdge``): decoded strictly as the
+    channel's type and checked there, a bad one counted in the edge's ``rejections`` and dropped
+    before any handler sees it. Heartbeats are kept per process, controller status also over
+    the history window, for the plots.
 
     Args:
-        lc: the LCM handle (the replica link's).
+        edge: the guarded edge of the replica's link (the operator link): one edge, one count
+            of rejections per process.
         monotonic: the local clock [s].
         names: the channels to follow.
     """
 
-    lc: Any
+    edge: GuardedEdge
     monotonic: Callable[[], float]
     names: tuple[str, ...] = (
         channels.HEARTBEAT,
@@ -73,66 +68,36 @@ class MessageInbox:
     events: deque[tuple[float, str, str]] = field(default_factory=lambda: deque(maxlen=500))
 
     def __post_init__(self) -> None:
-        self._types = {name: _message_type(channels.CHANNEL_TYPES[name]) for name in self.names}
-        self._subscriptions = [self.lc.subscribe(name, self._receive) for name in self.names]
+        self._subscriptions = [self.edge.subscribe(name, self._receive) for name in self.names]
         for name in self.names:
             self.records[name] = ChannelRecord()
-        self._raw: dict[str, bytes] = {}
-
-    def publish(self, channel: str, message: Any) -> None:
-        """Send a message (teleoperation's footsteps): the app's only publication besides
-        the replica's."""
-        self.lc.publish(channel, message.encode())
 
     def close(self) -> None:
         """Stop receiving."""
         for subscription in self._subscriptions:
-            self.lc.unsubscribe(subscription)
+            self.edge.unsubscribe(subscription)
         self._subscriptions = []
 
     def latest(self, channel: str) -> Any:
-        """The newest decoded message of a channel, or None (none yet, or it did not decode)."""
-        record = self.records[channel]
-        raw = self._raw.pop(channel, None)
-        if raw is not None:
-            decoded = self._decode(channel, raw)
-            if decoded is not None:
-                record.latest = decoded
-        return record.latest
+        """The newest message of a channel, or None before the first."""
+        return self.records[channel].latest
 
     def age_s(self, channel: str) -> float | None:
         """Seconds since the newest message of a channel arrived; None before the first."""
         record = self.records[channel]
         return None if record.count == 0 else self.monotonic() - record.received_s
 
-    def _decode(self, channel: str, data: bytes) -> Any:
-        try:
-            return self._types[channel].decode(data)
-        except (ValueError, IndexError, UnicodeDecodeError) as error:  # lcm's decode raises these
-            record = self.records[channel]
-            record.rejected += 1
-            record.last_error = str(error) or type(error).__name__
-            LOG.debug("dropped a %s message: %s", channel, record.last_error)
-            return None
-
-    def _receive(self, channel: str, data: bytes) -> None:
+    def _receive(self, channel: str, message: Any) -> None:
         record = self.records[channel]
         now_s = self.monotonic()
         record.received_s = now_s
         record.count += 1
+        record.latest = message
         if channel == channels.HEARTBEAT:
-            message = self._decode(channel, data)
-            if message is not None:
-                record.latest = message
-                self.heartbeats[message.process_name] = (message, now_s)
-            return
-        self._raw[channel] = data
+            self.heartbeats[message.process_name] = (message, now_s)
         if channel in HISTORY_CHANNELS:
             rolling = self.history.setdefault(channel, deque())
             if rolling and now_s - rolling[-1][0] < HISTORY_STEP_S:
-                return
-            message = self.latest(channel)
-            if message is None:
                 return
             if rolling:
                 self._note_events(rolling[-1][1], message, now_s)
@@ -151,6 +116,3 @@ class MessageInbox:
                 (now_s, "controller", f"refused {refused} command(s): {after.last_rejection}")
             )
 
-
-def _message_type(type_name: str) -> Any:
-    return getattr(importlib.import_module(f"lcmtypes.{type_name}"), type_name)

@@ -13,6 +13,7 @@ from operator_ui.app import window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
 from operator_ui.app.layout_files import LayoutFiles
+from operator_ui.app.link_standing import link_standing
 from operator_ui.app.message_inbox import MessageInbox
 from operator_ui.app.snapshot_writer import SCREENSHOT, write_state
 from operator_ui.client.behavior_client import BehaviorClient
@@ -64,11 +65,14 @@ class OperatorApp:
     between merging and publishing. The UI holds no copy of the tree.
 
     Args:
-        lc: the LCM handle.
+        lc: the LCM handle: the operator link (the robot's network for a robot run without
+            its bridge).
         library: where files are loaded from and saved to.
         layout: the layout files.
         monotonic: the local clock [s].
         restart: starts the app again (after *Reset layout*); by default it just stops.
+        key: the operator link's key: everything the app sends is signed with it; None sends
+            plain messages, which the robot's bridge refuses (the menu bar says so).
     """
 
     def __init__(
@@ -78,9 +82,10 @@ class OperatorApp:
         layout: LayoutFiles,
         monotonic: Callable[[], float] = time.monotonic,
         restart: Callable[[], None] = lambda: None,
+        key: bytes | None = None,
     ) -> None:
-        self.client = BehaviorClient(lc, monotonic)
-        self.inbox = MessageInbox(lc, monotonic)
+        self.client = BehaviorClient(lc, monotonic, key=key)
+        self.inbox = MessageInbox(self.client.link.edge, monotonic)
         self.ui = AppContext.create(self.client, self.inbox, library, monotonic)
         self.layout = layout
         self.monotonic = monotonic
@@ -252,6 +257,7 @@ class OperatorApp:
                 for panel in self.panels
             },
             "connection": connection_status(self.client, self.monotonic()).as_json(),
+            "operator_link": link_standing(self.client).as_json(),
             "menu": self.menu.state(),
             "selected": self.ui.view.selected_id,
             **{type(panel).__name__: panel.state() for panel in self.panels},

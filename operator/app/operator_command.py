@@ -11,6 +11,7 @@ from pathlib import Path
 
 from operator_ui.app.layout_files import LayoutFiles
 from operator_ui.app.operator_app import NoDisplayError, OperatorApp
+from operator_ui.client.link_options import add_link_options, link_url, operator_key
 
 from behaviors.io.behavior_library import BehaviorLibrary
 from lcmtypes.connection import LcmUnavailableError, open_lcm
@@ -28,6 +29,7 @@ def parser() -> argparse.ArgumentParser:
         help="the layout file (default: the per-user file, made from the default layout)",
     )
     top.add_argument("--library", type=Path, metavar="DIR", help="the behavior library folder")
+    add_link_options(top)
     top.add_argument(
         "--snapshot",
         type=Path,
@@ -69,8 +71,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.after < 0:
         print("operator: --after must be at least 0 seconds", file=sys.stderr)
         return 2
+    key = operator_key(args, "operator")
     try:
-        lc = open_lcm()
+        lc = open_lcm(link_url(args))
     except LcmUnavailableError as error:
         print(f"operator: {error}", file=sys.stderr)
         return 1
@@ -80,7 +83,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     command = [sys.executable, "-m", "operator_ui.app.operator_command", *(argv or sys.argv[1:])]
     app = OperatorApp(
-        lc, library, LayoutFiles(args.layout), restart=lambda: os.execv(command[0], command)
+        lc,
+        library,
+        LayoutFiles(args.layout),
+        restart=lambda: os.execv(command[0], command),
+        key=key,
     )
     try:
         app.build()

@@ -12,15 +12,15 @@ from collections.abc import Callable
 from pathlib import Path
 
 from operator_ui.client.behavior_client import BehaviorClient
+from operator_ui.client.link_options import add_link_options, link_url, operator_key
 from operator_ui.client.tree_printer import changes, node_lines, scene_lines, tree_lines, view
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
-from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path, load_key
 from behaviors.registry.node_registry import by_json_type
 from lcmtypes.channels import BEHAVIOR_TREE
-from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
+from lcmtypes.connection import LcmUnavailableError, open_lcm
 
 NO_ROBOT = 3
 REFUSED = 4
@@ -133,18 +133,7 @@ def parser() -> argparse.ArgumentParser:
         help="seconds to wait for the robot and for it to show an edit",
     )
     top.add_argument("--library", type=Path, metavar="DIR", help="library root for FILE names")
-    top.add_argument(
-        "--operator-key",
-        type=Path,
-        metavar="FILE",
-        help=f"the operator link's key (default ${KEY_VARIABLE}, else {default_key_path()})",
-    )
-    top.add_argument(
-        "--robot-network",
-        action="store_true",
-        help="talk on the robot's own network (LCM_DEFAULT_URL), unsigned, for a robot run "
-        "with --no-operator-link; by default the operator link (HUMANOID_OPERATOR_LINK_URL)",
-    )
+    add_link_options(top)
     commands = top.add_subparsers(dest="command", required=True)
     node_help = "/ then the names below the root joined by /, e.g. '/Approach door/Head up'"
     command = commands.add_parser(
@@ -192,16 +181,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     logging.basicConfig(level=logging.WARNING, format="behavior-client: %(message)s")
-    key = None
-    if not args.robot_network:
-        try:
-            key = load_key(args.operator_key or default_key_path())
-        except OperatorKeyError as error:
-            print(
-                f"behavior-client: UNKEYED, the robot will refuse every edit: {error}",
-                file=sys.stderr,
-            )
-    url = lcm_url() if args.robot_network else operator_link_url()
+    key = operator_key(args, "behavior-client")
+    url = link_url(args)
     try:
         lc = open_lcm(url)
     except LcmUnavailableError as error:

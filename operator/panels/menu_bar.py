@@ -9,6 +9,7 @@ import dearpygui.dearpygui as dpg
 from operator_ui.app import window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
+from operator_ui.app.link_standing import link_standing
 from operator_ui.editing.tree_saving import save_replica_tree
 from operator_ui.panels.panel import Panel
 
@@ -62,6 +63,7 @@ class MenuBar:
                 dpg.add_separator()
                 dpg.add_menu_item(label="Reset layout", callback=self._reset_layout)
             dpg.add_text("", tag="menu-connection")
+            dpg.add_text("", tag="menu-link", color=ERROR_COLOR)
             dpg.add_text("", tag="menu-replicas")
             dpg.add_text("", tag="menu-message")
         with dpg.window(label="Save as", tag="save-as", modal=True, show=False, width=420):
@@ -83,6 +85,8 @@ class MenuBar:
         status = connection_status(self.ui.client, self.ui.monotonic())
         dpg.set_value("menu-connection", "   " + status.text())
         dpg.configure_item("menu-connection", color=STATE_COLORS[status.state])
+        standing = link_standing(self.ui.client)
+        dpg.set_value("menu-link", f"  {standing.text()}" if standing.text() else "")
         dpg.set_value(
             "menu-replicas",
             f"  | operators {status.operators + 1}, lost {status.messages_lost}, "
@@ -100,6 +104,7 @@ class MenuBar:
         """The menu bar as shown."""
         return {
             "connection": dpg.get_value("menu-connection").strip(),
+            "link": dpg.get_value("menu-link").strip(),
             "replicas": dpg.get_value("menu-replicas").strip(" |"),
             "message": dpg.get_value("menu-message").strip(" |"),
         }

@@ -109,7 +109,7 @@ class TeleopPanel(Panel):
             first_side = 0 if direction.left >= 0 and direction.turn >= 0 else 1
             steps = plan_steps(pelvis.position.x, pelvis.position.y, yaw, direction, first_side)
         message = footstep_list(steps, next(self._ids), state.utime if state else 0)
-        self.ui.inbox.publish(channels.CONTROLLER_FOOTSTEPS, message)
+        self.ui.client.link.send(channels.CONTROLLER_FOOTSTEPS, message)
         self.sent.append(f"{len(steps)} footsteps {tuple(direction)}")
 
     def state(self) -> dict[str, Any]:

@@ -33,6 +33,8 @@ from lcmtypes import (
     detection_t,
     footstep_list_t,
     heartbeat_t,
+    link_refusal_t,
+    operator_link_status_t,
     robot_state_estimate_t,
 )
 from tests.operator.conftest import run_scenario
@@ -107,6 +109,32 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert state["BehaviorTreePanel"] == {"waiting": True, "rows": []}
     assert {"Behavior tree", "Execution", "Node inspector"} <= set(state["panels"])
     assert (tmp_path / "snap" / SCREENSHOT).stat().st_size > 1000
+
+
+def test_the_menu_says_when_the_app_is_unkeyed_and_when_the_robot_refuses_it(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "refused", tmp_path)
+
+
+def refused(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    app.step()
+    assert app.state()["menu"]["link"] == "UNKEYED: edits are sent unsigned"
+    status = operator_link_status_t()
+    status.utime, status.key_id = 1, "0123abcd"
+    for sender_id in (app.client.replica.id + 1, app.client.replica.id):
+        refusal = link_refusal_t()
+        refusal.sender_id, refusal.channel, refusal.reason = sender_id, "BEHAVIOR_TREE", "unsigned"
+        refusal.count, refusal.last_detail = 3, "a plain BEHAVIOR_TREE message: operators must sign"
+        status.refusals.append(refusal)
+    status.num_refusals = len(status.refusals)
+    lc.publish(channels.OPERATOR_LINK_STATUS, status.encode())
+    run_until(app, lambda: "REFUSED" in app.state()["menu"]["link"])
+    state = app.state()
+    assert state["menu"]["link"] == "UNKEYED: edits are sent unsigned | REFUSED by robot: unsigned"
+    assert state["operator_link"]["refused"] == ["unsigned (3 BEHAVIOR_TREE)"]
+    assert state["operator_link"]["accepted"] is False
+    assert dpg.get_item_configuration("menu-link")["color"][0] > 0.9  # drawn in red
 
 
 def test_the_tree_its_status_and_edits_both_ways(display: str, tmp_path: Path) -> None:
