@@ -1,4 +1,5 @@
-"""bin/operator as its own process beside bin/behavior and the kinematic robot over multicast."""
+"""bin/operator as its own process beside bin/behavior and the kinematic robot over multicast:
+the robot on its network, the app and behavior-client on the operator link, keyed."""
 
 from __future__ import annotations
 
@@ -11,8 +12,9 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import lcm
 import pytest
+
+from behaviors.link.operator_key import new_key, write_key
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
@@ -20,20 +22,15 @@ HEAD_UP = "/Approach door/Head up"
 
 
 @pytest.fixture
-def url() -> str:
-    candidate = f"udpm://239.255.76.67:{7900 + os.getpid() % 90}?ttl=0&recv_buf_size=4194304"
-    try:
-        lcm.LCM(candidate)
-    except RuntimeError as error:
-        pytest.skip(f"no LCM multicast here ({error}); bin/test runs in a private netns")
-    return candidate
+def env(two_networks_env: dict[str, str], display: str) -> dict[str, str]:
+    return {**two_networks_env, "DISPLAY": display}
 
 
-def start(url: str, display: str, module: str, *args: str) -> subprocess.Popen[str]:
+def start(env: dict[str, str], module: str, *args: str) -> subprocess.Popen[str]:
     return subprocess.Popen(
         [sys.executable, "-m", module, *args],
         cwd=REPO,
-        env={**os.environ, "LCM_DEFAULT_URL": url, "DISPLAY": display},
+        env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -51,10 +48,10 @@ def stop(process: subprocess.Popen[str]) -> None:
 
 
 @pytest.fixture
-def robot(url: str, display: str) -> Iterator[list[subprocess.Popen[str]]]:
+def robot(env: dict[str, str]) -> Iterator[list[subprocess.Popen[str]]]:
     processes = [
-        start(url, display, "robot.kinematic.kinematic_robot_process"),
-        start(url, display, "robot.behavior.behavior_command", "door/DoorTraversal.json"),
+        start(env, "robot.kinematic.kinematic_robot_process"),
+        start(env, "robot.behavior.behavior_command", "door/DoorTraversal.json"),
     ]
     try:
         yield processes
@@ -63,7 +60,7 @@ def robot(url: str, display: str) -> Iterator[list[subprocess.Popen[str]]]:
             stop(process)
 
 
-def client(url: str, *args: str) -> subprocess.CompletedProcess[str]:
+def client(env: dict[str, str], *args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [
             sys.executable,
@@ -74,17 +71,16 @@ def client(url: str, *args: str) -> subprocess.CompletedProcess[str]:
             *args,
         ],
         cwd=REPO,
-        env={**os.environ, "LCM_DEFAULT_URL": url},
+        env=env,
         capture_output=True,
         text=True,
         timeout=90,
     )
 
 
-def snapshot(url: str, display: str, folder: Path, after_s: float) -> dict[str, object]:
+def snapshot(env: dict[str, str], folder: Path, after_s: float) -> dict[str, object]:
     app = start(
-        url,
-        display,
+        env,
         "operator_ui.app.operator_command",
         "--layout",
         str(folder / "layout.ini"),
@@ -101,56 +97,63 @@ def snapshot(url: str, display: str, folder: Path, after_s: float) -> dict[str, 
 
 
 def test_the_app_shows_the_robots_tree_and_a_client_edit(
-    url: str, display: str, robot: list[subprocess.Popen[str]], tmp_path: Path
+    env: dict[str, str], robot: list[subprocess.Popen[str]], tmp_path: Path
 ) -> None:
-    edit = client(url, "set", HEAD_UP, "pitchInDegrees", "17.5")
+    edit = client(env, "set", HEAD_UP, "pitchInDegrees", "17.5")
     assert edit.returncode == 0, edit.stdout + edit.stderr
-    state = snapshot(url, display, tmp_path, after_s=5)
+    state = snapshot(env, tmp_path, after_s=5)
     assert state["connection"]["robot_id"] != 0  # type: ignore[index]
     rows = {row["path"]: row for row in state["BehaviorTreePanel"]["rows"]}  # type: ignore[index]
     assert rows["/"]["type"] == "DoorTraversalDefinition"
     assert rows[HEAD_UP]["status"] in ("next", "executing", "succeeded")
     fields = state["InspectorPanel"]["fields"]  # type: ignore[index]
     assert fields["pitchInDegrees"]["value"] == 17.5
-    shown = client(url, "show", HEAD_UP)
+    shown = client(env, "show", HEAD_UP)
     assert "pitchInDegrees = 17.5" in shown.stdout, shown.stdout
 
 
 def test_killing_the_app_leaves_the_robot_running_and_a_new_app_sees_it(
-    url: str, display: str, robot: list[subprocess.Popen[str]], tmp_path: Path
+    env: dict[str, str], robot: list[subprocess.Popen[str]], tmp_path: Path
 ) -> None:
-    assert client(url, "set", "/", "concurrencyEnabled", "false").returncode == 0
-    app = start(
-        url, display, "operator_ui.app.operator_command", "--layout", str(tmp_path / "layout.ini")
-    )
+    assert client(env, "set", "/", "concurrencyEnabled", "false").returncode == 0
+    app = start(env, "operator_ui.app.operator_command", "--layout", str(tmp_path / "layout.ini"))
     time.sleep(3)
     app.send_signal(signal.SIGKILL)
     app.wait()
     assert all(process.poll() is None for process in robot), "the robot stopped with the app"
-    state = snapshot(url, display, tmp_path / "again", after_s=3)
+    state = snapshot(env, tmp_path / "again", after_s=3)
     # on this loaded 2-core host one frame can outlast the 1 s liveness window, so the state may
     # read "robot lost" for a moment; what matters is that the robot's tree is mirrored
     assert state["connection"]["robot_id"] != 0, state["connection"]  # type: ignore[index]
     assert state["ExecutionToolbar"]["concurrencyEnabled"] is False  # type: ignore[index]
     rows = {row["path"]: row for row in state["BehaviorTreePanel"]["rows"]}  # type: ignore[index]
     assert rows["/"]["type"] == "DoorTraversalDefinition"
-    shown = client(url, "show")
+    shown = client(env, "show")
     assert shown.returncode == 0 and "concurrencyEnabled false" in shown.stdout
 
 
 def play(name: str, tmp_path: Path) -> None:
-    """Run one scenario of this module in its own process with the real app on LCM_DEFAULT_URL."""
+    """Run one scenario of this module in its own process with the real app on the operator link,
+    keyed as bin/operator keys it ($HUMANOID_OPERATOR_KEY)."""
     globals()[name](tmp_path)
 
 
 def edit_in_inspector(tmp_path: Path) -> None:
     """An operator selects Head up and enters a pitch, then watches until the robot settles."""
+    import lcm
     from operator_ui.app.layout_files import LayoutFiles
     from operator_ui.app.operator_app import OperatorApp
 
     from behaviors.io.behavior_library import BehaviorLibrary
+    from behaviors.link.operator_key import default_key_path, load_key
+    from lcmtypes.connection import operator_link_url
 
-    app = OperatorApp(lcm.LCM(), BehaviorLibrary(), LayoutFiles(tmp_path / "layout.ini"))
+    app = OperatorApp(
+        lcm.LCM(operator_link_url()),
+        BehaviorLibrary(),
+        LayoutFiles(tmp_path / "layout.ini"),
+        key=load_key(default_key_path()),
+    )
     app.build()
     try:
         app.select_when_synced(HEAD_UP)
@@ -172,29 +175,30 @@ def edit_in_inspector(tmp_path: Path) -> None:
         app.teardown()
 
 
+def inspector_app(env: dict[str, str], folder: Path, pitch: str) -> subprocess.Popen[str]:
+    """The scenario edit_in_inspector in its own process: it enters ``pitch`` when told go."""
+    folder.mkdir()
+    script = (
+        "import importlib.util, sys; from pathlib import Path\n"
+        f"spec = importlib.util.spec_from_file_location('m', {__file__!r})\n"
+        "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m)\n"
+        f"m.play('edit_in_inspector', Path({str(folder)!r}))\n"
+    )
+    return subprocess.Popen(
+        [sys.executable, "-c", script],
+        cwd=REPO,
+        env={**env, "PITCH": pitch},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+
+
 def test_two_apps_and_a_client_editing_one_field_converge(
-    url: str, display: str, robot: list[subprocess.Popen[str]], tmp_path: Path
+    env: dict[str, str], robot: list[subprocess.Popen[str]], tmp_path: Path
 ) -> None:
     folders = [tmp_path / "a", tmp_path / "b"]
-    apps = []
-    for folder, pitch in zip(folders, ("11.0", "22.0")):
-        folder.mkdir()
-        script = (
-            "import importlib.util, sys; from pathlib import Path\n"
-            f"spec = importlib.util.spec_from_file_location('m', {__file__!r})\n"
-            "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m)\n"
-            f"m.play('edit_in_inspector', Path({str(folder)!r}))\n"
-        )
-        apps.append(
-            subprocess.Popen(
-                [sys.executable, "-c", script],
-                cwd=REPO,
-                env={**os.environ, "LCM_DEFAULT_URL": url, "DISPLAY": display, "PITCH": pitch},
-                stdout=subprocess.PIPE,
-                stderr=subprocess.STDOUT,
-                text=True,
-            )
-        )
+    apps = [inspector_app(env, folder, pitch) for folder, pitch in zip(folders, ("11.0", "22.0"))]
     try:
         deadline = time.monotonic() + 90
         while not all((folder / "ready").exists() for folder in folders):
@@ -203,7 +207,7 @@ def test_two_apps_and_a_client_editing_one_field_converge(
             time.sleep(0.1)
         for folder in folders:
             (folder / "go").touch()
-        edit = client(url, "set", HEAD_UP, "pitchInDegrees", "33.0")
+        edit = client(env, "set", HEAD_UP, "pitchInDegrees", "33.0")
         assert edit.returncode in (0, 1), edit.stderr  # 1: another edit won, as it may
         for app in apps:
             output, _ = app.communicate(timeout=120)
@@ -211,10 +215,7 @@ def test_two_apps_and_a_client_editing_one_field_converge(
     finally:
         for app in apps:
             stop(app)  # type: ignore[arg-type]
-    shown = client(url, "show", HEAD_UP)
-    robot_value = next(
-        float(line.split("=")[1]) for line in shown.stdout.splitlines() if "pitchInDegrees" in line
-    )
+    robot_value = robot_pitch(env)
     app_values = [
         json.loads((folder / "state.json").read_text())["InspectorPanel"]["fields"][
             "pitchInDegrees"
@@ -223,3 +224,46 @@ def test_two_apps_and_a_client_editing_one_field_converge(
     ]
     assert robot_value in (11.0, 22.0, 33.0)
     assert app_values == [robot_value, robot_value], (app_values, robot_value)
+
+
+def robot_pitch(env: dict[str, str]) -> float:
+    shown = client(env, "show", HEAD_UP)
+    assert shown.returncode == 0, shown.stdout + shown.stderr
+    return next(
+        float(line.split("=")[1]) for line in shown.stdout.splitlines() if "pitchInDegrees" in line
+    )
+
+
+def edit_with_key(env: dict[str, str], folder: Path, pitch: str) -> dict[str, object]:
+    """An app with this env's key enters ``pitch`` in the inspector; its state.json after."""
+    app = inspector_app(env, folder, pitch)
+    try:
+        deadline = time.monotonic() + 90
+        while not (folder / "ready").exists():
+            assert time.monotonic() < deadline, "the app did not show the node"
+            assert app.poll() is None, app.communicate()
+            time.sleep(0.1)
+        (folder / "go").touch()
+        output, _ = app.communicate(timeout=120)
+        assert app.returncode == 0, output
+    finally:
+        stop(app)
+    return json.loads((folder / "state.json").read_text())
+
+
+def test_the_keyed_app_edits_the_robot_and_a_wrongly_keyed_one_is_refused_and_told(
+    env: dict[str, str], robot: list[subprocess.Popen[str]], tmp_path: Path
+) -> None:
+    keyed = edit_with_key(env, tmp_path / "keyed", "12.5")
+    assert keyed["menu"]["link"] == "", keyed["menu"]  # type: ignore[index]
+    assert keyed["operator_link"]["accepted"] is True  # type: ignore[index]
+    assert robot_pitch(env) == 12.5
+
+    wrong = tmp_path / "wrong.key"
+    write_key(wrong, new_key())
+    wrong_env = {**env, "HUMANOID_OPERATOR_KEY": str(wrong)}
+    refused = edit_with_key(wrong_env, tmp_path / "wrong", "-7.0")
+    link, menu = refused["operator_link"], refused["menu"]
+    assert link["keyed"] is True and link["accepted"] is False, link  # type: ignore[index]
+    assert "REFUSED by robot: wrong-key" in menu["link"], menu  # type: ignore[index]
+    assert robot_pitch(env) == 12.5
