@@ -8,7 +8,7 @@ import signal
 import sys
 from pathlib import Path
 
-from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
+from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
 from robot.launch.launcher import Launcher
 from robot.launch.process_sets import (
     DEFAULT_TREE,
@@ -26,8 +26,9 @@ def main(argv: list[str] | None = None) -> int:
         prog="launch",
         description="Start a named set of processes and supervise them: sim (sim, estimator, "
         "controller, perception, behavior), kinematic (kinematic robot, behavior), operator "
-        "(the operator app). Each process's state is printed from its heartbeat; one that "
-        "exits is restarted up to --max-restarts times; Ctrl-C or SIGTERM stops them all, "
+        "(the operator app, on the operator link HUMANOID_OPERATOR_LINK_URL, signing with "
+        "HUMANOID_OPERATOR_KEY or the per-user key file). Each process's state is printed from "
+        "its heartbeat; one that exits is restarted up to --max-restarts times; Ctrl-C or SIGTERM stops them all, "
         "their children included, within 5 s.",
     )
     parser.add_argument("set", metavar="SET", choices=SET_NAMES, help=", ".join(SET_NAMES))
@@ -46,7 +47,8 @@ def main(argv: list[str] | None = None) -> int:
     except LaunchError as error:
         print(f"launch: {error}", file=sys.stderr)
         return 2
-    url = lcm_url()
+    # the operator set runs where the robot's network may not reach: it watches the link
+    url = operator_link_url() if args.set == "operator" else lcm_url()
     try:
         lc = open_lcm(url)
     except LcmUnavailableError as error:
@@ -55,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     for note in notes:
         print(f"launch: {note}", flush=True)
     print(f"launch: {args.set}: {', '.join(spec.name for spec in specs)} on {url}", flush=True)
-    env = {**os.environ, "LCM_DEFAULT_URL": url, "PYTHONUNBUFFERED": "1"}
+    env = {**os.environ, "LCM_DEFAULT_URL": lcm_url(), "PYTHONUNBUFFERED": "1"}
     env.setdefault("MUJOCO_GL", "egl")
     launcher = Launcher(lc, Supervisor(specs, max_restarts=args.max_restarts), env)
     signal.signal(signal.SIGINT, lambda *_: launcher.stop())

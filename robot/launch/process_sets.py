@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from behaviors.errors import StackError
+from behaviors.link.operator_key import OperatorKeyError, default_key_path, load_key
 from lcmtypes import channels
 from robot.launch.process_spec import ProcessSpec
 
@@ -80,6 +81,10 @@ def process_set(
         if not (bin_dir / "operator").exists():
             raise LaunchError("the operator set needs bin/operator, which this checkout lacks")
         specs.append(ProcessSpec("operator", command("operator")))
+        try:
+            load_key(default_key_path())
+        except OperatorKeyError as error:
+            notes.append(f"the operator app runs UNKEYED and the robot will refuse it: {error}")
     if options.record is not None:
         if options.record.exists():
             raise LaunchError(f"--record {options.record}: the file exists; choose a new name")

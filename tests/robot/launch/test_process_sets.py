@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from behaviors.link.operator_key import new_key, write_key
 from robot.launch.process_sets import LaunchError, LaunchOptions, process_set
 
 
@@ -65,3 +66,15 @@ def test_an_existing_record_file_is_refused(tmp_path: Path) -> None:
     log.write_bytes(b"")
     with pytest.raises(LaunchError, match="the file exists"):
         process_set("kinematic", LaunchOptions(record=log), fake_checkout(tmp_path))
+
+
+def test_operator_set_says_when_the_app_would_run_unkeyed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    checkout = fake_checkout(tmp_path, "operator")
+    monkeypatch.setenv("HUMANOID_OPERATOR_KEY", str(tmp_path / "none.key"))
+    specs, notes = process_set("operator", LaunchOptions(), checkout)
+    assert [spec.name for spec in specs] == ["operator"]
+    assert len(notes) == 1 and "UNKEYED" in notes[0] and "none.key" in notes[0], notes
+    write_key(tmp_path / "none.key", new_key())
+    assert process_set("operator", LaunchOptions(), checkout)[1] == []
