@@ -115,4 +115,3 @@ class MessageInbox:
             self.events.append(
                 (now_s, "controller", f"refused {refused} command(s): {after.last_rejection}")
             )
-

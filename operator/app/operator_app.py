@@ -29,8 +29,8 @@ from operator_ui.panels.plots_panel import PlotsPanel
 from operator_ui.panels.scene_panel import ScenePanel
 from operator_ui.panels.system_panel import SystemPanel
 from operator_ui.panels.teleop_panel import TeleopPanel
-from operator_ui.panels.twin_panel import TwinPanel
 from operator_ui.panels.timeline_panel import TimelinePanel
+from operator_ui.panels.twin_panel import TwinPanel
 from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.errors import StackError

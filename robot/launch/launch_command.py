@@ -28,8 +28,8 @@ def main(argv: list[str] | None = None) -> int:
         "controller, perception, behavior), kinematic (kinematic robot, behavior), operator "
         "(the operator app, on the operator link HUMANOID_OPERATOR_LINK_URL, signing with "
         "HUMANOID_OPERATOR_KEY or the per-user key file). Each process's state is printed from "
-        "its heartbeat; one that exits is restarted up to --max-restarts times; Ctrl-C or SIGTERM stops them all, "
-        "their children included, within 5 s.",
+        "its heartbeat; one that exits is restarted up to --max-restarts times; Ctrl-C or "
+        "SIGTERM stops them all, their children included, within 5 s.",
     )
     parser.add_argument("set", metavar="SET", choices=SET_NAMES, help=", ".join(SET_NAMES))
     parser.add_argument("--world", help="sim: the world (flat, door, table)")
