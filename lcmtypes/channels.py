@@ -74,8 +74,10 @@ OPERATOR_OUTBOUND = (
     CONTROLLER_STATUS,
     ROBOT_STATE,
     CAMERA_COLOR,
+    DETECTIONS,
 )
-"""What the bridge forwards from the robot to the operator link (state and camera rate-limited)."""
+"""What the bridge forwards from the robot to the operator link (state and camera rate-limited;
+detections, a few hundred bytes per image, at perception's rate for the camera panel's boxes)."""
 OPERATOR_INBOUND = (BEHAVIOR_TREE, BEHAVIOR_SCENE, CLOCK_PING, AI2R_COMMAND, CONTROLLER_FOOTSTEPS)
 """What operators may send the robot: signed, on SIGNED_<CHANNEL> of the operator link."""
 
