@@ -84,14 +84,16 @@ def test_only_the_keyed_operator_edits_and_replays_change_nothing(
         link.publish(channel, data)
 
     none = str(tmp_path / "none.key")
-    unkeyed = client(env, "--timeout", "5", "set", NODE, "pitchInDegrees", "-5.0", key=none)
+    # an unkeyed client's requests for full payloads are refused too: it waits for the robot's
+    # rolling keyframe, which a loaded host can stretch past a few seconds
+    unkeyed = client(env, "--timeout", "20", "set", NODE, "pitchInDegrees", "-5.0", key=none)
     assert unkeyed.returncode == 4, unkeyed.stdout + unkeyed.stderr
     assert "UNKEYED" in unkeyed.stderr
     assert "the robot refuses this operator" in unkeyed.stderr and "unsigned" in unkeyed.stderr
 
     other = tmp_path / "other.key"
     write_key(other, new_key())
-    wrong = client(env, "--timeout", "5", "set", NODE, "pitchInDegrees", "-5.0", key=str(other))
+    wrong = client(env, "--timeout", "20", "set", NODE, "pitchInDegrees", "-5.0", key=str(other))
     assert wrong.returncode == 4 and "wrong-key" in wrong.stderr, wrong.stdout + wrong.stderr
 
     deadline = time.monotonic() + 20
