@@ -8,10 +8,11 @@ import dearpygui.dearpygui as dpg
 import numpy as np
 from operator_ui.app import window_tags
 from operator_ui.panels.panel import Panel
-from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose
+from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, standing_pose
 from operator_ui.twin.twin_renderer import TwinRenderer
 
 from lcmtypes import channels
+from robot.model.robot_description import load_robot_description
 
 OBJECT_RGBA = (1.0, 0.8, 0.1, 1.0)
 WORLD = "World"
@@ -31,6 +32,7 @@ def robot_pose(message: Any) -> RobotPose:
 class TwinPanel(Panel):
     """Feeds the render thread the latest ``ROBOT_STATE`` and scene objects; shows its image.
 
+    Before the first ``ROBOT_STATE`` the robot is drawn in its nominal stance at the origin.
     The image is a raw float texture updated in place only when the thread has a new frame.
     Drag with the left button to orbit, the right to pan; the wheel zooms. Scene objects whose
     pose is in the world frame are drawn as spheres. Planned footsteps, hand goals and the
@@ -44,6 +46,7 @@ class TwinPanel(Panel):
         super().__init__(ui)
         self.renderer = renderer
         self.camera = OrbitCamera()
+        self.default_pose = standing_pose(load_robot_description())
 
     def build_content(self) -> None:
         width, height = self.renderer.width_px, self.renderer.height_px
@@ -78,7 +81,7 @@ class TwinPanel(Panel):
             for name, item in sorted(self.ui.client.scene.objects.items())
             if item.parent_frame_name == WORLD
         )
-        self.renderer.show(self._pose, self.camera, markers)
+        self.renderer.show(self._pose or self.default_pose, self.camera, markers)
         latest = self.renderer.frame(self._version)
         if latest is not None:
             image, self._version = latest
@@ -86,7 +89,9 @@ class TwinPanel(Panel):
         if self.renderer.error:
             status = self.renderer.error
         elif self._pose is None:
-            status = f"waiting for {channels.ROBOT_STATE} (drawing the model at its origin)"
+            status = (
+                f"waiting for {channels.ROBOT_STATE}: the model in its nominal stance at the origin"
+            )
         else:
             status = (
                 f"robot at ({self._pose.pelvis_position[0]:.2f}, "

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 
 class RobotPose(NamedTuple):
@@ -17,6 +17,18 @@ class RobotPose(NamedTuple):
     pelvis_position: tuple[float, float, float]
     pelvis_orientation: tuple[float, float, float, float]
     joint_positions: dict[str, float]
+
+
+def standing_pose(description: Any) -> RobotPose:
+    """The robot in its nominal stance, upright over the world origin (a ``RobotDescription``)."""
+    return RobotPose(
+        (0.0, 0.0, float(description.standing_pelvis_height_m)),
+        (1.0, 0.0, 0.0, 0.0),
+        {
+            name: float(angle)
+            for name, angle in zip(description.joint_names, description.standing_posture)
+        },
+    )
 
 
 class OrbitCamera(NamedTuple):

@@ -38,16 +38,14 @@ class TwinRenderer:
         self._wanted_version = 0
         self._changed = threading.Event()
         self._image: np.ndarray | None = None
-        self._image_version = 0
+        self._image_version = 0  # images rendered so far: the first is 1, newer than 0
         self.error = ""
         self.frames_rendered = 0
         self.render_time_s = 0.0
         self._stopping = False
         self._thread = threading.Thread(target=self._run, name="twin-renderer", daemon=True)
 
-    def show(
-        self, pose: RobotPose | None, camera: OrbitCamera, markers: tuple[Marker, ...]
-    ) -> None:
+    def show(self, pose: RobotPose, camera: OrbitCamera, markers: tuple[Marker, ...]) -> None:
         """Ask for a frame of this pose, camera and markers (the thread renders on change)."""
         if not self._thread.is_alive() and not self._stopping and not self.error:
             self._thread.start()  # first use: after the UI is up
@@ -59,7 +57,10 @@ class TwinRenderer:
         self._changed.set()
 
     def frame(self, after_version: int) -> tuple[np.ndarray, int] | None:
-        """The newest image (height x width x 3, uint8) if newer than ``after_version``."""
+        """The newest image (height x width x 3, uint8) if newer than ``after_version``.
+
+        Versions count rendered images from 1, so ``frame(0)`` returns the first one.
+        """
         with self._lock:
             if self._image is None or self._image_version <= after_version:
                 return None
@@ -94,12 +95,13 @@ class TwinRenderer:
             with self._lock:
                 pose, camera, markers = self._wanted
                 version = self._wanted_version
-            if version == rendered_version or self._stopping:
-                continue
+            if version == rendered_version or pose is None or self._stopping:
+                continue  # nothing new, or nothing asked for yet
             start_s = time.perf_counter()
             image = self._render(model, data, renderer, addresses, pose, camera, markers)
             with self._lock:
-                self._image, self._image_version = image, version
+                self._image = image
+                self._image_version += 1
             rendered_version = version
             self.frames_rendered += 1
             self.render_time_s = time.perf_counter() - start_s
@@ -111,18 +113,17 @@ class TwinRenderer:
         data: Any,
         renderer: Any,
         addresses: dict[str, int],
-        pose: RobotPose | None,
+        pose: RobotPose,
         camera: OrbitCamera,
         markers: tuple[Marker, ...],
     ) -> np.ndarray:
-        if pose is not None:
-            base = addresses["floating_base"]
-            data.qpos[base : base + 3] = pose.pelvis_position
-            data.qpos[base + 3 : base + 7] = pose.pelvis_orientation
-            for name, angle in pose.joint_positions.items():
-                address = addresses.get(name)
-                if address is not None:
-                    data.qpos[address] = angle
+        base = addresses["floating_base"]
+        data.qpos[base : base + 3] = pose.pelvis_position
+        data.qpos[base + 3 : base + 7] = pose.pelvis_orientation
+        for name, angle in pose.joint_positions.items():
+            address = addresses.get(name)
+            if address is not None:
+                data.qpos[address] = angle
         mujoco.mj_kinematics(model, data)
         view = mujoco.MjvCamera()
         view.type = mujoco.mjtCamera.mjCAMERA_FREE

@@ -102,12 +102,17 @@ def test_with_no_robot_the_app_waits_and_says_so(display: str, tmp_path: Path) -
 def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     for _ in range(3):
         app.step()
+    # the twin draws the robot standing at the origin, not a black image
+    run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.05)
     app.snapshot(tmp_path / "snap")
     state = json.loads((tmp_path / "snap" / STATE).read_text())
     assert state["connection"]["state"] == "waiting for robot"
     assert state["menu"]["connection"] == "waiting for robot"
     assert state["BehaviorTreePanel"] == {"waiting": True, "rows": []}
     assert {"Behavior tree", "Execution", "Node inspector"} <= set(state["panels"])
+    twin = state["TwinPanel"]
+    assert twin["error"] == "" and twin["frames_rendered"] >= 1
+    assert "nominal stance at the origin" in twin["status"]
     assert (tmp_path / "snap" / SCREENSHOT).stat().st_size > 1000
 
 
