@@ -17,6 +17,11 @@ HISTORY_CHANNELS = (channels.CONTROLLER_STATUS,)
 CONTROLLER_MODES = {0: "WALKING", 1: "DAMPING", 2: "STOP"}
 HISTORY_STEP_S = 0.05
 """Spacing of kept history samples: a 500 Hz status is plotted at 20 Hz [s]."""
+REPLACED_AFTER_S = 5.0
+"""A process silent this long gives its row up to a newer one of its name and host (a restart)."""
+
+ProcessKey = tuple[str, str, int]
+"""(process name, host name, pid): one running process."""
 
 
 @dataclass
@@ -43,8 +48,9 @@ class MessageInbox:
 
     Every message comes through the guarded edge (``GuardedEdge``): decoded strictly as the
     channel's type and checked there, a bad one counted in the edge's ``rejections`` and dropped
-    before any handler sees it. Heartbeats are kept per process, controller status also over
-    the history window, for the plots.
+    before any handler sees it. Heartbeats are kept per process (name, host and pid: two operator
+    apps are two rows; a restarted process replaces its silent old row), controller status also
+    over the history window, for the plots.
 
     Args:
         edge: the guarded edge of the replica's link (the operator link): one edge, one count
@@ -63,7 +69,7 @@ class MessageInbox:
         channels.ROBOT_STATE,
     )
     records: dict[str, ChannelRecord] = field(default_factory=dict)
-    heartbeats: dict[str, tuple[Any, float]] = field(default_factory=dict)
+    heartbeats: dict[ProcessKey, tuple[Any, float]] = field(default_factory=dict)
     history: dict[str, deque[tuple[float, Any]]] = field(default_factory=dict)
     events: deque[tuple[float, str, str]] = field(default_factory=lambda: deque(maxlen=500))
 
@@ -87,6 +93,18 @@ class MessageInbox:
         record = self.records[channel]
         return None if record.count == 0 else self.monotonic() - record.received_s
 
+    def heartbeat(self, name: str) -> Any:
+        """The newest heartbeat of a process name (any host, any pid), or None."""
+        beats = [entry for key, entry in self.heartbeats.items() if key[0] == name]
+        return max(beats, key=lambda entry: entry[1])[0] if beats else None
+
+    def _heartbeat(self, message: Any, now_s: float) -> None:
+        key = (message.process_name, message.hostname, message.pid)
+        for other in [k for k in self.heartbeats if k[:2] == key[:2] and k != key]:
+            if now_s - self.heartbeats[other][1] > REPLACED_AFTER_S:
+                del self.heartbeats[other]
+        self.heartbeats[key] = (message, now_s)
+
     def _receive(self, channel: str, message: Any) -> None:
         record = self.records[channel]
         now_s = self.monotonic()
@@ -94,7 +112,7 @@ class MessageInbox:
         record.count += 1
         record.latest = message
         if channel == channels.HEARTBEAT:
-            self.heartbeats[message.process_name] = (message, now_s)
+            self._heartbeat(message, now_s)
         if channel in HISTORY_CHANNELS:
             rolling = self.history.setdefault(channel, deque())
             if rolling and now_s - rolling[-1][0] < HISTORY_STEP_S:

@@ -35,6 +35,10 @@ from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
+from robot.process.heartbeat_publisher import HeartbeatPublisher
+
+PROCESS_NAME = "operator"
+"""The app's name in its HEARTBEAT."""
 
 VIEWPORT_SIZE = (1600, 900)
 DEFAULT_TABS = (
@@ -64,6 +68,12 @@ class OperatorApp:
     Dear PyGui renders, then the callback queue runs, so every edit happens on this one thread
     between merging and publishing. The UI holds no copy of the tree.
 
+    Like every process, the app publishes its HEARTBEAT (2 Hz, name ``operator``) where it
+    talks: on the operator link, for ``bin/launch operator``, other apps' system panels and
+    its own. It goes unsigned and the robot's bridge does not take it in: the robot needs no
+    operator, and it already hears each operator's signed replica on BEHAVIOR_TREE. Its health
+    is degraded while frames run slower than the sync rate or the robot refuses the app.
+
     Args:
         lc: the LCM handle: the operator link (the robot's network for a robot run without
             its bridge).
@@ -91,6 +101,10 @@ class OperatorApp:
         self.monotonic = monotonic
         self.restart = restart
         self.client.loop.local_work = lambda _replica: self.frame()
+        self.heartbeat = HeartbeatPublisher(
+            self.client.link.edge, PROCESS_NAME, 1.0 / self.client.loop.period_s
+        )
+        self._reported_error = ""
         self.panels: list[Panel] = []
         self.frames = 0
         self.frame_times_s: list[float] = []
@@ -218,9 +232,14 @@ class OperatorApp:
             self.step()
 
     def step(self) -> None:
-        """One tick: take every message already here, then sync, frame and publish."""
+        """One tick: take every message already here, then sync, frame, publish and beat."""
         self.drain()
-        self.client.loop.step()
+        snapshot = self.client.loop.step()
+        error = link_standing(self.client).text()
+        if error != self._reported_error:
+            self.heartbeat.error(error)
+            self._reported_error = error
+        self.heartbeat.iteration(self.monotonic(), snapshot.utime)
 
     def drain(self) -> int:
         """Handle the messages waiting now, without waiting for more.

@@ -57,9 +57,9 @@ class PlotsPanel(Panel):
         if pinger is not None and pinger.estimator.sample_count:
             estimate = pinger.estimator.estimate(now_s)
             offset_ms, bound_ms = 1e3 * estimate.offset_s, 1e3 * estimate.error_bound_s
-        beats = self.ui.inbox.heartbeats
-        behavior = beats.get("behavior", (None, 0.0))[0]
-        controller = (beats.get("controller") or beats.get("kinematic-robot") or (None, 0.0))[0]
+        inbox = self.ui.inbox
+        behavior = inbox.heartbeat("behavior")
+        controller = inbox.heartbeat("controller") or inbox.heartbeat("kinematic-robot")
         self._samples.append(
             (
                 now_s,

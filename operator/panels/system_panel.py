@@ -21,6 +21,10 @@ def liveness(age_s: float) -> str:
     return "alive" if age_s <= STALE_S else "stale" if age_s <= GONE_S else "gone"
 
 
+def _cell_tag(row: list[str], column: int) -> str:
+    return f"system-{row[0]}-{row[5]}-{row[6]}-{column}"  # name, host, pid: one process
+
+
 class SystemPanel(Panel):
     """One row per process heard on HEARTBEAT."""
 
@@ -42,7 +46,7 @@ class SystemPanel(Panel):
     def draw(self) -> None:
         now_s = self.ui.monotonic()
         rows = []
-        for name, (beat, heard_s) in sorted(self.ui.inbox.heartbeats.items()):
+        for (name, _host, _pid), (beat, heard_s) in sorted(self.ui.inbox.heartbeats.items()):
             age_s = now_s - heard_s
             rows.append(
                 [
@@ -63,10 +67,10 @@ class SystemPanel(Panel):
                 with dpg.table_row(parent="system-table"):
                     for index, cell in enumerate(row):
                         color = LIVENESS_COLORS[row[1]] if index == 1 else (220, 220, 220)
-                        dpg.add_text(cell, color=color, tag=f"system-{row[0]}-{index}")
+                        dpg.add_text(cell, color=color, tag=_cell_tag(row, index))
         else:
             for row in rows:
-                dpg.set_value(f"system-{row[0]}-2", row[2])
+                dpg.set_value(_cell_tag(row, 2), row[2])
         self._rows = rows
 
     def state(self) -> dict[str, Any]:

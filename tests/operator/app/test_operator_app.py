@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import os
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -104,6 +105,8 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
         app.step()
     # the twin draws the robot standing at the origin, not a black image
     run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.05)
+    # the app's own heartbeat, heard back on its link: unkeyed, so degraded, and it says why
+    run_until(app, lambda: bool(app.state()["SystemPanel"]["processes"]))
     app.snapshot(tmp_path / "snap")
     state = json.loads((tmp_path / "snap" / STATE).read_text())
     assert state["connection"]["state"] == "waiting for robot"
@@ -113,6 +116,9 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     twin = state["TwinPanel"]
     assert twin["error"] == "" and twin["frames_rendered"] >= 1
     assert "nominal stance at the origin" in twin["status"]
+    [own] = state["SystemPanel"]["processes"]
+    assert (own["process"], own["pid"], own["health"]) == ("operator", str(os.getpid()), "degraded")
+    assert own["last error"] == "UNKEYED: edits are sent unsigned"
     assert (tmp_path / "snap" / SCREENSHOT).stat().st_size > 1000
 
 
@@ -332,10 +338,10 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     lc.publish(channels.HEARTBEAT, beat.encode())  # fresh: this host may be slow
     app.step()
     state = app.state()
-    system = state["SystemPanel"]["processes"]
-    assert [(row["process"], row["state"], row["health"]) for row in system] == [
-        ("controller", "alive", "ok")
-    ]
+    system = {row["process"]: row for row in state["SystemPanel"]["processes"]}
+    controller = system["controller"]
+    assert (controller["state"], controller["health"], controller["pid"]) == ("alive", "ok", "42")
+    assert system["operator"]["pid"] == str(os.getpid())  # the app's own, beside the robot's
     camera = state["CameraPanel"]
     assert camera["image_size"] == [8, 6] and camera["mean_intensity"] == pytest.approx(1 / 3)
     assert camera["detections"] == [{"class": "door_panel", "box": [1.0, 1.0, 5.0, 4.0]}]

@@ -267,3 +267,32 @@ def test_the_keyed_app_edits_the_robot_and_a_wrongly_keyed_one_is_refused_and_to
     assert link["keyed"] is True and link["accepted"] is False, link  # type: ignore[index]
     assert "REFUSED by robot: wrong-key" in menu["link"], menu  # type: ignore[index]
     assert robot_pitch(env) == 12.5
+
+
+def test_bin_launch_operator_hears_the_apps_heartbeat_on_the_link(
+    env: dict[str, str], tmp_path: Path
+) -> None:
+    output = tmp_path / "launch.txt"
+    with output.open("wb") as stream:
+        launcher = subprocess.Popen(
+            [str(REPO / "bin" / "launch"), "operator"],
+            cwd=REPO,
+            env={**env, "XDG_CONFIG_HOME": str(tmp_path)},  # the app's layout file: the test's
+            stdout=stream,
+            stderr=subprocess.STDOUT,
+        )
+    try:
+        deadline = time.monotonic() + 120
+        while "launch: operator: running" not in output.read_text(errors="replace"):
+            assert time.monotonic() < deadline, output.read_text(errors="replace")
+            assert launcher.poll() is None, output.read_text(errors="replace")
+            time.sleep(0.2)
+    finally:
+        launcher.send_signal(signal.SIGINT)
+        try:
+            launcher.wait(30)
+        except subprocess.TimeoutExpired:
+            launcher.kill()
+            launcher.wait()
+    text = output.read_text(errors="replace")
+    assert "launch: operator: stopped" in text, text
