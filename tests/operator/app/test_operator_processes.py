@@ -11,6 +11,7 @@ import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -37,7 +38,7 @@ def start(env: dict[str, str], module: str, *args: str) -> subprocess.Popen[str]
     )
 
 
-def stop(process: subprocess.Popen[str]) -> None:
+def stop(process: subprocess.Popen[Any]) -> None:
     if process.poll() is None:
         process.send_signal(signal.SIGTERM)
         try:
@@ -288,11 +289,6 @@ def test_bin_launch_operator_hears_the_apps_heartbeat_on_the_link(
             assert launcher.poll() is None, output.read_text(errors="replace")
             time.sleep(0.2)
     finally:
-        launcher.send_signal(signal.SIGINT)
-        try:
-            launcher.wait(30)
-        except subprocess.TimeoutExpired:
-            launcher.kill()
-            launcher.wait()
+        stop(launcher)
     text = output.read_text(errors="replace")
     assert "launch: operator: stopped" in text, text
