@@ -12,8 +12,10 @@ from behaviors.values.scalar_types import Boolean, Choice, Integer, Number, Text
 class SceneObject(FieldHolder):
     """A scene object: what the robot knows of it, and whether it is frozen.
 
-    Written by the robot: everything but ``frozen`` (type, frame, pose, acceptance,
-    detection history). Written by either side: ``frozen`` (a scene action or an operator).
+    Written by the robot: everything but ``frozen`` and ``deleteRequested`` (type, frame, pose,
+    acceptance, detection history). Written by either side: ``frozen`` (a scene action or an
+    operator) and ``deleteRequested`` (an operator asks, and the robot's replica removes the
+    object when it merges the request).
     """
 
     object_type = StatusSpec(
@@ -55,4 +57,10 @@ class SceneObject(FieldHolder):
         Boolean(),
         False,
         "frozen by a scene action or an operator: detections stop moving it",
+    )
+    delete_requested = FieldSpec(
+        "deleteRequested",
+        Boolean(),
+        False,
+        "an operator asks the robot to delete the object: the robot's scene removes it",
     )

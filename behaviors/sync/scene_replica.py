@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from behaviors.errors import BehaviorTreeError
+from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.scene.scene_object import SceneObject
 from behaviors.sync.scene_snapshot import SceneSnapshot
@@ -12,14 +13,26 @@ from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.sync_statistics import SyncStatistics
 from behaviors.sync.tree_replica import TreeReplica
 
+REMEMBERED_REMOVALS = 1000
+"""How many removed objects' delete-request records the robot keeps (the oldest go first)."""
+
 
 class SceneReplica:
     """The behavior scene on the robot or an operator, merged with the same field rules.
 
     The robot owns the scene: it creates, updates and removes objects and writes their status;
-    operators mirror its object set and status. Bidirectional fields (``frozen``) are
-    merged by their last-modified records both ways. A scene holds tens of objects, so every
-    publication carries all of them.
+    operators mirror its object set and status. Bidirectional fields (``frozen``,
+    ``deleteRequested``) are merged by their last-modified records both ways. An operator
+    deletes an object by requesting it (``request_delete``): the robot's replica removes the
+    object as soon as it holds the request, and says so in ``deleted_on_request``. A new object
+    on the robot continues the ``deleteRequested`` record of the last removed object of its name
+    with a write of False, newer than any request for that object, so a request still in
+    flight never deletes its successor. A scene holds tens of objects, so every publication
+    carries all of them.
+
+    Attributes:
+        deleted_on_request: (name, requesting writer id) of each object the robot removed on
+            request, for the robot's host to take (its frame goes too) and clear.
 
     Args:
         tree: the tree replica of the same process (its id, role, clock and robot).
@@ -30,6 +43,8 @@ class SceneReplica:
         self.objects: dict[str, SceneObject] = {}
         self.statistics = SyncStatistics()
         self.update_number = 0
+        self.deleted_on_request: list[tuple[str, int]] = []
+        self._removed_requests: dict[str, LastModified] = {}
         self._received: list[SceneSnapshot] = []
 
     @property
@@ -44,6 +59,10 @@ class SceneReplica:
         scene_object = self.objects.get(name)
         if scene_object is None:
             scene_object = self.objects[name] = SceneObject(self.tree.stamper, self.role)
+            former = self._removed_requests.pop(name, None)
+            if former is not None:  # outdo requests for the former object still in flight
+                scene_object.merge_field("deleteRequested", True, former)
+                scene_object.delete_requested = False
         for attribute, value in status.items():
             setattr(scene_object, attribute, value)
         return scene_object
@@ -52,7 +71,14 @@ class SceneReplica:
         """Robot: remove an object."""
         if self.role is not ReplicaRole.ROBOT:
             raise BehaviorTreeError("only the robot removes scene objects")
-        self.objects.pop(name, None)
+        self._forget(name)
+
+    def _forget(self, name: str) -> None:
+        scene_object = self.objects.pop(name, None)
+        if scene_object is not None:
+            self._removed_requests[name] = scene_object.modified("deleteRequested")
+            while len(self._removed_requests) > REMEMBERED_REMOVALS:
+                del self._removed_requests[next(iter(self._removed_requests))]
 
     def set_field(self, name: str, json_name: str, value: Any) -> None:
         """Edit a bidirectional field of an object (``frozen``)."""
@@ -65,6 +91,11 @@ class SceneReplica:
         if spec.owned_by_robot:
             raise BehaviorTreeError(f"{json_name} is written by the robot's scene, not by hand")
         setattr(scene_object, spec.lcm_name, value)
+
+    def request_delete(self, name: str) -> None:
+        """Operator: ask the robot to delete an object (it leaves every replica once it does)."""
+        self.set_field(name, "deleteRequested", True)
+        self._honor_delete_requests()
 
     def receive(self, snapshot: SceneSnapshot) -> None:
         """Queue a peer's scene; it is merged by the next ``apply_received``."""
@@ -94,6 +125,16 @@ class SceneReplica:
             )
             self._merge(snapshot)
             self.statistics.applied += 1
+        self._honor_delete_requests()
+
+    def _honor_delete_requests(self) -> None:
+        if self.role is not ReplicaRole.ROBOT:
+            return
+        for name, scene_object in list(self.objects.items()):
+            if scene_object.delete_requested:
+                writer_id = scene_object.modified("deleteRequested").writer_id
+                self._forget(name)
+                self.deleted_on_request.append((name, writer_id))
 
     def _merge(self, snapshot: SceneSnapshot) -> None:
         from_robot = snapshot.sender_role is ReplicaRole.ROBOT

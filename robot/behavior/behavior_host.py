@@ -36,6 +36,8 @@ class BehaviorHost:
     their status through the outbox. Leaf types whose executor is not built yet fail when
     started, saying so. Perception's detections become persistent objects in the scene
     (``PerceptionFeed``); scene actions derive door panels, door frames and tables from them.
+    An object an operator deletes leaves the scene when its request is merged, and its frame
+    leaves the frame tree on the next tick.
     Every subscription goes through one guarded edge, whose drop counts the heartbeat reports.
 
     Args:
@@ -96,6 +98,7 @@ class BehaviorHost:
 
     def execute(self, replica: TreeReplica) -> None:
         """The local work of a tick: run the tree (a new executor when the tree is replaced)."""
+        self._remove_deleted_objects()
         tree = replica.tree
         if tree is None:
             return
@@ -142,6 +145,14 @@ class BehaviorHost:
         elif self._was_automatic and not automatic and not self.executor.finished:
             self._log_event({"time_s": replica.now_s, "event": "stopped", "path": "/"})
         self._was_automatic = automatic
+
+    def _remove_deleted_objects(self) -> None:
+        """The frames of scene objects an operator had deleted go with them."""
+        for name, writer_id in self.scene.deleted_on_request:
+            if self.context.frames.has(name):
+                self.context.frames.remove(name, recursive=True)
+            LOG.info("scene object %s deleted at the request of operator %016x", name, writer_id)
+        self.scene.deleted_on_request.clear()
 
     def _log_event(self, record: dict[str, Any]) -> None:
         if self.event_log is not None:

@@ -124,3 +124,35 @@ def test_bad_scene_bytes_are_refused_with_a_reason() -> None:
     with pytest.raises(SyncMessageError, match="bad-name"):
         codec.decode(message.encode())
 
+
+
+def test_an_operator_delete_request_removes_the_object_on_the_robot_and_everywhere(trio) -> None:
+    robot, a, b = trio
+    exchange(robot, a, b)
+    a.request_delete("door_panel")
+    assert "door_panel" in a.objects  # an operator only asks; the robot removes
+    exchange(robot, a, b, rounds=3)
+    assert robot.objects == {} and a.objects == {} and b.objects == {}
+    assert robot.deleted_on_request == [("door_panel", OPERATOR_A)]
+
+
+def test_a_request_still_in_flight_never_deletes_a_new_object_of_that_name(trio) -> None:
+    robot, a, b = trio
+    exchange(robot, a, b)
+    a.request_delete("door_panel")
+    robot.receive(codec.decode(codec.encode(a.publish(5))))  # a's request reaches the robot
+    robot.apply_received(5 / 30)
+    assert "door_panel" not in robot.objects
+    robot.tree.now_s += 1.0
+    robot.put("door_panel", object_type="DOOR_PANEL", is_established=True)  # seen again
+    exchange(robot, a, b, rounds=3)  # a still held the request when this began
+    for each in (robot, a, b):
+        assert each.objects["door_panel"].delete_requested is False
+    assert robot.deleted_on_request == [("door_panel", OPERATOR_A)]
+
+
+def test_deleting_an_unknown_object_is_refused_naming_the_objects(trio) -> None:
+    robot, a, _ = trio
+    exchange(robot, a)
+    with pytest.raises(BehaviorTreeError, match="no scene object 'door_pnael'; objects: door_pan"):
+        a.request_delete("door_pnael")

@@ -352,6 +352,16 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert "LEFT_PUSH" in state["ScenePanel"]["objects"]["DoorFrame"]["text"]
     enter("scene-frozen-DoorFrame", True)
     run_until(app, lambda: robot.scene.objects["DoorFrame"].frozen, robot)
+    robot.scene.put("Box", object_type="YOLO_ONLY")
+    run_until(app, lambda: "Box" in app.state()["ScenePanel"]["objects"], robot)
+    dpg.get_item_callback("scene-delete-Box")("scene-delete-Box", None, "Box")  # Delete clicked
+    app.step()
+    asked = app.state()["ScenePanel"]["objects"]["Box"]
+    assert asked["text"].endswith("deleting: waiting for the robot")
+    assert asked["delete_enabled"] is False
+    run_until(app, lambda: "Box" not in app.state()["ScenePanel"]["objects"], robot)
+    assert "Box" not in robot.scene.objects and "DoorFrame" in robot.scene.objects
+    assert robot.scene.deleted_on_request == [("Box", app.client.replica.id)]
     assert state["PlotsPanel"]["qp/QP solve"] >= 1
     run_until(app, lambda: "robot at (0.50, 0.00) m" in app.state()["TwinPanel"]["status"], robot)
     run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.01, robot)

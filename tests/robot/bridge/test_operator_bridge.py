@@ -204,3 +204,27 @@ def test_robot_state_goes_out_rate_limited(setup: Setup) -> None:
         setup.pump()
     setup.pump()
     assert 29 <= len(out) <= 31  # one second of robot state at 30 Hz
+
+
+def test_an_operator_deletes_a_scene_object_signed_and_the_robot_drops_its_frame(
+    setup: Setup,
+) -> None:
+    import pinocchio as pin
+
+    scene, frames = setup.host.scene, setup.host.context.frames
+    scene.put("Box", object_type="YOLO_ONLY", is_established=True)
+    frames.add("Box", "World", pin.SE3.Identity())
+    unkeyed = setup.client(None)
+    setup.tick(10)
+    unkeyed.scene.request_delete("Box")
+    setup.tick(10)
+    assert "Box" in scene.objects and frames.has("Box")  # refused: it was not signed
+    setup.clients.remove(unkeyed)  # gone (a keyed peer would merge and resend its request)
+    keyed = setup.client(KEY)
+    setup.tick(10)
+    assert keyed.scene.objects["Box"].delete_requested is False
+    keyed.scene.request_delete("Box")
+    setup.tick(10)
+    assert "Box" not in scene.objects and not frames.has("Box")
+    assert "Box" not in keyed.scene.objects
+    assert scene.deleted_on_request == []  # the host took it
