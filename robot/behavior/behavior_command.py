@@ -14,7 +14,6 @@ from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
 from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path, load_key
-from behaviors.link.signature_verifier import SignatureVerifier
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
 from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.behavior_host import BehaviorHost
@@ -85,8 +84,8 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     bridge = None
     if link_lc is not None:
-        link = GuardedEdge(link_lc, rejections=edge.rejections, label="link/")
-        bridge = OperatorBridge(edge, link, SignatureVerifier(bridge_key))
+        assert bridge_key is not None
+        bridge = OperatorBridge.on_link(edge, link_lc, bridge_key)
         print(
             f"behavior: robot network {lcm_url()}; operator link {operator_link_url()} "
             f"(key {bridge.verifier.key_id})",

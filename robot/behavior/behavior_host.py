@@ -146,6 +146,15 @@ class BehaviorHost:
             self._log_event({"time_s": replica.now_s, "event": "stopped", "path": "/"})
         self._was_automatic = automatic
 
+    def replace_tree(self, root: NodeDefinition) -> None:
+        """Host another tree from the next tick on, as an operator's load would, from its first
+        leaf, with its progress and events counted afresh (what ran before is not stopped)."""
+        self.replica.replace_root(root)
+        self.replica.set_execution("nextExecutionIndex", 0)
+        self.progress.clear()
+        self._finished_logged = False
+        self._was_automatic = False
+
     def _remove_deleted_objects(self) -> None:
         """The frames of scene objects an operator had deleted go with them."""
         for name, writer_id in self.scene.deleted_on_request:

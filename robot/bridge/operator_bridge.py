@@ -81,6 +81,16 @@ class OperatorBridge:
             link.subscribe(channels.signed(channel), self._inbound)
             link.subscribe(channel, self._unsigned, decode=_fingerprinted(channel))
 
+    @classmethod
+    def on_link(cls, internal: GuardedEdge, link_lc: Any, key: bytes) -> OperatorBridge:
+        """A bridge from the robot's edge to an operator link handle, verifying with ``key``.
+
+        The link's edge counts its refusals with the robot's edge (``link/`` in front), so
+        the process's heartbeat reports both.
+        """
+        link = GuardedEdge(link_lc, rejections=internal.rejections, label="link/")
+        return cls(internal, link, SignatureVerifier(key))
+
     # -- forwarding ----------------------------------------------------------------------------
 
     def forward_own(self, channel: str, data: bytes) -> None:

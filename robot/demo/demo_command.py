@@ -2,6 +2,11 @@
 
 The robot is the dynamic stack (MuJoCo sim, state estimator, whole-body controller) in one
 process and in lockstep, or with ``--kinematic`` the kinematic robot; every line says which.
+With ``--ui`` the operator app (``bin/operator``) is attached: the robot gets the operator link
+bridge, as ``bin/behavior`` has it, and runs in real time; the first behavior waits (a few
+seconds at most) for the app to connect, and the behaviors then run one after another on that
+one robot, each loaded as an operator would load it (so each starts where the last one left the
+robot, unlike without ``--ui``).
 """
 
 from __future__ import annotations
@@ -9,20 +14,30 @@ from __future__ import annotations
 import argparse
 import signal
 import sys
+from pathlib import Path
 
 from behaviors.cli import library_demo
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
+from behaviors.link.operator_key import OperatorKeyError, default_key_path, load_key
+from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.registry.node_registry import NODE_TYPES
+from lcmtypes.connection import LcmUnavailableError, open_lcm, operator_link_url
 from robot.behavior.executor_table import missing_executors
-from robot.demo.behavior_demo import run_behavior
+from robot.demo.behavior_demo import SessionFactory, run_behavior
 from robot.demo.dynamic_session import DynamicSession
 from robot.demo.kinematic_session import KinematicSession
-from robot.demo.robot_session import RobotSession
+from robot.demo.operator_attachment import OperatorAttachment, OperatorAttachmentError
+from robot.demo.robot_session import OperatorLink, RobotSession
+from robot.process.virtual_display import NoVirtualDisplayError
 
 # the behaviors bin/demo runs by default, on either robot
 DEFAULT_TREES = ("look/LookAround.json", "gestures/Wave.json", "walk/WalkSquare.json")
+APP_START_TIMEOUT_S = 120.0
+"""How long the operator app may take to start (imports, GL, first frames) [s]."""
+APP_CONNECT_TIMEOUT_S = 10.0
+"""How long each behavior waits for the app to connect to its robot [s]."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,10 +64,24 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--plans", action="store_true", help="with --explain: the leaf plans")
     parser.add_argument(
+        "--ui",
+        action="store_true",
+        help="attach the operator app (bin/operator) on the operator link and run in real "
+        "time; with no DISPLAY the app runs on a virtual display nobody sees",
+    )
+    parser.add_argument(
+        "--ui-snapshot",
+        type=Path,
+        metavar="DIR",
+        help="with --ui: at the end, the app writes DIR/screenshot.png and DIR/state.json",
+    )
+    parser.add_argument(
         "--limit", type=float, default=120.0, help="robot seconds each behavior may take"
     )
     args = parser.parse_args(argv)
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
+    if args.ui_snapshot is not None and not args.ui:
+        parser.error("--ui-snapshot is for --ui")
     if args.explain:
         extra = ["--library", args.library] if args.library else []
         return library_demo.main(extra + (["--plans"] if args.plans else []))
@@ -78,8 +107,84 @@ def main(argv: list[str] | None = None) -> int:
     for problem in invalid:
         print(problem)
     session: type[RobotSession] = KinematicSession if args.kinematic else DynamicSession
-    robot = session.description.split(" (")[0]
     print(f"robot: {session.description}")
+    if not args.ui:
+        return run_trees(args, loader, session, session, invalid)
+    return run_with_app(args, loader, session, invalid)
+
+
+def run_with_app(
+    args: argparse.Namespace,
+    loader: BehaviorFileLoader,
+    session: type[RobotSession],
+    invalid: list[str],
+) -> int:
+    """``--ui``: start the operator app, run the behaviors bridged to it, stop it."""
+    try:
+        link = OperatorLink(operator_link_url(), load_key(default_key_path()))
+        open_lcm(link.url)
+    except (OperatorKeyError, LcmUnavailableError) as error:
+        print(f"demo: --ui needs the operator link: {error}", file=sys.stderr)
+        return 2
+    app = OperatorAttachment(link.url, args.ui_snapshot)
+    last: list[RobotSession] = []
+    try:
+        where = app.start()
+        print(f"operator app: started on {where}; waiting for its heartbeat", flush=True)
+        app.wait_running(APP_START_TIMEOUT_S)
+        print(f"operator app: running (pid {app.process.pid}) on {link.url}", flush=True)
+
+        def attached(root: NodeDefinition) -> RobotSession:
+            # one robot for every behavior, so that the app stays with it: a new robot each
+            # time would restart robot time, and the app's records of the last one would win
+            if last:
+                last[0].load(root)
+                return last[0]
+            robot_session = session(root, operator_link=link)  # type: ignore[call-arg]
+            last.append(robot_session)
+            if robot_session.wait_for_operator(APP_CONNECT_TIMEOUT_S):
+                print("   operator app connected; running in real time", flush=True)
+            else:
+                print(
+                    f"   the operator app did not connect within {APP_CONNECT_TIMEOUT_S:g} s; "
+                    "running without it",
+                    flush=True,
+                )
+            return robot_session
+
+        status = run_trees(args, loader, session, attached, invalid)
+        if args.ui_snapshot is None and app.virtual_display is None and last:
+            print(
+                "\nthe operator app stays on the last robot: close its window (or Ctrl-C) to end",
+                flush=True,
+            )
+            while app.running():
+                last[0].step()
+    except (NoVirtualDisplayError, OperatorAttachmentError) as error:
+        print(f"demo: --ui: {error}", file=sys.stderr)
+        status = 1
+    except KeyboardInterrupt:
+        status = 130
+    finally:
+        snapshot_written = app.stop(*([last[0].step] if last else []))
+    if args.ui_snapshot is not None:
+        if snapshot_written:
+            print(f"operator app: snapshot in {args.ui_snapshot}")
+        else:
+            print(f"demo: the operator app wrote no snapshot in {args.ui_snapshot}")
+            status = status or 1
+    return status
+
+
+def run_trees(
+    args: argparse.Namespace,
+    loader: BehaviorFileLoader,
+    session: type[RobotSession],
+    factory: SessionFactory,
+    invalid: list[str],
+) -> int:
+    """Run each behavior asked for on a fresh session from ``factory``; print the summary."""
+    robot = session.description.split(" (")[0]
     trees = args.tree or DEFAULT_TREES
     results = []
     for name in trees:
@@ -89,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
             print(error)
             return 1
         print(f"\n== {name} on {robot}")
-        run = run_behavior(root, limit_s=args.limit, echo=not args.quiet, session_factory=session)
+        run = run_behavior(root, limit_s=args.limit, echo=not args.quiet, session_factory=factory)
         results.append(run)
         verdict = "succeeded" if run.succeeded else "FAILED"
         print(

@@ -14,7 +14,7 @@ from behaviors.sync.replica_loop import SYNC_RATE_HZ
 from lcmtypes import controller_mode_t
 from robot.control.wholebody.controller_process import ControllerProcess
 from robot.control.wholebody.controller_session import ControllerSession
-from robot.demo.robot_session import RobotSession
+from robot.demo.robot_session import OperatorLink, RobotSession
 from robot.estimation.estimator_process import EstimatorProcess
 from robot.model.robot_description import load_robot_description
 from robot.sim.camera_renderer import CameraRenderer
@@ -54,6 +54,7 @@ class DynamicSession(RobotSession):
         world_params: parameters of the world (``robot.model.worlds``).
         camera_rate_hz: head camera captures per second of sim time; 0 renders none.
         renderer_factory: builds the camera renderer for the world's model.
+        operator_link: bridge it to operators there (see ``RobotSession``).
     """
 
     kind = "dynamic"
@@ -71,6 +72,7 @@ class DynamicSession(RobotSession):
         world_params: Mapping[str, Any] | None = None,
         camera_rate_hz: float = 0.0,
         renderer_factory: Callable[[Any], CameraRenderer] | None = None,
+        operator_link: OperatorLink | None = None,
     ) -> None:
         if not settle_s >= 0.0:
             raise ValueError(f"settle time must not be negative, got {settle_s} s")
@@ -89,7 +91,7 @@ class DynamicSession(RobotSession):
         self._settle_ticks = max(1, math.ceil(settle_s / self.sim.timestep_s - 1e-9))
         self._syncs = 0
         self._sync_start_tick = 0
-        super().__init__(lc, root, automatic)
+        super().__init__(lc, root, automatic, operator_link)
 
     @property
     def sim(self) -> Simulation:

@@ -6,7 +6,7 @@ import lcm
 import pinocchio as pin
 
 from behaviors.nodes.base.node_definition import NodeDefinition
-from robot.demo.robot_session import RobotSession
+from robot.demo.robot_session import OperatorLink, RobotSession
 from robot.kinematic.kinematic_robot import KinematicRobot
 from robot.kinematic.kinematic_robot_process import KinematicRobotProcess
 
@@ -23,16 +23,22 @@ class KinematicSession(RobotSession):
     Args:
         root: the tree to run.
         automatic: start with automatic execution on.
+        operator_link: bridge it to operators there (see ``RobotSession``).
     """
 
     kind = "kinematic"
     description = "the KINEMATIC robot (no dynamics; it moves exactly as commanded)"
 
-    def __init__(self, root: NodeDefinition, automatic: bool = True) -> None:
+    def __init__(
+        self,
+        root: NodeDefinition,
+        automatic: bool = True,
+        operator_link: OperatorLink | None = None,
+    ) -> None:
         lc = lcm.LCM("memq://")
         self.robot_process = KinematicRobotProcess(lc, rate_hz=ROBOT_RATE_HZ)
         self._ticks_per_sync = ROBOT_RATE_HZ // SYNC_RATE_HZ
-        super().__init__(lc, root, automatic)
+        super().__init__(lc, root, automatic, operator_link)
 
     @property
     def robot(self) -> KinematicRobot:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -11,37 +10,26 @@ from pathlib import Path
 
 import pytest
 
+from robot.process.virtual_display import NoVirtualDisplayError, VirtualDisplay
+
 
 @pytest.fixture(scope="session")
 def display() -> Iterator[str]:
     """Start Xvfb on a free display number and point DISPLAY at it for the whole session."""
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed (apt-get install xvfb); the app needs a display")
-    read, write = os.pipe()
-    server = subprocess.Popen(
-        ["Xvfb", "-displayfd", str(write), "-screen", "0", "1600x900x24", "-nolisten", "tcp"],
-        pass_fds=(write,),
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    os.close(write)
-    with os.fdopen(read) as stream:
-        number = stream.readline().strip()
-    if not number:
-        server.kill()
-        server.wait()
-        pytest.skip("Xvfb did not start")
-    previous = os.environ.get("DISPLAY")
-    os.environ["DISPLAY"] = f":{number}"
     try:
-        yield os.environ["DISPLAY"]
+        server = VirtualDisplay()
+    except NoVirtualDisplayError as error:
+        pytest.skip(f"{error}; the app needs a display")
+    previous = os.environ.get("DISPLAY")
+    os.environ["DISPLAY"] = server.name
+    try:
+        yield server.name
     finally:
         if previous is None:
             os.environ.pop("DISPLAY", None)
         else:
             os.environ["DISPLAY"] = previous
-        server.terminate()
-        server.wait(10)
+        server.close()
 
 
 CHILD = """
