@@ -40,6 +40,9 @@ class BehaviorClient:
         self.robot_headers: dict[int, NodeHeader] = {}
         self.robot_payloads: dict[int, NodePayload] = {}
         self.robot_tombstones: set[int] = set()
+        # a snapshot with only the changed headers can name the root before its children; the
+        # tree is whole here once a complete header set has come
+        self.robot_headers_complete = False
         self.link.snapshot_listeners.append(self._on_snapshot)
 
     def _on_snapshot(self, snapshot: TreeSnapshot) -> None:
@@ -49,6 +52,7 @@ class BehaviorClient:
             self.robot_snapshot = snapshot
             if snapshot.all_headers:
                 self.robot_headers = {}
+                self.robot_headers_complete = True
             self.robot_headers.update((header.node_id, header) for header in snapshot.headers)
             self.robot_payloads.update(snapshot.payloads)
             self.robot_tombstones.update(snapshot.tombstones)
@@ -57,6 +61,7 @@ class BehaviorClient:
         """Whether the robot's tree and status are here in full."""
         return (
             self.robot_snapshot is not None
+            and self.robot_headers_complete
             and self.replica.tree is not None
             and self.replica.robot_id == self.robot_snapshot.sender_id
             and not self.replica.waiting_for_data

@@ -116,6 +116,26 @@ def test_an_operator_without_the_key_changes_nothing_and_is_told_why(
     assert not client.link.accepted_by_robot()
 
 
+@pytest.mark.parametrize("join_after_ticks", range(0, 90, 5))
+def test_an_unkeyed_operator_joining_late_is_synced_only_with_the_whole_tree(
+    join_after_ticks: int,
+) -> None:
+    """The robot never hears it join, so its first snapshots carry only changed headers and the
+    rolling keyframe's payloads: the client must not call a tree that names some nodes whole.
+    (Whether a join time catches the root alone depends on the random node ids, hence many.)"""
+    setup = Setup()
+    setup.tick(join_after_ticks)
+    client = setup.client(None)
+    for _ in range(120):
+        setup.tick()
+        if client.synced():
+            break
+    assert client.synced()
+    robot_tree, client_tree = setup.host.replica.tree, client.replica.tree
+    assert robot_tree is not None and client_tree is not None
+    assert sorted(s.id for s in client_tree) == sorted(s.id for s in robot_tree)
+
+
 def test_replayed_and_tampered_messages_are_refused(setup: Setup) -> None:
     client = setup.client(KEY)
     captured: list[tuple[str, bytes]] = []
