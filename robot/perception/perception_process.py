@@ -21,6 +21,7 @@ from robot.perception.detector_registry import make_detector
 from robot.perception.perception_config import PerceptionConfig
 from robot.perception.perception_pipeline import PerceptionPipeline
 from robot.perception.sim_segmentation_detector import SIM_SEGMENTATION, SegmentationNoise
+from robot.process.edge_loop import EdgeLoop
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 from robot.state.robot_frames import RobotFrames, from_state_message
 
@@ -33,10 +34,9 @@ STATE_HISTORY = 200
 PENDING_CAPTURES = 4
 CAPTURE = "capture"
 """What drops of a whole capture (color, depth and segmentation of one utime) count under."""
-LOOP_PERIOD_MS = 50
 
 
-class PerceptionProcess:
+class PerceptionProcess(EdgeLoop):
     """Owns the LCM handle of a ``PerceptionPipeline``.
 
     A capture is processed once its CAMERA_COLOR and CAMERA_DEPTH (and, for the
@@ -55,6 +55,8 @@ class PerceptionProcess:
         seed: seeds the detectors' randomness.
         monotonic: the wall clock of the heartbeat [s].
     """
+
+    handle_timeout_ms = 50
 
     def __init__(
         self,
@@ -175,26 +177,6 @@ class PerceptionProcess:
         self.heartbeat.iteration(self._monotonic(), utime)
 
     # -- loop ----------------------------------------------------------------------------------
-
-    def handle_pending(self) -> int:
-        """Handles every message already received; returns how many."""
-        handled = 0
-        while self.edge.handle_timeout(0) > 0:
-            handled += 1
-        return handled
-
-    def stop(self) -> None:
-        """Ends ``run`` after the current wait (safe from a signal handler)."""
-        self.stopped = True
-
-    def run(self, duration_s: float | None = None) -> None:
-        """Handles messages until ``stop`` (or for ``duration_s`` of wall time)."""
-        end_s = None if duration_s is None else self._monotonic() + duration_s
-        while not self.stopped and (end_s is None or self._monotonic() < end_s):
-            try:
-                self.edge.handle_timeout(LOOP_PERIOD_MS)
-            except OSError:
-                continue  # a signal interrupted select; stop() was called first
 
     def close(self) -> None:
         """Unsubscribes everything."""

@@ -15,10 +15,8 @@ from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
 from lcmtypes.message_checks import MessageRefused
+from robot.process.edge_loop import EdgeLoop
 from robot.process.heartbeat_publisher import HeartbeatPublisher
-
-# short enough that SIGTERM/SIGINT and --duration are noticed promptly
-HANDLE_TIMEOUT_MS = 100
 
 
 def serve(
@@ -57,7 +55,7 @@ def serve(
     return 0
 
 
-class SensorProcess(abc.ABC):
+class SensorProcess(EdgeLoop, abc.ABC):
     """Owns an LCM handle: each SIM_SENSORS in gives one message out, on ``output_channel``.
 
     Messages come through the process's guarded edge: an undecodable or unusable sensor message
@@ -104,29 +102,3 @@ class SensorProcess(abc.ABC):
         self.edge.publish(self.output_channel, reply)
         self.published += 1
         self.heartbeat.iteration(self._monotonic(), reply.utime)
-
-    def handle_pending(self) -> int:
-        """Handles every message already received, without waiting; returns how many."""
-        handled = 0
-        while self.edge.handle_timeout(0) > 0:
-            handled += 1
-        return handled
-
-    def stop(self) -> None:
-        """Ends ``run`` after the current message (safe from a signal handler)."""
-        self.stopped = True
-
-    def run(self, duration_s: float | None = None) -> None:
-        """Handles sensor messages as they come until ``stop`` or the duration is over.
-
-        Args:
-            duration_s: stop after this much wall time [s]; None runs until ``stop``.
-        """
-        start_s = self._monotonic()
-        while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
-            try:
-                self.edge.handle_timeout(HANDLE_TIMEOUT_MS)
-            except OSError:
-                # a signal interrupts LCM's select; SIGTERM/SIGINT set ``stopped`` first
-                if self.stopped:
-                    return

@@ -18,18 +18,18 @@ from lcmtypes.message_checks import MessageRefused
 from robot.control.wholebody.controller_session import COMMAND_CHANNELS, ControllerSession
 from robot.control.wholebody.qp_solvers import SOLVERS
 from robot.model.robot_description import RobotDescription, load_robot_description
+from robot.process.edge_loop import EdgeLoop
 from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
 
 PROCESS_NAME = "controller"
 DEFAULT_EXPECTED_RATE_HZ = 500.0
-HANDLE_TIMEOUT_MS = 20
 # no ROBOT_STATE for this long (wall time) after the first: the drives get damping [s]
 DEFAULT_STATE_TIMEOUT_S = 0.5
 
 
-class ControllerProcess:
+class ControllerProcess(EdgeLoop):
     """Owns the LCM handle of a ControllerSession.
 
     Each ROBOT_STATE is answered by one JOINT_COMMAND with its utime (the lockstep sim steps on
@@ -47,6 +47,8 @@ class ControllerProcess:
         state_timeout_s: wall time without ROBOT_STATE before damping [s].
         monotonic: the wall clock [s].
     """
+
+    handle_timeout_ms = 20
 
     def __init__(
         self,
@@ -112,21 +114,9 @@ class ControllerProcess:
         LOG.warning(self.session.mode_reason)
         self.edge.publish(channels.JOINT_COMMAND, command)
 
-    def stop(self) -> None:
-        """Ends ``run`` after the current message (safe from a signal handler)."""
-        self.stopped = True
-
-    def run(self, duration_s: float | None = None) -> None:
-        """Handles messages until ``stop`` or the duration is over."""
-        start_s = self._monotonic()
-        while not self.stopped and (duration_s is None or self._monotonic() - start_s < duration_s):
-            try:
-                self.edge.handle_timeout(HANDLE_TIMEOUT_MS)
-            except OSError:
-                if self.stopped:
-                    return
-                raise
-            self.check_state_timeout()
+    def between_waits(self) -> None:
+        """The state timeout is checked after every wait."""
+        self.check_state_timeout()
 
 
 def main(argv: list[str] | None = None) -> int:
