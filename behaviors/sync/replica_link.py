@@ -62,6 +62,8 @@ class ReplicaLink:
         self.scene = scene
         self.clock = clock
         self.snapshot_listeners: list[Callable[[TreeSnapshot], None]] = []
+        self.bytes_received = 0  # tree and scene messages, as they came (own ones heard back too)
+        self.bytes_sent = 0  # tree and scene messages, before any signing
         edge = self.edge
         self._subscriptions = [
             edge.subscribe(channels.BEHAVIOR_TREE, self._on_tree, decode=self._decode_tree)
@@ -103,11 +105,15 @@ class ReplicaLink:
 
     def publish(self, snapshot: TreeSnapshot) -> None:
         """Send a snapshot on BEHAVIOR_TREE."""
-        self.send(channels.BEHAVIOR_TREE, tree_message_codec.encode(snapshot))
+        data = tree_message_codec.encode(snapshot)
+        self.bytes_sent += len(data)
+        self.send(channels.BEHAVIOR_TREE, data)
 
     def publish_scene(self, snapshot: SceneSnapshot) -> None:
         """Send a scene snapshot on BEHAVIOR_SCENE."""
-        self.send(channels.BEHAVIOR_SCENE, scene_message_codec.encode(snapshot))
+        data = scene_message_codec.encode(snapshot)
+        self.bytes_sent += len(data)
+        self.send(channels.BEHAVIOR_SCENE, data)
 
     def refusals(self) -> list[link_refusal_t]:
         """What the robot's bridge last said it refused from this operator (empty: nothing)."""
@@ -134,6 +140,7 @@ class ReplicaLink:
             self.send(channels.CLOCK_PING, message)
 
     def _decode_tree(self, data: bytes) -> TreeSnapshot:
+        self.bytes_received += len(data)
         try:
             return tree_message_codec.decode(data)
         except SyncMessageError as error:
@@ -142,6 +149,7 @@ class ReplicaLink:
 
     def _decode_scene(self, data: bytes) -> SceneSnapshot:
         assert self.scene is not None
+        self.bytes_received += len(data)
         try:
             return scene_message_codec.decode(data)
         except SyncMessageError as error:

@@ -15,6 +15,7 @@ from lcmtypes import channels
 SAMPLE_PERIOD_S = 0.2
 PLOTS = (
     ("sync", "Sync [msg/s], lost", ("received per s", "lost (total)")),
+    ("bytes", "Sync [kB/s] (tree and scene)", ("received", "sent")),
     ("clock", "Clock offset change [ms] with error bound", ("offset", "- bound", "+ bound")),
     ("qp", "Controller [ms]", ("QP solve", "tick")),
     ("capture", "Capture point error [m]", ("|desired - actual|",)),
@@ -23,9 +24,9 @@ PLOTS = (
 
 
 class PlotsPanel(Panel):
-    """Rolling plots; the sync and clock series are sampled here every 0.2 s, the controller's
-    come from the inbox's history. Sync bytes are not plotted: the replica link does not count
-    them."""
+    """Rolling plots; the sync (messages and bytes) and clock series are sampled here every
+    0.2 s, the controller's come from the inbox's history. Received bytes include this app's
+    own messages heard back on the link (LCM delivers them to their sender too)."""
 
     tag = window_tags.PLOTS
     title = "Plots"
@@ -35,6 +36,7 @@ class PlotsPanel(Panel):
         self._samples: deque[tuple[float, ...]] = deque()
         self._last_sample_s = -1e9
         self._last_received = 0
+        self._last_bytes = (0, 0)
 
     def build_content(self) -> None:
         for key, title, series in PLOTS:
@@ -50,8 +52,15 @@ class PlotsPanel(Panel):
             return
         statistics = self.ui.client.replica.statistics
         elapsed_s = now_s - self._last_sample_s
-        rate = (statistics.received - self._last_received) / elapsed_s if elapsed_s < 1 else 0.0
+        recent = elapsed_s < 1  # else the first sample, or the app was away: no rate
+        rate = (statistics.received - self._last_received) / elapsed_s if recent else 0.0
         self._last_sample_s, self._last_received = now_s, statistics.received
+        link = self.ui.client.link
+        received_kb_s, sent_kb_s = (
+            (new - old) / elapsed_s / 1e3 if recent else 0.0
+            for new, old in zip((link.bytes_received, link.bytes_sent), self._last_bytes)
+        )
+        self._last_bytes = (link.bytes_received, link.bytes_sent)
         pinger = self.ui.client.link.pinger
         offset_ms = bound_ms = float("nan")
         if pinger is not None and pinger.estimator.sample_count:
@@ -69,6 +78,8 @@ class PlotsPanel(Panel):
                 bound_ms,
                 behavior.rate_hz if behavior is not None else float("nan"),
                 controller.rate_hz if controller is not None else float("nan"),
+                received_kb_s,
+                sent_kb_s,
             )
         )
         while self._samples and now_s - self._samples[0][0] > HISTORY_S:
@@ -78,9 +89,11 @@ class PlotsPanel(Panel):
         now_s = self.ui.monotonic()
         self._sample(now_s)
         times = [sample[0] - now_s for sample in self._samples]
-        column = list(zip(*self._samples)) if self._samples else [[]] * 7
+        column = list(zip(*self._samples)) if self._samples else [[]] * 9
         self._set("sync", 0, times, column[1])
         self._set("sync", 1, times, column[2])
+        self._set("bytes", 0, times, column[7])
+        self._set("bytes", 1, times, column[8])
         # the offset itself is the two clocks' difference (large); its change is what matters
         first = next((value for value in column[3] if value == value), 0.0)
         offset = [value - first for value in column[3]]
@@ -115,8 +128,12 @@ class PlotsPanel(Panel):
         dpg.set_value(f"plot-{key}-{index}", [list(times), list(values)])
 
     def state(self) -> dict[str, Any]:
+        """Points per series, and the newest sync bytes [kB/s]."""
+        latest = self._samples[-1] if self._samples else None
         return {
             f"{key}/{name}": len(dpg.get_value(f"plot-{key}-{index}")[0])
             for key, _title, series in PLOTS
             for index, name in enumerate(series)
+        } | {
+            "sync_kb_per_s": None if latest is None else {"received": latest[7], "sent": latest[8]}
         }

@@ -363,6 +363,9 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert "Box" not in robot.scene.objects and "DoorFrame" in robot.scene.objects
     assert robot.scene.deleted_on_request == [("Box", app.client.replica.id)]
     assert state["PlotsPanel"]["qp/QP solve"] >= 1
+    run_until(app, lambda: (app.state()["PlotsPanel"]["sync_kb_per_s"] or {}).get("sent"), robot)
+    plots = app.state()["PlotsPanel"]
+    assert plots["sync_kb_per_s"]["received"] > 0 and plots["bytes/received"] >= 1
     run_until(app, lambda: "robot at (0.50, 0.00) m" in app.state()["TwinPanel"]["status"], robot)
     run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.01, robot)
     twin = app.state()["TwinPanel"]
