@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -52,6 +53,8 @@ def test_ui_without_an_operator_key_says_what_is_missing(
 def test_demo_ui_runs_the_app_against_the_demos_robot_on_a_virtual_display(
     two_networks_env: dict[str, str], tmp_path: Path
 ) -> None:
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed (apt-get install xvfb): the app needs a display")
     library = tmp_path / "library"
     (library / "quick").mkdir(parents=True)
     (library / "quick" / "Nod.json").write_text(json.dumps(NOD, indent=2))
