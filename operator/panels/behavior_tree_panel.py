@@ -9,6 +9,7 @@ from operator_ui.app import window_tags
 from operator_ui.editing.tree_editor import AFTER, BEFORE, INSIDE
 from operator_ui.panels import tree_keys
 from operator_ui.panels.panel import Panel
+from operator_ui.panels.row_menu import RowMenu
 from operator_ui.panels.tree_rows import (
     EXECUTING,
     FAILED,
@@ -39,7 +40,8 @@ class BehaviorTreePanel(Panel):
     """A file-browser-like tree of the replica's nodes.
 
     Rows are rebuilt only when the visible structure changes; labels, colours and progress
-    bars are updated in place every frame. Row tags derive from node ids (``row-<id>``).
+    bars are updated in place every frame. Row tags derive from node ids (``row-<id>``). A
+    right click on a row opens its context menu (``RowMenu``).
     """
 
     tag = window_tags.BEHAVIOR_TREE
@@ -51,6 +53,7 @@ class BehaviorTreePanel(Panel):
         self._drawn: dict[int, tuple[str, str, bool]] = {}
         self._saved_revisions: dict[int, int] | None = None
         self._themes: dict[tuple[int, int, int], int] = {}
+        self.menu = RowMenu(ui, self._hovered_row, self._delete)
 
     # ------------------------------------------------------------------ build
 
@@ -92,6 +95,7 @@ class BehaviorTreePanel(Panel):
         dpg.add_child_window(tag="tree-rows", border=False)
         with dpg.handler_registry():
             dpg.add_key_press_handler(callback=self._key)
+        self.menu.build()
 
     def _theme(self, color: tuple[int, int, int]) -> int:
         theme = self._themes.get(color)
@@ -225,9 +229,15 @@ class BehaviorTreePanel(Panel):
                     else None,
                 }
             )
-        return {"waiting": tree is None, "rows": rows}
+        return {"waiting": tree is None, "rows": rows, "menu": self.menu.state()}
 
     # ------------------------------------------------------------------ callbacks
+
+    def _hovered_row(self) -> int | None:
+        return next(
+            (row.node_id for row in self._structure if dpg.is_item_hovered(f"row-{row.node_id}")),
+            None,
+        )
 
     def _select(self, sender: int | str, app_data: Any, node_id: int) -> None:
         self.ui.view.selected_id = node_id

@@ -111,7 +111,11 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     state = json.loads((tmp_path / "snap" / STATE).read_text())
     assert state["connection"]["state"] == "waiting for robot"
     assert state["menu"]["connection"] == "waiting for robot"
-    assert state["BehaviorTreePanel"] == {"waiting": True, "rows": []}
+    assert state["BehaviorTreePanel"] == {
+        "waiting": True,
+        "rows": [],
+        "menu": {"shown": False, "path": None},
+    }
     assert {"Behavior tree", "Execution", "Node inspector"} <= set(state["panels"])
     twin = state["TwinPanel"]
     assert twin["error"] == "" and twin["frames_rendered"] >= 1
@@ -419,3 +423,39 @@ def test_a_silent_robot_never_stops_frames_and_local_edits_reach_it_later(
     display: str, tmp_path: Path
 ) -> None:
     run_scenario(__file__, "robot_silence", tmp_path)
+
+
+def test_the_row_context_menu_renames_inserts_and_deletes(display: str, tmp_path: Path) -> None:
+    run_scenario(__file__, "row_menu", tmp_path)
+
+
+def row_menu(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc)
+    run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
+    tree = robot.replica.tree
+    assert tree is not None
+    menu = app.tree_panel.menu
+    menu.open(app.client.find("/Look left").id)  # what a right click on the row does
+    app.step()
+    assert app.state()["BehaviorTreePanel"]["menu"] == {"shown": True, "path": "/Look left"}
+    assert app.state()["selected"] == app.client.find("/Look left").id
+    dpg.get_item_callback("row-menu-insert-before")("row-menu-insert-before", None, "before")
+    assert not menu.shown() and app.ui.view.library_open and app.ui.view.insert_where == "before"
+    app.step()
+    dpg.get_item_callback("library-type-WaitActionDefinition")(
+        "library-type-WaitActionDefinition", None, "WaitActionDefinition"
+    )
+    run_until(app, lambda: any(state.name == "WaitAction" for state in tree), robot)
+    paths = [tree.path_of(state) for state in tree]
+    assert paths.index("/WaitAction") == paths.index("/Look left") - 1
+
+    menu.open(app.client.find("/WaitAction").id)
+    app.step()
+    enter("row-menu-rename", "Pause first")
+    run_until(app, lambda: any(state.name == "Pause first" for state in tree), robot)
+    menu.open(app.client.find("/Pause first").id)
+    dpg.get_item_callback("row-menu-delete")(
+        "row-menu-delete", None, dpg.get_item_user_data("row-menu-delete")
+    )
+    run_until(app, lambda: all(state.name != "Pause first" for state in tree), robot)
+    assert "/Pause first" not in rows(app) and not menu.shown()
