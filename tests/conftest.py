@@ -2,13 +2,21 @@
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
 import lcm
 import pytest
+from hypothesis import settings
+from _pytest.runner import runtestprotocol
 
 from behaviors.link.operator_key import new_key, write_key
+
+# tests assert no wall-clock time: Hypothesis's per-example deadline is one, and a loaded host
+# trips it
+settings.register_profile("no-deadline", deadline=None)
+settings.load_profile("no-deadline")
 
 # MuJoCo fixes its GL backend when first imported; offscreen rendering here needs EGL
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -32,3 +40,52 @@ def two_networks_env(tmp_path: Path) -> dict[str, str]:
         "HUMANOID_OPERATOR_LINK_URL": link_url,
         "HUMANOID_OPERATOR_KEY": str(tmp_path / "robot.key"),
     }
+
+
+# bin/test runs the whole suite as two pytest processes, each in a network namespace of its own,
+# sharing this folder: a test file runs in the process that claims it first, so the two take the
+# next file in turn as each becomes free
+_CLAIMS = os.environ.get("HUMANOID_TEST_CLAIMS")
+_claimed: dict[str, bool] = {}
+_positions: dict[str, int] = {}
+
+
+def _file_of(item: pytest.Item) -> str:
+    return item.nodeid.split("::")[0]
+
+
+def _claim(test_file: str) -> bool:
+    mine = _claimed.get(test_file)
+    if mine is None:
+        token = Path(_CLAIMS or "") / hashlib.sha256(test_file.encode()).hexdigest()[:32]
+        try:
+            os.close(os.open(token, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+            mine = True
+        except FileExistsError:
+            mine = False
+        _claimed[test_file] = mine
+    return mine
+
+
+def _next_mine(item: pytest.Item) -> pytest.Item | None:
+    """The next test this process runs (claiming the next file it can as this file ends), so
+    that fixtures are torn down as far as that test needs and no further."""
+    items = item.session.items
+    if not _positions:
+        _positions.update((later.nodeid, index) for index, later in enumerate(items))
+    for later in items[_positions[item.nodeid] + 1 :]:
+        if _file_of(later) == _file_of(item) or _claim(_file_of(later)):
+            return later
+    return None
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_protocol(item: pytest.Item, nextitem: pytest.Item | None) -> bool | None:
+    """Runs a test only if this process holds its file's claim (always, outside bin/test)."""
+    if _CLAIMS is None:
+        return None
+    if _claim(_file_of(item)):
+        item.ihook.pytest_runtest_logstart(nodeid=item.nodeid, location=item.location)
+        runtestprotocol(item, nextitem=_next_mine(item))
+        item.ihook.pytest_runtest_logfinish(nodeid=item.nodeid, location=item.location)
+    return True  # run here, or by the process holding the claim
