@@ -2,9 +2,12 @@
 replaying the log's tree publications from the start (the baseline, measured in the same run).
 
 A synthetic run (operator_ui.timeline.synthetic_run: door/DoorTraversal.json, 155 nodes, the
-robot publishing at 30 Hz, an operator edit every 7 s, robot state at 30 Hz, a camera image per
-second) of --minutes is written, indexed once, then seeks to random times are timed; each seek
-also reads the latest robot state and camera image. Target: under 200 ms in a 30-minute log.
+robot publishing at 30 Hz, an operator edit every 7 s, robot state and controller status at
+30 Hz, a camera image with detections per second, two heartbeats twice a second) of --minutes is
+written, indexed once, then seeks to random times are timed; each seek builds the tree and reads
+what the twin, camera and plots panels draw at that time (the latest robot state, camera image
+and detections, 30 s of controller status thinned to 300, the heartbeats, the sampled rows).
+Target: under 200 ms in a 30-minute log.
 Wall and CPU time are both printed: on a shared machine the wall time includes waiting for a
 core.
 """
@@ -21,12 +24,25 @@ import time
 from pathlib import Path
 
 from operator_ui.timeline.log_index import LogIndex
+from operator_ui.timeline.log_messages import LogMessages
 from operator_ui.timeline.synthetic_run import write_synthetic_run
 from operator_ui.timeline.timeline import Timeline
+
+from lcmtypes import channels
 
 SEEKS = 30
 BASELINE_SEEKS = 3
 TARGET_MS = 200.0
+
+
+def panels_read(messages: LogMessages) -> None:
+    """Read what the twin, camera and plots panels draw (as their ``draw`` does)."""
+    assert messages.latest(channels.ROBOT_STATE) is not None
+    for channel in (channels.CAMERA_COLOR, channels.DETECTIONS):
+        messages.latest(channel)
+        messages.age_s(channel)
+    assert messages.history[channels.CONTROLLER_STATUS] and messages.heartbeats
+    messages.samples()
 
 
 def main() -> None:
@@ -45,14 +61,16 @@ def main() -> None:
         index = LogIndex(path)
         index_s = time.perf_counter() - start
         timeline = Timeline(index)
-        seek_ms, seek_cpu_ms = [], []
+        seek_ms, seek_cpu_ms, tree_cpu_ms = [], [], []
         for _ in range(SEEKS):
             at_s = rng.uniform(0.0, duration_s)
             start, start_cpu = time.perf_counter(), time.process_time()
             view = timeline.view(at_s)
+            tree_cpu_ms.append(1000 * (time.process_time() - start_cpu))
+            panels_read(view.messages)
             seek_ms.append(1000 * (time.perf_counter() - start))
             seek_cpu_ms.append(1000 * (time.process_time() - start_cpu))
-            assert view.replica.tree is not None and view.robot_state is not None
+            assert view.replica.tree is not None
         no_keyframes = copy.copy(index)
         no_keyframes.keyframes = []
         baseline = Timeline(no_keyframes)
@@ -75,6 +93,10 @@ def main() -> None:
             "seek_max_ms": round(max(seek_ms), 1),
             "seek_cpu_median_ms": round(statistics.median(seek_cpu_ms), 1),
             "seek_cpu_max_ms": round(max(seek_cpu_ms), 1),
+            "seek_cpu_tree_median_ms": round(statistics.median(tree_cpu_ms), 1),
+            "seek_cpu_panels_median_ms": round(
+                statistics.median(a - b for a, b in zip(seek_cpu_ms, tree_cpu_ms)), 1
+            ),
             "replay_from_start_median_ms": round(statistics.median(baseline_ms), 1),
         }
     if args.json:

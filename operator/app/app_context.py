@@ -33,6 +33,8 @@ class AppContext:
         view: selection and other view-only state.
         library: where behavior files are loaded from and saved to.
         monotonic: the local clock [s].
+        replay: while the timeline shows a log, the log's messages at its time (read like the
+            inbox); None shows the live inbox.
     """
 
     client: BehaviorClient
@@ -42,6 +44,7 @@ class AppContext:
     view: ViewState
     library: BehaviorLibrary
     monotonic: Callable[[], float]
+    replay: Any = None
 
     @classmethod
     def create(
@@ -61,6 +64,12 @@ class AppContext:
             library,
             monotonic,
         )
+
+    def messages(self) -> Any:
+        """What the camera, twin and plots panels draw: the timeline's log at its time while
+        one is shown, else the live inbox (both answer ``latest``, ``age_s``, ``history``,
+        ``heartbeats`` and ``monotonic``)."""
+        return self.inbox if self.replay is None else self.replay
 
     def selected(self) -> NodeState | None:
         """The selected node, if it is still in the tree."""

@@ -192,6 +192,8 @@ class OperatorApp:
         for panel in self.panels:
             if panel.shown():
                 panel.draw()
+            else:
+                panel.hidden()
         self.library_dialog.draw()
         dpg.render_dearpygui_frame()
         dpg.run_callbacks(dpg.get_callback_queue())

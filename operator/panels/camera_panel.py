@@ -48,6 +48,7 @@ class CameraPanel(Panel):
         self._image_utime = -1
         self._detections_utime = -1
         self._boxes: list[dict[str, Any]] = []
+        self._source: Any = None
         self._registry = dpg.add_texture_registry()
         dpg.add_text(f"waiting for {channels.CAMERA_COLOR}", tag="camera-status")
         dpg.add_drawlist(1, 1, tag="camera-drawlist", show=False)
@@ -74,7 +75,17 @@ class CameraPanel(Panel):
         self._size = (width, height)
 
     def draw(self) -> None:
-        image = self.ui.inbox.latest(channels.CAMERA_COLOR)
+        messages = self.ui.messages()
+        image = messages.latest(channels.CAMERA_COLOR)
+        if messages is not self._source:  # the timeline moved, or closed: back to live
+            self._source = messages
+            if image is None and self._buffer is not None:
+                self._buffer[:] = 0.0
+                self._image_utime = -1
+                dpg.set_value("camera-status", f"waiting for {channels.CAMERA_COLOR}")
+            if messages.latest(channels.DETECTIONS) is None and self._size is not None:
+                dpg.delete_item("camera-boxes", children_only=True)
+                self._detections_utime, self._boxes = -1, []
         if image is not None and image.utime != self._image_utime:
             self._image_utime = image.utime
             try:
@@ -86,12 +97,12 @@ class CameraPanel(Panel):
                 self._make_texture(image.width, image.height)
             assert self._buffer is not None
             self._buffer[:] = rgb.ravel()
-            age = self.ui.inbox.age_s(channels.CAMERA_COLOR) or 0.0
+            age = messages.age_s(channels.CAMERA_COLOR) or 0.0
             dpg.set_value(
                 "camera-status",
                 f"{image.camera_name} {image.width}x{image.height}, {age:.1f} s old",
             )
-        detections = self.ui.inbox.latest(channels.DETECTIONS)
+        detections = messages.latest(channels.DETECTIONS)
         if (
             detections is not None
             and self._size is not None

@@ -39,6 +39,9 @@ class Panel(abc.ABC):
     def draw(self) -> None:
         """Update the items from the replica and the latest messages."""
 
+    def hidden(self) -> None:
+        """Called instead of ``draw`` on each frame the window is closed."""
+
     def state(self) -> dict[str, Any]:
         """What the panel shows (panels add their content)."""
         return {}

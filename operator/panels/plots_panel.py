@@ -75,10 +75,15 @@ class PlotsPanel(Panel):
             self._samples.popleft()
 
     def draw(self) -> None:
-        now_s = self.ui.monotonic()
-        self._sample(now_s)
-        times = [sample[0] - now_s for sample in self._samples]
-        column = list(zip(*self._samples)) if self._samples else [[]] * 7
+        messages = self.ui.messages()
+        if messages is self.ui.inbox:
+            now_s = self.ui.monotonic()
+            self._sample(now_s)
+            samples = list(self._samples)
+        else:  # the timeline's log, up to its time
+            now_s, samples = messages.monotonic(), messages.samples()
+        times = [sample[0] - now_s for sample in samples]
+        column = list(zip(*samples)) if samples else [[]] * 7
         self._set("sync", 0, times, column[1])
         self._set("sync", 1, times, column[2])
         # the offset itself is the two clocks' difference (large); its change is what matters
@@ -90,7 +95,7 @@ class PlotsPanel(Panel):
         self._set("clock", 2, times, [o + b for o, b in zip(offset, bound)])
         self._set("rates", 0, times, column[5])
         self._set("rates", 1, times, column[6])
-        history = self.ui.inbox.history.get(channels.CONTROLLER_STATUS, ())
+        history = messages.history.get(channels.CONTROLLER_STATUS, ())
         status_times = [time_s - now_s for time_s, _ in history]
         self._set("qp", 0, status_times, [1e3 * m.qp_solve_time_s for _, m in history])
         self._set("qp", 1, status_times, [1e3 * m.tick_compute_time_s for _, m in history])

@@ -1,4 +1,5 @@
-"""The timeline: open a recorded log and scrub it; the robot's tree, state and camera at t."""
+"""The timeline: open a recorded log and scrub it; the robot's tree at t, and the twin, camera
+and plots panels showing the log's messages at t until it is closed."""
 
 from __future__ import annotations
 
@@ -43,7 +44,11 @@ def outline(replica: TreeReplica) -> list[str]:
 
 class TimelinePanel(Panel):
     """A read-only view of a log beside the live tree: it draws the timeline's replica at the
-    chosen time (never the live one), so scrubbing changes nothing on the robot."""
+    chosen time (never the live one), so scrubbing changes nothing on the robot.
+
+    While a log is open and this window is shown, the app's twin, camera and plots panels draw
+    the log's messages at the chosen time (``AppContext.replay``) instead of the live inbox's;
+    *Live* (closing the log) or closing the window gives them back the live ones."""
 
     tag = window_tags.TIMELINE
     title = "Timeline"
@@ -59,6 +64,7 @@ class TimelinePanel(Panel):
         with dpg.group(horizontal=True):
             dpg.add_input_text(tag="timeline-file", hint="an LCM log (bin/record)", width=360)
             dpg.add_button(label="Open", tag="timeline-open", callback=self._open)
+            dpg.add_button(label="Live", tag="timeline-live", callback=self.close)
         dpg.add_slider_float(
             tag="timeline-time", min_value=0.0, max_value=1.0, width=-1, format="%.2f s",
             callback=lambda _sender, value: self.seek(float(value)),
@@ -71,7 +77,7 @@ class TimelinePanel(Panel):
                                user_data=(kind, True), callback=self._step)
         dpg.add_text("no log open", tag="timeline-status")
         dpg.add_text("", tag="timeline-event", color=(250, 200, 70))
-        dpg.add_text("", tag="timeline-robot")
+        dpg.add_text("", tag="timeline-shows")
         dpg.add_text("", tag="timeline-tree")
 
     def open(self, path: Path) -> None:
@@ -82,15 +88,31 @@ class TimelinePanel(Panel):
         self.seek(0.0)
 
     def seek(self, time_s: float) -> None:
-        """Show the log at ``time_s`` (from its first event) [s]."""
+        """Show the log at ``time_s`` (from its first event) [s]; the other panels too."""
         if self.timeline is not None:
             self.time_s = min(max(0.0, time_s), self.timeline.index.duration_s)
+            self.ui.replay = self.timeline.messages_at(self.time_s)
+
+    def close(self) -> None:
+        """Close the log: every panel shows live messages again."""
+        self.timeline, self.view, self._shown_time_s = None, None, None
+        self.ui.replay = None
+        dpg.set_value("timeline-status", "no log open")
+        for tag in ("timeline-event", "timeline-shows", "timeline-tree"):
+            dpg.set_value(tag, "")
+
+    def hidden(self) -> None:
+        """A closed window shows nothing: the other panels go back to live (the log stays
+        open, and shows again with the window)."""
+        self.ui.replay = None
 
     def draw(self) -> None:
         timeline = self.timeline
+        if timeline is not None and self.ui.replay is None:  # shown again after being closed
+            self.ui.replay = timeline.messages_at(self.time_s)
         if timeline is None or self._shown_time_s == self.time_s:
             return
-        self.view = view = timeline.view(self.time_s)
+        self.view = view = TimelineView(self.time_s, timeline.tree_at(self.time_s), self.ui.replay)
         self._shown_time_s = self.time_s
         index = timeline.index
         dpg.set_value("timeline-time", self.time_s)
@@ -102,14 +124,9 @@ class TimelinePanel(Panel):
         last = timeline.step(self.time_s + 1e-9, forward=False)
         dpg.set_value("timeline-event", f"last event: {last.time_s:.2f} s {last.kind.value}: "
                       f"{last.description}" if last else "")
-        state = view.robot_state
-        camera = view.camera_image
         dpg.set_value(
-            "timeline-robot",
-            (f"pelvis at ({state.pelvis_pose.position.x:.3f}, {state.pelvis_pose.position.y:.3f},"
-             f" {state.pelvis_pose.position.z:.3f}) m" if state is not None else "no robot state")
-            + (f"; camera {camera.width}x{camera.height} at "
-               f"{(camera.utime - index.first_utime) / 1e6:.2f} s" if camera is not None else ""),
+            "timeline-shows",
+            f"the twin, camera and plots show this log at {self.time_s:.2f} s (Live: back to live)",
         )
         dpg.set_value("timeline-tree", "\n".join(outline(view.replica)))
 
@@ -119,7 +136,7 @@ class TimelinePanel(Panel):
             "time_s": self.time_s,
             "status": dpg.get_value("timeline-status"),
             "event": dpg.get_value("timeline-event"),
-            "robot": dpg.get_value("timeline-robot"),
+            "shows": dpg.get_value("timeline-shows"),
             "tree": dpg.get_value("timeline-tree").splitlines(),
         }
 

@@ -51,6 +51,7 @@ class TwinPanel(Panel):
         self._version = 0
         self._utime = -1
         self._pose: RobotPose | None = None
+        self._source: Any = None
         registry = dpg.add_texture_registry()
         dpg.add_raw_texture(
             width,
@@ -69,7 +70,11 @@ class TwinPanel(Panel):
         self._last_drag = (0.0, 0.0)
 
     def draw(self) -> None:
-        message = self.ui.inbox.latest(channels.ROBOT_STATE)
+        messages = self.ui.messages()
+        message = messages.latest(channels.ROBOT_STATE)
+        if message is None and messages is not self._source:  # a log's time before any state
+            self._pose = None
+        self._source = messages
         if message is not None and message.utime != self._utime:
             self._utime = message.utime
             self._pose = robot_pose(message)

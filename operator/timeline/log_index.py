@@ -22,7 +22,7 @@ from lcmtypes import channels
 
 KEYFRAME_EVERY_S = 1.0
 """Log time between two tree keyframes: a seek replays at most this much of the tree [s]
-(decoding a publication of a 155-node tree costs about 1-2 ms, restoring a keyframe 50)."""
+(replaying a publication of a 155-node tree costs about 0.5-1 ms, restoring a keyframe 6)."""
 US = 1e6
 
 

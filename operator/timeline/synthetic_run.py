@@ -1,6 +1,7 @@
 """A synthetic recorded run for the timeline's benchmark and tests: a robot replica executing a
-library tree leaf by leaf (some leaves fail), an operator editing it, and robot state and
-camera images beside, written as a standard LCM event log."""
+library tree leaf by leaf (some leaves fail), an operator editing it, and beside it what the
+twin, camera and plots panels show (robot state, controller status, camera images with
+detections, heartbeats), written as a standard LCM event log."""
 
 from __future__ import annotations
 
@@ -15,12 +16,23 @@ from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.sync import tree_message_codec as codec
 from behaviors.sync.tree_replica import TreeReplica
-from lcmtypes import camera_image_t, channels, robot_state_estimate_t
+from lcmtypes import (
+    camera_image_t,
+    channels,
+    controller_status_t,
+    detection_list_t,
+    detection_t,
+    heartbeat_t,
+    robot_state_estimate_t,
+)
 
 RATE_HZ = 30
 START_US = 1_800_000_000_000_000
 LEAF_TICKS = 45
 """Each leaf executes for 1.5 s."""
+HEARTBEAT_TICKS = 15
+"""Each process beats twice a second, as ``HeartbeatPublisher`` does."""
+PROCESSES = (("behavior", 30.0), ("controller", 500.0))
 
 
 def write_synthetic_run(
@@ -30,10 +42,12 @@ def write_synthetic_run(
     edit_every_s: float = 7.0,
     seed: int = 0,
 ) -> None:
-    """Write the run: per tick (30 Hz) one robot BEHAVIOR_TREE publication and one ROBOT_STATE;
-    operator publications for three ticks after each edit and once a second; one 32x24
-    CAMERA_COLOR per second. The operator edits every
-    ``edit_every_s``: a field, a move, an insert or a delete, in turn."""
+    """Write the run: per tick (30 Hz) one robot BEHAVIOR_TREE publication, one ROBOT_STATE and
+    one CONTROLLER_STATUS (its QP time is ``1 + tick % 10`` hundred microseconds); operator
+    publications for three ticks after each edit and once a second; one 32x24 CAMERA_COLOR per
+    second (every byte ``tick % 256``) with a DETECTIONS of one door panel box at x = the
+    second; a HEARTBEAT of the behavior and the controller twice a second. The operator edits
+    every ``edit_every_s``: a field, a move, an insert or a delete, in turn."""
     rng = random.Random(seed)
     robot = TreeReplica(ReplicaRole.ROBOT, 0x5EED, now_s=0.0)
     robot.replace_root(BehaviorFileLoader().load(tree).root)
@@ -44,6 +58,12 @@ def write_synthetic_run(
     image = camera_image_t()
     image.camera_name, image.width, image.height, image.encoding = "head", 32, 24, "rgb8"
     image.data_size = 32 * 24 * 3
+    status = controller_status_t()
+    detections = detection_list_t()
+    detections.image_width, detections.image_height = image.width, image.height
+    door = detection_t()
+    door.class_name, door.confidence, door.y_min, door.y_max = "door_panel", 0.9, 2.0, 20.0
+    detections.detections, detections.num_detections = [door], 1
     edits = 0
     running: ActionNodeState | None = None
     for tick in range(round(duration_s * RATE_HZ)):
@@ -67,11 +87,26 @@ def write_synthetic_run(
         state.utime = utime
         state.pelvis_pose.position.x = 0.01 * now_s
         log.write_event(utime + 200, channels.ROBOT_STATE, state.encode())
+        status.utime, status.qp_solve_time_s = utime, 1e-4 * (1 + tick % 10)
+        log.write_event(utime + 250, channels.CONTROLLER_STATUS, status.encode())
         if tick % RATE_HZ == 0:
-            image.utime = utime
+            image.utime = detections.utime = utime
             image.data = bytes([tick % 256]) * image.data_size
             log.write_event(utime + 300, channels.CAMERA_COLOR, image.encode())
+            door.x_min, door.x_max = float(tick // RATE_HZ % 20), float(tick // RATE_HZ % 20 + 8)
+            log.write_event(utime + 350, channels.DETECTIONS, detections.encode())
+        if tick % HEARTBEAT_TICKS == 0:
+            for number, (name, rate_hz) in enumerate(PROCESSES):
+                log.write_event(utime + 400 + number, channels.HEARTBEAT,
+                                _heartbeat(name, rate_hz, utime).encode())
     log.close()
+
+
+def _heartbeat(name: str, rate_hz: float, utime: int) -> heartbeat_t:
+    beat = heartbeat_t()
+    beat.utime, beat.process_name, beat.hostname, beat.pid = utime, name, "synthetic", 1
+    beat.rate_hz = beat.expected_rate_hz = rate_hz
+    return beat
 
 
 def _execute(

@@ -1,16 +1,16 @@
-"""The timeline engine: any time of a log -> the robot's tree as its replica held it, the
-latest robot state, camera image and plot values; stepping between events."""
+"""The timeline engine: any time of a log -> the robot's tree as its replica held it and the
+messages the app's other panels show then; stepping between events."""
 
 from __future__ import annotations
 
 import bisect
 import importlib
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import lcm
 from operator_ui.timeline.log_index import LogIndex, feed
+from operator_ui.timeline.log_messages import LogMessages
 from operator_ui.timeline.timeline_event import EventKind, TimelineEvent
 from operator_ui.timeline.tree_keyframe import restore
 
@@ -28,14 +28,12 @@ class TimelineView:
         time_s: the time asked for, from the log's first event [s].
         replica: an operator replica holding the robot's tree as published by then (read it,
             do not edit it).
-        robot_state: the latest ROBOT_STATE at or before then, decoded, or None.
-        camera_image: the latest CAMERA_COLOR at or before then, decoded, or None.
+        messages: the log's messages at then, as the inbox's panels read them.
     """
 
     time_s: float
     replica: TreeReplica
-    robot_state: Any
-    camera_image: Any
+    messages: LogMessages
 
 
 class Timeline:
@@ -58,7 +56,7 @@ class Timeline:
         if keyframe is None:
             replica, start = TreeReplica(ReplicaRole.OPERATOR), 0
         else:
-            replica, start = restore(keyframe.data, keyframe.time_s), keyframe.publication + 1
+            replica, start = restore(keyframe.data), keyframe.publication + 1
         times, publications = self.index.publication_times_s, self.index.publications
         for number in range(start, count):
             feed(replica, codec.decode(publications[number]), times[number])
@@ -66,44 +64,11 @@ class Timeline:
 
     def view(self, time_s: float) -> TimelineView:
         """Everything the timeline shows at ``time_s``."""
-        return TimelineView(
-            time_s,
-            self.tree_at(time_s),
-            self.latest(channels.ROBOT_STATE, time_s),
-            self.latest(channels.CAMERA_COLOR, time_s),
-        )
+        return TimelineView(time_s, self.tree_at(time_s), self.messages_at(time_s))
 
-    def latest(self, channel: str, time_s: float) -> Any:
-        """The newest message of ``channel`` at or before ``time_s``, decoded; None if none."""
-        index = self.index.channels.get(channel)
-        if index is None:
-            return None
-        position = bisect.bisect_right(index.times_s, time_s)
-        if position == 0:
-            return None
-        return self._read(channel, index.offsets[position - 1])
-
-    def series(
-        self,
-        channel: str,
-        value: Callable[[Any], float],
-        start_s: float,
-        end_s: float,
-        max_points: int = 300,
-    ) -> tuple[list[float], list[float]]:
-        """(times, values) of ``value(message)`` for a channel between two times, evenly thinned
-        to at most ``max_points``: what a plot over that window draws."""
-        index = self.index.channels.get(channel)
-        if index is None:
-            return [], []
-        first = bisect.bisect_left(index.times_s, start_s)
-        last = bisect.bisect_right(index.times_s, end_s)
-        stride = max(1, -(-(last - first) // max_points))
-        picked = range(first, last, stride)
-        return (
-            [index.times_s[i] for i in picked],
-            [value(self._read(channel, index.offsets[i])) for i in picked],
-        )
+    def messages_at(self, time_s: float) -> LogMessages:
+        """The log's messages at ``time_s``, read as they are asked for."""
+        return LogMessages(self.index.channels, self._read, time_s)
 
     def step(
         self, time_s: float, forward: bool, kinds: frozenset[EventKind] = frozenset(EventKind)

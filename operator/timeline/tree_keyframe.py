@@ -1,51 +1,45 @@
-"""A replica's whole tree as one robot snapshot, so a copy of the replica can be rebuilt."""
+"""A replica's whole state as bytes, so an exact copy of it can be rebuilt at a seek."""
 
 from __future__ import annotations
 
+import copyreg
+import io
+import pickle
 import zlib
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import Any
 
-from behaviors.fields.replica_role import ReplicaRole
-from behaviors.sync import tree_message_codec as codec
 from behaviors.sync.tree_replica import TreeReplica
-from behaviors.sync.tree_snapshot import NodeHeader, NodePayload, TreeSnapshot
+
+
+def _read_only(values: dict[str, Any]) -> Mapping[str, Any]:
+    return MappingProxyType(values)
+
+
+_DISPATCH = {
+    **copyreg.dispatch_table,
+    MappingProxyType: lambda proxy: (_read_only, (dict(proxy),)),  # records' read-only fields
+}
 
 
 def keyframe_bytes(replica: TreeReplica) -> bytes:
-    """What an operator replica holds (every node in full, with its records, status version and
-    location, and the execution fields) as the bytes of one robot publication, compressed
-    (zlib level 1: about a tenth of the size, well under a millisecond either way)."""
-    headers, payloads = [], {}
-    for state in replica.tree or ():
-        headers.append(
-            NodeHeader(
-                state.id,
-                state.definition.type_byte(),
-                replica.location_of(state.id),
-                replica.hash_of(state.id),
-                replica.status_version(state.id),
-            )
-        )
-        payloads[state.id] = NodePayload(state.definition, state.values())
-    snapshot = TreeSnapshot(
-        sender_id=replica.robot_id or 0,
-        sender_role=ReplicaRole.ROBOT,
-        update_number=0,
-        utime=0,
-        root_id=replica.root_id if replica.tree is not None else 0,
-        root_modified=replica.root_modified,
-        execution={
-            name: (value, replica.control.modified(name))
-            for name, value in replica.control.values().items()
-        },
-        headers=headers,
-        payloads=payloads,
-    )
-    return zlib.compress(codec.encode(snapshot), 1)
+    """Everything the replica holds (its tree, every record, status version, location, hash
+    cache and the execution fields), pickled and compressed (zlib level 1).
+
+    Pickled, not encoded as a robot snapshot: restoring a 155-node tree from a snapshot
+    decodes, validates and merges every payload (about 13 ms on a loaded core); unpickling
+    builds the same objects directly (about 6 ms), at about 14 kB instead of 5 kB a keyframe.
+    The bytes never leave the process that made them, so nothing untrusted is unpickled."""
+    buffer = io.BytesIO()
+    pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
+    pickler.dispatch_table = _DISPATCH  # type: ignore[misc]
+    pickler.dump(replica)
+    return zlib.compress(buffer.getvalue(), 1)
 
 
-def restore(data: bytes, now_s: float) -> TreeReplica:
-    """A fresh operator replica holding what ``keyframe_bytes`` captured."""
-    replica = TreeReplica(ReplicaRole.OPERATOR)
-    replica.receive(codec.decode(zlib.decompress(data)))
-    replica.apply_received(now_s)
+def restore(data: bytes) -> TreeReplica:
+    """A fresh replica equal to the one ``keyframe_bytes`` captured."""
+    replica = pickle.loads(zlib.decompress(data))
+    assert isinstance(replica, TreeReplica)
     return replica

@@ -28,7 +28,8 @@ def main(argv: list[str] | None = None) -> int:
         "controller, perception, behavior), kinematic (kinematic robot, behavior), operator "
         "(the operator app, on the operator link HUMANOID_OPERATOR_LINK_URL, signing with "
         "HUMANOID_OPERATOR_KEY or the per-user key file). Each process's state is printed from "
-        "its heartbeat; one that exits is restarted up to --max-restarts times; Ctrl-C or "
+        "its heartbeat; one that exits, or whose heartbeat stops for --stale-restart-s though it "
+        "runs, is restarted up to --max-restarts times; Ctrl-C or "
         "SIGTERM stops them all, their children included, within 5 s.",
     )
     parser.add_argument("set", metavar="SET", choices=SET_NAMES, help=", ".join(SET_NAMES))
@@ -40,7 +41,13 @@ def main(argv: list[str] | None = None) -> int:
                         help="record the run to FILE (an LCM event log) with bin/record")
     parser.add_argument("--max-restarts", type=int, default=3, metavar="N",
                         help="restarts allowed per process (default 3)")
+    parser.add_argument("--stale-restart-s", type=float, default=10.0, metavar="S",
+                        help="kill and restart a running process silent this long (default 10;"
+                        " more than the 2.5 s after which it is reported stale)")
     args = parser.parse_args(argv)
+    if not args.stale_restart_s > 2.5:
+        parser.error(f"--stale-restart-s {args.stale_restart_s:g}: must exceed 2.5 s, the time "
+                     "after which a silent process is reported stale")
     options = LaunchOptions(args.world, args.seed, args.tree, args.record)
     try:
         specs, notes = process_set(args.set, options)
@@ -59,7 +66,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"launch: {args.set}: {', '.join(spec.name for spec in specs)} on {url}", flush=True)
     env = {**os.environ, "LCM_DEFAULT_URL": lcm_url(), "PYTHONUNBUFFERED": "1"}
     env.setdefault("MUJOCO_GL", "egl")
-    launcher = Launcher(lc, Supervisor(specs, max_restarts=args.max_restarts), env)
+    supervisor = Supervisor(
+        specs, max_restarts=args.max_restarts, restart_stale_after_s=args.stale_restart_s
+    )
+    launcher = Launcher(lc, supervisor, env)
     signal.signal(signal.SIGINT, lambda *_: launcher.stop())
     signal.signal(signal.SIGTERM, lambda *_: launcher.stop())
     launcher.run()

@@ -30,7 +30,9 @@ class Launcher:
     Every child's output is printed with its name in front. On ``stop`` (Ctrl-C, SIGTERM),
     every process group gets SIGTERM (the recorder last, so it logs the shutdown) and any group
     left after ``STOP_DEADLINE_S`` gets SIGKILL, which also ends the children a process
-    started. A child also gets SIGTERM from the kernel if the launcher itself dies.
+    started. A child also gets SIGTERM from the kernel if the launcher itself dies. A child the
+    supervisor finds hung (alive, but its heartbeat stopped) gets SIGKILL on its group, and its
+    exit restarts it.
 
     Args:
         lc: the LCM handle the heartbeats come in on.
@@ -82,6 +84,7 @@ class Launcher:
                     if child.poll() is not None:
                         self._ended(name)
                 self._say(self.supervisor.check(now_s))
+                self._signal(self.supervisor.hung(), signal.SIGKILL)
         finally:
             self._shutdown()
             self.lc.unsubscribe(self._subscription)

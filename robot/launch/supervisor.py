@@ -17,6 +17,7 @@ class ProcessState(enum.Enum):
     STARTING = "starting"  # started, no heartbeat yet
     RUNNING = "running"  # heartbeats arrive
     STALE = "stale"  # no heartbeat for a while
+    HUNG = "hung"  # stale too long: the launcher kills it, and it restarts like an exit
     RESTARTING = "restarting"  # exited; starts again after a delay
     GAVE_UP = "gave up"  # exited more often than the restart limit allows
     STOPPED = "stopped"  # stopped by the launcher
@@ -34,6 +35,7 @@ class Supervised:
     restart_at_s: float | None = None
     last_heartbeat_s: float | None = None
     health: str = ""
+    hung_reported: bool = False
 
 
 class Supervisor:
@@ -47,6 +49,8 @@ class Supervisor:
             says so.
         restart_delay_s: wait between an exit and the restart [s].
         stale_after_s: a running process with no heartbeat for this long is reported stale [s].
+        restart_stale_after_s: one with no heartbeat for this long, though alive, is killed and
+            restarted, within the same restart limit [s].
     """
 
     def __init__(
@@ -55,11 +59,18 @@ class Supervisor:
         max_restarts: int = 3,
         restart_delay_s: float = 1.0,
         stale_after_s: float = 2.5,
+        restart_stale_after_s: float = 10.0,
     ) -> None:
+        if not restart_stale_after_s > stale_after_s:
+            raise ValueError(
+                f"the stale restart time {restart_stale_after_s} s must exceed the "
+                f"{stale_after_s} s after which a process is reported stale"
+            )
         self.processes = {spec.name: Supervised(spec) for spec in specs}
         self.max_restarts = max_restarts
         self.restart_delay_s = restart_delay_s
         self.stale_after_s = stale_after_s
+        self.restart_stale_after_s = restart_stale_after_s
         self.stopping = False
 
     def due_starts(self, now_s: float) -> list[str]:
@@ -86,6 +97,7 @@ class Supervisor:
         again = process.state is ProcessState.RESTARTING
         process.state, process.pid, process.restart_at_s = ProcessState.STARTING, pid, None
         process.last_heartbeat_s, process.health = None, ""
+        process.hung_reported = False
         process.ready = process.spec.ready_banner is None
         if again:
             return [f"{name}: restarted (pid {pid}, restart {process.restarts} of "
@@ -111,6 +123,7 @@ class Supervisor:
         ):
             return []
         process.last_heartbeat_s = now_s
+        process.hung_reported = False
         process.ready = True
         health_name = HEALTH_NAMES.get(health, f"health {health}")
         changed = process.state is not ProcessState.RUNNING or health_name != process.health
@@ -139,20 +152,39 @@ class Supervisor:
                 f"(restart {process.restarts} of {self.max_restarts})"]
 
     def check(self, now_s: float) -> list[str]:
-        """Lines for processes whose heartbeat stopped."""
+        """Lines for processes whose heartbeat stopped; one silent for ``restart_stale_after_s``
+        becomes hung (``hung``: the launcher kills it) while it has restarts left."""
         lines = []
         for name, process in self.processes.items():
-            if (
-                process.state is ProcessState.RUNNING
-                and process.last_heartbeat_s is not None
-                and now_s - process.last_heartbeat_s > self.stale_after_s
-            ):
+            if process.last_heartbeat_s is None or self.stopping:
+                continue
+            silent_s = now_s - process.last_heartbeat_s
+            if process.state is ProcessState.RUNNING and silent_s > self.stale_after_s:
                 process.state = ProcessState.STALE
-                lines.append(
-                    f"{name}: no heartbeat for {now_s - process.last_heartbeat_s:.1f} s "
-                    f"(pid {process.pid} still runs)"
-                )
+                lines.append(f"{name}: no heartbeat for {silent_s:.1f} s (pid {process.pid} "
+                             f"still runs)")
+            if (
+                process.state is ProcessState.STALE
+                and silent_s > self.restart_stale_after_s
+                and not process.hung_reported
+            ):
+                process.hung_reported = True
+                if process.restarts >= self.max_restarts:
+                    lines.append(f"{name}: no heartbeat for {silent_s:.1f} s; not restarting: "
+                                 f"it has used all {self.max_restarts} restarts")
+                    continue
+                process.state = ProcessState.HUNG
+                lines.append(f"{name}: no heartbeat for {silent_s:.1f} s though pid "
+                             f"{process.pid} runs: killing it to restart it")
         return lines
+
+    def hung(self) -> list[str]:
+        """Processes to kill (their group, with SIGKILL): their exit then restarts them."""
+        return [
+            name
+            for name, process in self.processes.items()
+            if process.state is ProcessState.HUNG and process.pid is not None
+        ]
 
     def stop(self) -> None:
         """From now on exits are stops, and nothing starts."""

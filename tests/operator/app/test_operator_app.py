@@ -17,6 +17,7 @@ from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
 from operator_ui.app.snapshot_writer import SCREENSHOT, STATE
 from operator_ui.teleop.keyboard_walk import WalkDirection
+from operator_ui.timeline.synthetic_run import write_synthetic_run
 
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
@@ -395,3 +396,49 @@ def test_a_silent_robot_never_stops_frames_and_local_edits_reach_it_later(
     display: str, tmp_path: Path
 ) -> None:
     run_scenario(__file__, "robot_silence", tmp_path)
+
+
+def test_the_timeline_drives_the_twin_camera_and_plots_until_live(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "timeline_panels", tmp_path)
+
+
+def timeline_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    log = tmp_path / "run.lcmlog"
+    write_synthetic_run(log, 6.0, edit_every_s=2.0)
+    dpg.set_value("timeline-file", str(log))
+    dpg.get_item_callback("timeline-open")()
+    dpg.get_item_callback("timeline-time")("timeline-time", 4.6)
+    run_until(app, lambda: "robot at (0.05, 0.00) m" in app.state()["TwinPanel"]["status"])
+    run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.01)
+    app.snapshot(tmp_path / "log")
+    state = json.loads((tmp_path / "log" / STATE).read_text())
+    camera = state["CameraPanel"]  # the log's image of 4.0 s: every byte 120
+    assert camera["image_size"] == [32, 24] and camera["status"] == "head 32x24, 0.6 s old"
+    assert camera["mean_intensity"] == pytest.approx(120 / 255)
+    assert camera["detections"] == [{"class": "door_panel", "box": [4.0, 2.0, 12.0, 20.0]}]
+    plots = state["PlotsPanel"]
+    assert plots["qp/QP solve"] == 138  # every controller status of the log up to 4.6 s
+    assert plots["rates/behavior"] >= 20 and plots["sync/received per s"] >= 20
+    assert state["TimelinePanel"]["time_s"] == 4.6
+    assert (tmp_path / "log" / SCREENSHOT).stat().st_size > 1000
+    for tag in (window_tags.CAMERA, window_tags.TIMELINE):  # the tabs behind, to look at
+        dpg.focus_item(tag)
+        app.step()
+        app.step()
+    app.snapshot(tmp_path / "log-camera")
+
+    dpg.get_item_callback("timeline-time")("timeline-time", 1.1)  # scrubbing moves them all
+    run_until(app, lambda: "robot at (0.01, 0.00) m" in app.state()["TwinPanel"]["status"])
+    assert app.state()["CameraPanel"]["mean_intensity"] == pytest.approx(30 / 255)
+    assert app.state()["PlotsPanel"]["qp/QP solve"] == 33
+
+    dpg.get_item_callback("timeline-live")()
+    run_until(app, lambda: "waiting for" in app.state()["TwinPanel"]["status"])
+    app.snapshot(tmp_path / "live")
+    state = json.loads((tmp_path / "live" / STATE).read_text())
+    assert state["CameraPanel"]["status"] == f"waiting for {channels.CAMERA_COLOR}"
+    assert state["CameraPanel"]["mean_intensity"] == 0.0
+    assert state["CameraPanel"]["detections"] == []
+    assert state["PlotsPanel"]["qp/QP solve"] == 0

@@ -10,8 +10,10 @@ import dearpygui.dearpygui as dpg
 import pytest
 from operator_ui.app.view_state import ViewState
 from operator_ui.panels.timeline_panel import TimelinePanel, outline
-from operator_ui.timeline.synthetic_run import write_synthetic_run
+from operator_ui.timeline.synthetic_run import START_US, write_synthetic_run
 from operator_ui.timeline.timeline_event import EventKind
+
+from lcmtypes import channels
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +26,7 @@ def run_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture
 def panel() -> Iterator[TimelinePanel]:
     dpg.create_context()  # items work without a viewport
-    panel = TimelinePanel(SimpleNamespace(view=ViewState()))  # type: ignore[arg-type]
+    panel = TimelinePanel(SimpleNamespace(view=ViewState(), replay=None))  # type: ignore[arg-type]
     panel.build()
     try:
         yield panel
@@ -49,8 +51,29 @@ def test_opening_and_scrubbing_shows_the_tree_at_that_time(
     condition = "      Is robot close to panel  [ConditionNode]"
     assert any(line.startswith(condition) for line in shown["tree"])
     assert "run.lcmlog: 6.50 of" in shown["status"]
-    assert shown["robot"].startswith("pelvis at (0.065, 0.000, 0.000) m; camera 32x24 at 6.00 s")
+    assert shown["shows"].startswith("the twin, camera and plots show this log at 6.50 s")
     assert panel.ui.view.message.endswith("open")
+    replay = panel.ui.replay  # what the app's other panels now read instead of the inbox
+    assert replay.monotonic() == 6.5
+    assert replay.latest(channels.ROBOT_STATE).pelvis_pose.position.x == pytest.approx(0.01 * 194 / 30)
+    assert replay.latest(channels.CAMERA_COLOR).utime == START_US + 6_000_000
+
+
+def test_live_and_a_closed_window_give_the_other_panels_the_live_inbox_back(
+    panel: TimelinePanel, run_log: Path
+) -> None:
+    panel.open(run_log)
+    panel.seek(3.0)
+    assert panel.ui.replay is not None
+    panel.hidden()  # the app calls it on each frame the window is closed
+    assert panel.ui.replay is None
+    panel.draw()  # shown again: the log shows again, where it was
+    assert panel.ui.replay.monotonic() == 3.0
+
+    dpg.get_item_callback("timeline-live")()
+    panel.draw()
+    assert panel.ui.replay is None and panel.timeline is None
+    assert panel.state()["status"] == "no log open" and panel.state()["tree"] == []
 
 
 def test_step_buttons_go_to_the_next_and_previous_event(

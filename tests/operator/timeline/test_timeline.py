@@ -9,7 +9,9 @@ from typing import Any
 
 import lcm
 import pytest
+from operator_ui.app.message_inbox import HISTORY_S
 from operator_ui.timeline.log_index import LogIndex, LogIndexError, feed
+from operator_ui.timeline.log_messages import HISTORY_POINTS, SAMPLE_PERIOD_S
 from operator_ui.timeline.synthetic_run import START_US, write_synthetic_run
 from operator_ui.timeline.timeline import Timeline
 from operator_ui.timeline.timeline_event import EventKind
@@ -123,18 +125,39 @@ def test_step_goes_to_the_next_and_previous_event_of_a_kind(timeline: Timeline) 
     assert timeline.tree_at(failure.time_s - 0.01).node(failure.node_id).has_failed is False
 
 
-def test_the_view_has_the_latest_robot_state_and_camera_image_at_that_time(
-    timeline: Timeline,
-) -> None:
-    view = timeline.view(10.02)
-    assert view.robot_state.utime == START_US + round(10.0 * 1e6)
-    assert view.camera_image.utime == START_US + 10_000_000
-    assert timeline.latest(channels.CAMERA_COLOR, -1.0) is None
-    times, values = timeline.series(
-        channels.ROBOT_STATE, lambda state: state.pelvis_pose.position.x, 5.0, 15.0, max_points=50
-    )
-    assert 40 <= len(times) <= 50 and times == sorted(times)
-    assert values == pytest.approx([0.01 * round(t * 30) / 30 for t in times], abs=1e-4)
+def test_the_view_has_the_panels_messages_at_that_time(timeline: Timeline) -> None:
+    messages = timeline.view(10.02).messages
+    assert messages.monotonic() == 10.02
+    assert messages.latest(channels.ROBOT_STATE).utime == START_US + round(10.0 * 1e6)
+    assert messages.latest(channels.CAMERA_COLOR).utime == START_US + 10_000_000
+    assert messages.age_s(channels.CAMERA_COLOR) == pytest.approx(0.02, abs=1e-3)
+    assert messages.latest(channels.DETECTIONS).detections[0].x_min == 10.0
+    assert timeline.messages_at(-1.0).latest(channels.CAMERA_COLOR) is None
+    assert timeline.messages_at(-1.0).age_s(channels.CAMERA_COLOR) is None
+    assert messages.latest("NO_SUCH_CHANNEL") is None
+
+
+def test_the_plots_read_the_window_before_that_time_thinned(timeline: Timeline) -> None:
+    messages = timeline.messages_at(35.0)
+    history = messages.history[channels.CONTROLLER_STATUS]
+    times = [time_s for time_s, _ in history]
+    assert times == sorted(times) and times[-1] == pytest.approx(35.0, abs=0.04)
+    assert times[0] >= 35.0 - HISTORY_S
+    assert len(history) == HISTORY_POINTS  # 900 in the window, every third read
+    for time_s, status in history:
+        assert status.qp_solve_time_s == pytest.approx(1e-4 * (1 + round(time_s * 30) % 10))
+    assert {name: beat.rate_hz for name, (beat, _) in messages.heartbeats.items()} == {
+        "behavior": 30.0, "controller": 500.0
+    }
+    rows = messages.samples()
+    assert rows[-1][0] == 35.0 and rows[0][0] == pytest.approx(5.0)
+    assert len(rows) == round(HISTORY_S / SAMPLE_PERIOD_S) + 1
+    tree_rates = sorted(row[1] for row in rows)
+    assert tree_rates[len(rows) // 2] == pytest.approx(30.0, abs=5.0)  # the robot at 30 Hz
+    assert all(row[5] == 30.0 and row[6] == 500.0 for row in rows[2:])
+    early = timeline.messages_at(0.1)
+    assert len(early.history[channels.CONTROLLER_STATUS]) == 3  # ticks 0-2
+    assert early.samples()[0][0] == pytest.approx(0.1)
 
 
 def test_a_missing_or_foreign_file_is_refused_with_its_name(tmp_path: Path) -> None:

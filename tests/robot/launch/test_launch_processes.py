@@ -1,4 +1,5 @@
-"""bin/launch sim as a real process tree: heartbeats, a SIGKILLed child restarted, clean Ctrl-C."""
+"""bin/launch sim as a real process tree: heartbeats, a SIGKILLed child restarted, clean Ctrl-C;
+the launcher restarting a child that is alive but silent."""
 
 from __future__ import annotations
 
@@ -6,11 +7,16 @@ import os
 import re
 import signal
 import subprocess
+import sys
+import threading
 from pathlib import Path
 
 import lcm
 import pytest
 
+from robot.launch.launcher import Launcher
+from robot.launch.process_spec import ProcessSpec
+from robot.launch.supervisor import Supervisor
 from robot.logs.log_sidecar import LogSidecar
 
 from ..conftest import wait_for
@@ -101,3 +107,56 @@ def test_launch_sim_restarts_a_killed_process_and_ctrl_c_leaves_nothing(tmp_path
     names = [process.name for process in sidecar.processes]
     assert names.count("estimator") == 2 and {"sim", "controller", "behavior"} <= set(names)
     assert sum(1 for _ in lcm.EventLog(str(log), "r")) > 0
+
+
+BEATER = """
+import sys, time
+import lcm
+from robot.process.heartbeat_publisher import HeartbeatPublisher
+publisher = HeartbeatPublisher(lcm.LCM(sys.argv[1]), "beater", 50.0)
+while True:
+    publisher.iteration(time.monotonic(), int(time.time() * 1e6))
+    time.sleep(0.02)
+"""
+
+
+def test_a_process_alive_but_silent_is_killed_and_restarted_and_the_log_says_so() -> None:
+    url = f"udpm://239.255.76.67:{7400 + os.getpid() % 200}?ttl=0"
+    try:
+        lc = lcm.LCM(url)
+    except RuntimeError as error:
+        pytest.skip(f"no LCM multicast here ({error}); bin/test runs in a network namespace")
+    spec = ProcessSpec("beater", (sys.executable, "-c", BEATER, url))
+    supervisor = Supervisor([spec], max_restarts=1, stale_after_s=1.0, restart_stale_after_s=3.0)
+    lines: list[str] = []
+    launcher = Launcher(lc, supervisor, dict(os.environ), print_line=lines.append)
+    thread = threading.Thread(target=launcher.run, daemon=True)
+    thread.start()
+
+    def said(text: str) -> bool:
+        return any(text in line for line in list(lines))
+
+    stopped: int | None = None
+    try:
+        wait_for(lambda: said("launch: beater: running"), 60, "the first heartbeat")
+        stopped = int(re.search(r"beater: started \(pid (\d+)\)", "\n".join(lines))[1])
+        os.kill(stopped, signal.SIGSTOP)  # alive, but it publishes nothing
+        wait_for(lambda: said("killing it to restart it"), 60, "the launcher to give up on it")
+        wait_for(lambda: said("beater: exited (killed by signal 9); restarting"), 30, "the kill")
+        wait_for(lambda: said("beater: restarted (pid"), 30, "the restart")
+        wait_for(lambda: sum("beater: running" in line for line in lines) >= 2, 60, "new beats")
+        assert not alive(stopped)
+        restarted = int(re.search(r"beater: restarted \(pid (\d+)", "\n".join(lines))[1])
+        assert restarted != stopped and alive(restarted)
+    finally:
+        launcher.stop()
+        thread.join(30)
+        if stopped is not None and alive(stopped):  # only if the test failed
+            os.kill(stopped, signal.SIGCONT)
+            os.kill(stopped, signal.SIGKILL)
+    assert not thread.is_alive()
+    assert not launcher.children and not alive(restarted)
+    assert [line for line in lines if "no heartbeat for" in line][0].startswith(
+        "launch: beater: no heartbeat for"
+    )
+    assert said("launch: everything stopped in")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from robot.launch.process_spec import ProcessSpec
 from robot.launch.supervisor import ProcessState, Supervisor
 
@@ -51,6 +53,41 @@ def test_a_silent_process_is_reported_stale_then_running_again() -> None:
     assert supervisor.check(3.5) == ["estimator: no heartbeat for 2.5 s (pid 11 still runs)"]
     assert supervisor.processes["estimator"].state is ProcessState.STALE
     assert supervisor.heartbeat(11, 0, 500.0, "", 4.0) == ["estimator: running, 500 Hz, ok"]
+
+
+def test_a_process_silent_too_long_though_alive_is_killed_and_restarted_within_the_limit(
+) -> None:
+    supervisor = Supervisor(
+        lockstep_set(), max_restarts=1, stale_after_s=2.0, restart_stale_after_s=6.0
+    )
+    supervisor.started("estimator", 11, 0.0)
+    supervisor.heartbeat(11, 0, 500.0, "", 1.0)
+    supervisor.check(3.5)  # stale
+    assert supervisor.check(7.0) == [] and supervisor.hung() == []
+
+    assert supervisor.check(7.5) == [
+        "estimator: no heartbeat for 6.5 s though pid 11 runs: killing it to restart it"
+    ]
+    assert supervisor.hung() == ["estimator"]
+    assert supervisor.heartbeat(11, 0, 500.0, "", 7.6) == []  # too late: it is being killed
+    assert supervisor.exited("estimator", -9, 7.7) == [
+        "estimator: exited (killed by signal 9); restarting in 1 s (restart 1 of 1)"
+    ]
+    assert supervisor.hung() == []
+    supervisor.started("estimator", 12, 8.7)
+    supervisor.heartbeat(12, 0, 500.0, "", 9.0)
+
+    assert supervisor.check(15.5)[-1] == (
+        "estimator: no heartbeat for 6.5 s; not restarting: it has used all 1 restarts"
+    )
+    assert supervisor.check(20.0) == [] and supervisor.hung() == []  # said once, left running
+    assert supervisor.processes["estimator"].state is ProcessState.STALE
+    assert supervisor.heartbeat(12, 0, 500.0, "", 21.0) == ["estimator: running, 500 Hz, ok"]
+
+
+def test_the_stale_restart_time_must_exceed_the_stale_time() -> None:
+    with pytest.raises(ValueError, match="must exceed the 2.5 s"):
+        Supervisor(lockstep_set(), stale_after_s=2.5, restart_stale_after_s=2.0)
 
 
 def test_an_exited_process_restarts_after_the_delay_until_the_limit() -> None:
