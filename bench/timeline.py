@@ -4,9 +4,10 @@ replaying the log's tree publications from the start (the baseline, measured in 
 A synthetic run (operator_ui.timeline.synthetic_run: door/DoorTraversal.json, 155 nodes, the
 robot publishing at 30 Hz, an operator edit every 7 s, robot state and controller status at
 30 Hz, a camera image with detections per second, two heartbeats twice a second) of --minutes is
-written, indexed once, then seeks to random times are timed; each seek builds the tree and reads
-what the twin, camera and plots panels draw at that time (the latest robot state, camera image
-and detections, 30 s of controller status thinned to 300, the heartbeats, the sampled rows).
+written, indexed once, then seeks to random times are timed, and a forward scrub (steps of one
+frame, 1/60 s); each seek builds the tree and reads what the twin, camera and plots panels draw
+at that time (the latest robot state, camera image and detections, 30 s of controller status
+thinned to 300, the heartbeats, the sampled rows).
 Target: under 200 ms in a 30-minute log.
 Wall and CPU time are both printed: on a shared machine the wall time includes waiting for a
 core.
@@ -31,6 +32,7 @@ from operator_ui.timeline.timeline import Timeline
 from lcmtypes import channels
 
 SEEKS = 30
+SCRUB_STEPS = 30
 BASELINE_SEEKS = 3
 TARGET_MS = 200.0
 
@@ -71,6 +73,12 @@ def main() -> None:
             seek_ms.append(1000 * (time.perf_counter() - start))
             seek_cpu_ms.append(1000 * (time.process_time() - start_cpu))
             assert view.replica.tree is not None
+        scrub_ms = []  # dragging the slider forward: a step of one frame (1/60 s) each
+        at_s = rng.uniform(0.0, duration_s - 1.0)
+        for step in range(SCRUB_STEPS):
+            start = time.perf_counter()
+            panels_read(timeline.view(at_s + step / 60).messages)
+            scrub_ms.append(1000 * (time.perf_counter() - start))
         no_keyframes = copy.copy(index)
         no_keyframes.keyframes = []
         baseline = Timeline(no_keyframes)
@@ -97,6 +105,7 @@ def main() -> None:
             "seek_cpu_panels_median_ms": round(
                 statistics.median(a - b for a, b in zip(seek_cpu_ms, tree_cpu_ms)), 1
             ),
+            "scrub_step_median_ms": round(statistics.median(scrub_ms), 1),
             "replay_from_start_median_ms": round(statistics.median(baseline_ms), 1),
         }
     if args.json:

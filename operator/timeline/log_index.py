@@ -132,8 +132,7 @@ class LogIndex:
 
     def keyframe_before(self, publication: int) -> TreeKeyframe | None:
         """The newest keyframe taken at or before publication index ``publication``."""
-        numbers = [keyframe.publication for keyframe in self.keyframes]
-        position = bisect.bisect_right(numbers, publication)
+        position = bisect.bisect_right(self.keyframes, publication, key=lambda k: k.publication)
         return self.keyframes[position - 1] if position else None
 
 

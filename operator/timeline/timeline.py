@@ -47,19 +47,28 @@ class Timeline:
         self.index = index
         self._log = lcm.EventLog(str(index.path), "r")
         self._classes: dict[str, type] = {}
+        self._previous: tuple[int, TreeReplica] | None = None  # (publications fed, replica)
 
     def tree_at(self, time_s: float) -> TreeReplica:
         """The robot's tree after every tree publication at or before ``time_s``: the newest
-        keyframe before it, then the publications since."""
+        keyframe before it, then the publications since; or, scrubbing forward past no newer
+        keyframe, the previous answer fed the publications since it. So the answer is valid
+        until the next call (read it, do not keep it)."""
         count = self.index.publications_until(time_s)
         keyframe = self.index.keyframe_before(count - 1)
-        if keyframe is None:
+        previous = self._previous
+        if previous is not None and previous[0] <= count and (
+            keyframe is None or keyframe.publication < previous[0]
+        ):
+            start, replica = previous
+        elif keyframe is None:
             replica, start = TreeReplica(ReplicaRole.OPERATOR), 0
         else:
             replica, start = restore(keyframe.data), keyframe.publication + 1
         times, publications = self.index.publication_times_s, self.index.publications
         for number in range(start, count):
             feed(replica, codec.decode(publications[number]), times[number])
+        self._previous = (count, replica)
         return replica
 
     def view(self, time_s: float) -> TimelineView:

@@ -90,9 +90,10 @@ def test_the_tree_at_sampled_times_is_what_a_replica_fed_the_log_builds(
     rng = random.Random(4)
     times = [0.0, 0.5, 3.0, 3.01, DURATION_S] + [rng.uniform(0, DURATION_S) for _ in range(12)]
     times += [keyframe.time_s for keyframe in timeline.index.keyframes[:3]]
-    expected = reference_pictures(run_log, times)
+    sweep = [10.0 + 0.13 * step for step in range(30)]  # scrubbing forward: no restore
+    expected = reference_pictures(run_log, times + sweep)
 
-    for time_s in times:
+    for time_s in times + sweep:
         assert picture(timeline.tree_at(time_s)) == expected[time_s], f"at {time_s} s"
     assert len(timeline.index.keyframes) >= 10  # the seeks above started from keyframes
 
