@@ -100,6 +100,7 @@ class TimelinePanel(Panel):
         dpg.set_value("timeline-status", "no log open")
         for tag in ("timeline-event", "timeline-shows", "timeline-tree"):
             dpg.set_value(tag, "")
+        self.ui.view.say("timeline: closed; the twin, camera and plots show live messages")
 
     def hidden(self) -> None:
         """A closed window shows nothing: the other panels go back to live (the log stays

@@ -74,6 +74,7 @@ def test_live_and_a_closed_window_give_the_other_panels_the_live_inbox_back(
     panel.draw()
     assert panel.ui.replay is None and panel.timeline is None
     assert panel.state()["status"] == "no log open" and panel.state()["tree"] == []
+    assert panel.ui.view.message.startswith("timeline: closed")
 
 
 def test_step_buttons_go_to_the_next_and_previous_event(
