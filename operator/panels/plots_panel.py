@@ -83,7 +83,7 @@ class PlotsPanel(Panel):
         else:  # the timeline's log, up to its time
             now_s, samples = messages.monotonic(), messages.samples()
         times = [sample[0] - now_s for sample in samples]
-        column = list(zip(*samples)) if samples else [[]] * 7
+        column: list[Any] = list(zip(*samples)) if samples else [[]] * 7
         self._set("sync", 0, times, column[1])
         self._set("sync", 1, times, column[2])
         # the offset itself is the two clocks' difference (large); its change is what matters

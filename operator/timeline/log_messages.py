@@ -77,9 +77,7 @@ class LogMessages:
     def heartbeats(self) -> dict[str, tuple[Any, float]]:
         """process name -> (newest heartbeat in the window, its time [s])."""
         if self._heartbeats is None:
-            self._heartbeats = {
-                beat.process_name: (beat, time_s) for time_s, beat in self._beats()
-            }
+            self._heartbeats = {beat.process_name: (beat, time_s) for time_s, beat in self._beats()}
         return self._heartbeats
 
     def samples(self) -> list[tuple[float, ...]]:
@@ -96,7 +94,7 @@ class LogMessages:
         tree = self._index.get(channels.BEHAVIOR_TREE, ChannelIndex()).times_s
         beats = self._beats()
         beat_times = [time_s for time_s, _ in beats]
-        rows = []
+        rows: list[tuple[float, ...]] = []
         start_s = max(0.0, self.time_s - HISTORY_S)
         steps = int((self.time_s - start_s) / SAMPLE_PERIOD_S)
         for step in range(steps + 1):

@@ -55,7 +55,8 @@ def test_opening_and_scrubbing_shows_the_tree_at_that_time(
     assert panel.ui.view.message.endswith("open")
     replay = panel.ui.replay  # what the app's other panels now read instead of the inbox
     assert replay.monotonic() == 6.5
-    assert replay.latest(channels.ROBOT_STATE).pelvis_pose.position.x == pytest.approx(0.01 * 194 / 30)
+    state = replay.latest(channels.ROBOT_STATE)  # tick 194, the last at or before 6.5 s
+    assert state.pelvis_pose.position.x == pytest.approx(0.01 * 194 / 30)
     assert replay.latest(channels.CAMERA_COLOR).utime == START_US + 6_000_000
 
 
