@@ -13,6 +13,7 @@ from operator_ui.panels.panel import Panel
 from lcmtypes import channels
 
 SAMPLE_PERIOD_S = 0.2
+NAN = float("nan")
 PLOTS = (
     ("sync", "Sync [msg/s], lost", ("received per s", "lost (total)")),
     ("bytes", "Sync [kB/s] (tree and scene)", ("received", "sent")),
@@ -86,10 +87,16 @@ class PlotsPanel(Panel):
             self._samples.popleft()
 
     def draw(self) -> None:
-        now_s = self.ui.monotonic()
-        self._sample(now_s)
-        times = [sample[0] - now_s for sample in self._samples]
-        column = list(zip(*self._samples)) if self._samples else [[]] * 9
+        messages = self.ui.messages()
+        if messages is self.ui.inbox:
+            now_s = self.ui.monotonic()
+            self._sample(now_s)
+            samples = list(self._samples)
+        else:  # the timeline's log, up to its time; it has no sync byte counts
+            now_s = messages.monotonic()
+            samples = [row + (NAN, NAN) for row in messages.samples()]
+        times = [sample[0] - now_s for sample in samples]
+        column: list[Any] = list(zip(*samples)) if samples else [[]] * 9
         self._set("sync", 0, times, column[1])
         self._set("sync", 1, times, column[2])
         self._set("bytes", 0, times, column[7])
@@ -103,7 +110,7 @@ class PlotsPanel(Panel):
         self._set("clock", 2, times, [o + b for o, b in zip(offset, bound)])
         self._set("rates", 0, times, column[5])
         self._set("rates", 1, times, column[6])
-        history = self.ui.inbox.history.get(channels.CONTROLLER_STATUS, ())
+        history = messages.history.get(channels.CONTROLLER_STATUS, ())
         status_times = [time_s - now_s for time_s, _ in history]
         self._set("qp", 0, status_times, [1e3 * m.qp_solve_time_s for _, m in history])
         self._set("qp", 1, status_times, [1e3 * m.tick_compute_time_s for _, m in history])

@@ -22,7 +22,7 @@ from lcmtypes import channels
 
 KEYFRAME_EVERY_S = 1.0
 """Log time between two tree keyframes: a seek replays at most this much of the tree [s]
-(decoding a publication of a 155-node tree costs about 1-2 ms, restoring a keyframe 50)."""
+(replaying a publication of a 155-node tree costs about 0.5-1 ms, restoring a keyframe 6)."""
 US = 1e6
 
 
@@ -132,8 +132,7 @@ class LogIndex:
 
     def keyframe_before(self, publication: int) -> TreeKeyframe | None:
         """The newest keyframe taken at or before publication index ``publication``."""
-        numbers = [keyframe.publication for keyframe in self.keyframes]
-        position = bisect.bisect_right(numbers, publication)
+        position = bisect.bisect_right(self.keyframes, publication, key=lambda k: k.publication)
         return self.keyframes[position - 1] if position else None
 
 
