@@ -77,6 +77,7 @@ def lcm_sources() -> dict[str, str]:
             "last_modified_t modified[modified_length];",
             "int64_t manual_step_requests;    // how many manual steps this sender has requested",
             "int64_t failure_reset_requests;  // how many failure resets this sender has requested",
+            "int64_t stop_requests;           // how many stops this sender has requested",
         ],
         "The root's execution fields.",
     )

@@ -61,6 +61,7 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     control.modified_length, control.modified = len(records), records
     control.manual_step_requests = snapshot.manual_step_requests
     control.failure_reset_requests = snapshot.failure_reset_requests
+    control.stop_requests = snapshot.stop_requests
     message.execution_control = control
     headers = snapshot.headers
     message.all_headers = snapshot.all_headers
@@ -197,6 +198,7 @@ def decode(data: bytes) -> TreeSnapshot:
         execution=_decode_control(message.execution_control),
         manual_step_requests=message.execution_control.manual_step_requests,
         failure_reset_requests=message.execution_control.failure_reset_requests,
+        stop_requests=message.execution_control.stop_requests,
         all_headers=message.all_headers,
         headers=headers,
         payloads=_decode_payloads(message, headers),

@@ -227,6 +227,10 @@ class TreeReplica:
         """Ask the robot to clear every failure flag."""
         self.control.failure_reset.request()
 
+    def request_stop(self) -> None:
+        """Ask the robot to stop every executing leaf and pause (automatic execution off)."""
+        self.control.stop.request()
+
     def _tree(self) -> BehaviorTree:
         if self.tree is None:
             raise BehaviorTreeError("this replica has no tree yet; load one or wait for the robot")
@@ -381,6 +385,7 @@ class TreeReplica:
         if self.role is ReplicaRole.ROBOT:
             self.control.manual_step.receive(snapshot.sender_id, snapshot.manual_step_requests)
             self.control.failure_reset.receive(snapshot.sender_id, snapshot.failure_reset_requests)
+            self.control.stop.receive(snapshot.sender_id, snapshot.stop_requests)
         if snapshot.root_modified > self.root_modified:
             self.root_id, self.root_modified = snapshot.root_id, snapshot.root_modified
             self._topology_dirty = True
@@ -581,6 +586,7 @@ class TreeReplica:
             },
             manual_step_requests=self.control.manual_step.requested,
             failure_reset_requests=self.control.failure_reset.requested,
+            stop_requests=self.control.stop.requested,
             all_headers=all_headers,
             headers=headers,
             payloads=payloads,

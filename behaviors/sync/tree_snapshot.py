@@ -58,6 +58,7 @@ class TreeSnapshot:
         execution: JSON name -> (value, record) of each execution control field.
         manual_step_requests: how many manual steps the sender has requested.
         failure_reset_requests: how many failure resets the sender has requested.
+        stop_requests: how many execution stops the sender has requested.
         all_headers: whether ``headers`` has every node of the sender (sent every second and
             when a peer joins) or only the nodes whose header changed since the last tick.
         headers: the sender's nodes (all of them or the changed ones), depth first.
@@ -75,6 +76,7 @@ class TreeSnapshot:
     execution: dict[str, tuple[Any, LastModified]]
     manual_step_requests: int = 0
     failure_reset_requests: int = 0
+    stop_requests: int = 0
     all_headers: bool = True
     headers: list[NodeHeader] = field(default_factory=list)
     payloads: dict[int, NodePayload] = field(default_factory=dict)

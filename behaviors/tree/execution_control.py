@@ -14,6 +14,8 @@ class ExecutionControl(FieldHolder):
     Attributes:
         manual_step: request to start the next leaf while automatic execution is off.
         failure_reset: request to clear every failure flag.
+        stop: request to stop every executing leaf and pause: each gets ``stop``, automatic
+            execution turns off and the next index goes back to the first leaf stopped.
     """
 
     automatic_execution = FieldSpec(
@@ -39,3 +41,4 @@ class ExecutionControl(FieldHolder):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
         self.manual_step = Notification()
         self.failure_reset = Notification()
+        self.stop = Notification()

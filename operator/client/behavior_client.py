@@ -9,6 +9,7 @@ from typing import Any
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.link.message_signer import MessageSigner
+from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.sync.replica_link import ReplicaLink
@@ -40,6 +41,7 @@ class BehaviorClient:
         self.robot_headers: dict[int, NodeHeader] = {}
         self.robot_payloads: dict[int, NodePayload] = {}
         self.robot_tombstones: set[int] = set()
+        self.heard_all_headers = False
         self.link.snapshot_listeners.append(self._on_snapshot)
 
     def _on_snapshot(self, snapshot: TreeSnapshot) -> None:
@@ -49,14 +51,20 @@ class BehaviorClient:
             self.robot_snapshot = snapshot
             if snapshot.all_headers:
                 self.robot_headers = {}
+                self.heard_all_headers = True
             self.robot_headers.update((header.node_id, header) for header in snapshot.headers)
             self.robot_payloads.update(snapshot.payloads)
             self.robot_tombstones.update(snapshot.tombstones)
 
     def synced(self) -> bool:
-        """Whether the robot's tree and status are here in full."""
+        """Whether the robot's tree and status are here in full.
+
+        Only a snapshot with all the robot's headers shows the whole tree: one of only the
+        changed nodes (a status change) builds a tree of just those until the next full one.
+        """
         return (
-            self.robot_snapshot is not None
+            self.heard_all_headers
+            and self.robot_snapshot is not None
             and self.replica.tree is not None
             and self.replica.robot_id == self.robot_snapshot.sender_id
             and not self.replica.waiting_for_data
@@ -65,6 +73,18 @@ class BehaviorClient:
     def wait_for_robot(self, timeout_s: float) -> bool:
         """Tick until the robot's tree is mirrored here; False on timeout."""
         return self.loop.run_until(self.synced, timeout_s)
+
+    def heard_by_robot(self) -> bool:
+        """Whether the robot has answered a clock ping sent after this replica's first snapshot.
+
+        The robot handles what it hears in order, so it has then heard this replica too, and
+        counts its one-shot requests from there: a request in the first snapshot the robot
+        hears from a replica is taken for one made to an earlier robot, and not applied.
+        The first ping goes out just before the first snapshot, so a second answered ping
+        is the proof.
+        """
+        pinger = self.link.pinger
+        return pinger is not None and pinger.estimator.sample_count >= 2
 
     def find(self, path: str) -> NodeState:
         """A node by path (``/`` then names below the root joined by ``/``)."""
@@ -116,6 +136,31 @@ class BehaviorClient:
         """Make a loaded tree the whole tree; returns a check that the robot runs it."""
         root_id = self.replica.replace_root(definition).id
         return lambda: self.robot_snapshot is not None and self.robot_snapshot.root_id == root_id
+
+    def stop(self) -> Callable[[], bool]:
+        """Ask the robot to stop every executing leaf and pause.
+
+        Returns:
+            A check that is true once the robot shows it: its own newer record of automatic
+            execution, off, and no leaf executing.
+        """
+        before = self.replica.control.modified("automaticExecution")
+        self.replica.request_stop()
+        return lambda: self._robot_stopped(before)
+
+    def _robot_stopped(self, before: LastModified) -> bool:
+        snapshot, tree = self.robot_snapshot, self.replica.tree
+        if snapshot is None or tree is None:
+            return False
+        automatic, record = snapshot.execution["automaticExecution"]
+        return (
+            record > before
+            and record.writer_id == snapshot.sender_id
+            and not automatic
+            and not any(
+                isinstance(leaf, ActionNodeState) and leaf.is_executing for leaf in tree.leaves()
+            )
+        )
 
     def _robot_field_record(self, node_id: int, json_name: str) -> LastModified:
         payload = self.robot_payloads.get(node_id)

@@ -1,4 +1,4 @@
-"""``bin/behavior-client``: a headless operator replica to show, edit and watch the tree."""
+"""``bin/behavior-client``: a headless operator replica to show, edit, stop and watch the tree."""
 
 from __future__ import annotations
 
@@ -107,6 +107,20 @@ def run(args: argparse.Namespace, client: BehaviorClient) -> int:
         return _confirm(
             client, check, f"moved {args.node_path} under {args.parent_path}", timeout_s
         )
+    if args.command == "stop":
+        if not client.loop.run_until(client.heard_by_robot, timeout_s):
+            print(
+                f"behavior-client: the robot did not answer this client within {timeout_s:g} s; "
+                "nothing was sent",
+                file=sys.stderr,
+            )
+            return 1
+        status = _confirm(client, client.stop(), "stopped execution", timeout_s)
+        if status == 0 and client.replica.tree is not None:
+            logs = client.replica.tree.root.recent_log_messages
+            if logs:
+                print(f"robot: {logs[-1]['message']}")
+        return status
     if args.command == "load":
         definition = BehaviorFileLoader(BehaviorLibrary(args.library)).load(args.file).root
         if args.under is None:
@@ -168,6 +182,11 @@ def parser() -> argparse.ArgumentParser:
         type=int,
         metavar="INDEX",
         help="position among the new parent's children, counted before the move",
+    )
+    commands.add_parser(
+        "stop",
+        help="stop every executing leaf (each cancels what it commanded) and pause: automatic "
+        "execution off, the next leaf the first one stopped",
     )
     command = commands.add_parser("load", help="replace the tree with a file, or add it")
     command.add_argument("file", metavar="FILE", help="library name or path")

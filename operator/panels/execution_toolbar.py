@@ -1,4 +1,4 @@
-"""The execution toolbar: automatic on/off, step, set next, failure reset, concurrency, preview."""
+"""The execution toolbar: automatic on/off, step, stop, set next, failure reset, the toggles."""
 
 from __future__ import annotations
 
@@ -35,6 +35,12 @@ class ExecutionToolbar(Panel):
                 )
             dpg.add_button(label="Manually", tag="exec-step", callback=self._manual_step)
             dpg.add_button(label="Reset failures", callback=self._reset_failures)
+            dpg.add_button(label="Stop", tag="exec-stop", callback=self._stop)
+            with dpg.tooltip("exec-stop"):
+                dpg.add_text(
+                    "stop every executing leaf (a walk after its current step, a hand where it "
+                    "is) and pause on the first one stopped"
+                )
         with dpg.group(horizontal=True):
             for name, label in TOGGLES[1:]:
                 dpg.add_checkbox(
@@ -97,6 +103,9 @@ class ExecutionToolbar(Panel):
 
     def _manual_step(self) -> None:
         self.ui.act(self.ui.client.replica.request_manual_step, "manual step requested")
+
+    def _stop(self) -> None:
+        self.ui.act(self.ui.client.replica.request_stop, "stop requested")
 
     def _reset_failures(self) -> None:
         self.ui.act(self.ui.client.replica.request_failure_reset, "failure reset requested")

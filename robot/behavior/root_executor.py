@@ -22,6 +22,9 @@ from robot.behavior.node_executor import NodeExecutor
 
 LOG = logging.getLogger(__name__)
 
+OPERATOR_STOP_REASON = "by the operator"
+"""Why a leaf stopped by the operator's stop request stopped, in its log and its parent's."""
+
 
 @dataclass(frozen=True)
 class _FallbackSpan:
@@ -59,7 +62,12 @@ class RootExecutor:
     - An exception inside an executor fails that node with its message in the node's log.
     - A running leaf that is interrupted gets ``stop(reason)``, which cancels what it
       commanded, and its log and its nearest remaining ancestor's log say why: its node was
-      deleted, or a goto or a goto request (AI2R) moved execution elsewhere while it ran.
+      deleted, a goto or a goto request (AI2R) moved execution elsewhere while it ran, or the
+      operator stopped execution.
+    - An operator's stop request (``ExecutionControl.stop``) stops every executing leaf and
+      pauses: automatic execution turns off and the index goes back to the first leaf
+      stopped, so that turning automatic execution on again (or a manual step) runs it again.
+      The root's log says what was stopped.
 
     Attributes:
         events: ("started" | "succeeded" | "failed" | "stopped", leaf) in the order they
@@ -192,6 +200,8 @@ class RootExecutor:
             for leaf in self.leaves:
                 leaf.has_failed = False
             self._try_failed.clear()
+        while self.control.stop.take():
+            self._take_stop_request(context)
         context.next_leaf = (
             self.leaves[self.next_index] if self.next_index < len(self.leaves) else None
         )
@@ -383,6 +393,29 @@ class RootExecutor:
         self._set_next_index(self._first_leaf_at_or_after(target))
         if not self.control.automatic_execution:
             self.control.automatic_execution = True
+
+    def _take_stop_request(self, context: ExecutionContext) -> None:
+        """The operator's stop: every executing leaf stops and execution pauses.
+
+        Automatic execution is written off even when it already is, so that the robot's newer
+        record of it shows every replica that the request was taken.
+        """
+        order = sorted(self._index_of[leaf_id] for leaf_id in self.executing)
+        stopped = [self.leaves[index] for index in order]
+        self._stop_all_but(None, context, OPERATOR_STOP_REASON)
+        self.control.automatic_execution = False
+        root = self.tree.root
+        if not stopped:
+            root.log("INFO", "the operator stopped execution: nothing was executing", context.now_s)
+            return
+        self._set_next_index(self._index_of[stopped[0].id])
+        names = ", ".join(f"'{leaf.name}'" for leaf in stopped)
+        root.log(
+            "WARN",
+            f"the operator stopped execution: stopped {names}; next is '{stopped[0].name}'",
+            context.now_s,
+        )
+        LOG.info("the operator stopped execution: stopped %s", names)
 
     def _survivor(self, node_id: int, alive: set[int]) -> NodeState | None:
         """The nearest ancestor of a (deleted) node that is still in the tree."""

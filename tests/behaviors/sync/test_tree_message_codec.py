@@ -40,7 +40,11 @@ def snapshot_content(snapshot: TreeSnapshot) -> dict[str, Any]:
         "utime": snapshot.utime,
         "root": (snapshot.root_id, snapshot.root_modified),
         "execution": snapshot.execution,
-        "requests": (snapshot.manual_step_requests, snapshot.failure_reset_requests),
+        "requests": (
+            snapshot.manual_step_requests,
+            snapshot.failure_reset_requests,
+            snapshot.stop_requests,
+        ),
         "all_headers": snapshot.all_headers,
         "headers": snapshot.headers,
         "tombstones": snapshot.tombstones,
@@ -64,6 +68,8 @@ def make_robot() -> TreeReplica:
     leaf.log("ERROR", "grip lost", 49.5)
     robot.set_execution("nextExecutionIndex", 2)
     robot.control.manual_step.request()
+    robot.control.stop.request()
+    robot.control.stop.request()
     leaves = robot.tree.leaves()
     robot.remove(leaves[-1].id)  # a tombstone
     robot.move(leaves[2].id, robot.root_id, 0)  # a location with a previous parent

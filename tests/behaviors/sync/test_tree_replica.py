@@ -427,6 +427,18 @@ def test_failure_reset_requests_are_applied_once(trio) -> None:
     assert not the_robot.control.failure_reset.take()
 
 
+def test_stop_requests_are_applied_once(trio) -> None:
+    cluster, the_robot, a, b = trio
+
+    a.request_stop()
+    b.request_stop()
+    cluster.round(4)
+
+    assert [the_robot.control.stop.take() for _ in range(3)] == [True, True, False]
+    cluster.round(4)
+    assert not the_robot.control.stop.take()
+
+
 def test_robot_keeps_its_tree_and_status_when_operators_vanish(trio) -> None:
     cluster, the_robot, a, b = trio
     leaf = the_robot.node(by_name(the_robot, "p2"))

@@ -239,6 +239,10 @@ def insert_delete_toolbar(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None
     run_until(app, lambda: app.state()["ExecutionToolbar"]["automaticExecution"] is True, robot)
     assert app.state()["ExecutionToolbar"]["manual_step_enabled"] is False
 
+    dpg.get_item_callback("exec-stop")()  # the Stop button: a one-shot request to the robot
+    run_until(app, lambda: robot.replica.control.stop.pending == 1, robot)
+    assert robot.replica.control.stop.take() and not robot.replica.control.stop.take()
+
 
 def test_reset_layout_puts_the_default_back_and_restarts(display: str, tmp_path: Path) -> None:
     run_scenario(__file__, "layouts", tmp_path)

@@ -442,3 +442,58 @@ def test_an_ai2r_goto_request_stops_the_running_leaves() -> None:
     runner.tick()
     assert _log(runner.leaf("a"))[-1] == "stopped: skipped: a request went to 'b'"
     assert runner.executing() == {"b"}
+
+
+def test_an_operator_stop_stops_every_executing_leaf_and_pauses_on_the_first() -> None:
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            wait("a", 5.0),
+            node("ActionSequence", "inner", wait("b", 5.0, "Beginning")),
+            wait("c"),
+        )
+    )
+    assert runner.tick(2) == {"a", "b"}
+    a, b = runner.leaf("a"), runner.leaf("b")
+    runner.control.stop.request()
+    runner.tick(3)
+    assert runner.executing() == set()
+    assert ("stopped", a) in runner.executor.events and ("stopped", b) in runner.executor.events
+    assert runner.control.automatic_execution is False
+    assert runner.executor.next_index == 0 and a.is_next_for_execution
+    assert _log(a)[-1] == _log(b)[-1] == "stopped: by the operator"
+    assert _log(b.parent)[-1] == "stopped 'b': by the operator"
+    assert _log(runner.tree.root)[-2:] == [
+        "stopped 'a': by the operator",
+        "the operator stopped execution: stopped 'a', 'b'; next is 'a'",
+    ]
+    assert not a.has_failed and not b.has_failed
+    runner.control.automatic_execution = True  # resuming runs the stopped leaves again
+    runner.run()
+    assert runner.started() == ["a", "b", "a", "b", "c"] and runner.executor.finished
+
+
+def test_an_operator_stop_with_nothing_executing_pauses_and_says_so() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a")), automatic=False)
+    runner.tick()
+    before = runner.control.modified("automaticExecution")
+    runner.control.stop.request()
+    runner.tick()
+    # written again although it was off, so every replica sees the stop was taken
+    assert runner.control.modified("automaticExecution") > before
+    assert runner.control.automatic_execution is False
+    assert _log(runner.tree.root)[-1] == "the operator stopped execution: nothing was executing"
+    runner.tick(3)
+    assert runner.started() == []
+
+
+def test_an_operator_stop_cancels_what_a_leaf_commanded() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a", 5.0)))
+    runner.tick()
+    cancelled: list[float] = []
+    executor = runner.executor.executors[runner.leaf("a").id]
+    executor.cancel = lambda context: cancelled.append(context.now_s)  # type: ignore[method-assign]
+    runner.control.stop.request()
+    runner.tick()
+    assert len(cancelled) == 1 and runner.executing() == set()

@@ -1,10 +1,13 @@
-"""Deleting running walk and arm nodes with bin/behavior-client stops them on both robots.
+"""Deleting running walk and arm nodes with bin/behavior-client, or stopping execution with
+``bin/behavior-client stop``, stops them on both robots.
 
 The whole stack runs as separate processes over loopback multicast: the kinematic robot, or
 the lockstep sim, estimator and whole-body controller, with bin/behavior running a tree whose
-walk and arm move at once. Once both move, the client deletes both nodes; the walk must end
-after at most the step in progress and the arm hold where it is (on the dynamic robot by the
-simulator's ground truth), and the robot's log and the tree's root log must say why.
+walk and arm move at once. The client talks to it signed, over the operator link. Once both
+move, the client deletes both nodes, or stops execution; the walk must end after at most the
+step in progress and the arm hold where it is (on the dynamic robot by the simulator's ground
+truth), and the robot's log and the tree's root log must say why. A stop also pauses:
+automatic execution off, the walk next.
 """
 
 from __future__ import annotations
@@ -202,9 +205,10 @@ def _start_robot(stack: Stack, robot: str) -> None:
     stack.wait_for("ground truth", lambda: stack.truth is not None, "sim")
 
 
+@pytest.mark.parametrize("interrupt", ["delete", "stop"])
 @pytest.mark.parametrize("robot", ["kinematic", "dynamic"])
-def test_deleting_a_running_walk_and_arm_stops_both_motions(
-    stack: Stack, tmp_path: Path, robot: str
+def test_deleting_or_stopping_a_running_walk_and_arm_stops_both_motions(
+    stack: Stack, tmp_path: Path, robot: str, interrupt: str
 ) -> None:
     _start_robot(stack, robot)
     stack.start("behavior", "robot.behavior.behavior_command", str(tree_file(tmp_path)))
@@ -231,10 +235,17 @@ def test_deleting_a_running_walk_and_arm_stops_both_motions(
     )
     # its first view of the tree is the baseline it prints changes against
     stack.wait_for("the watcher's tree", lambda: "execution:" in stack.output("watch"), "watch")
+    reason = "deleted from the tree" if interrupt == "delete" else "by the operator"
     try:
-        for name in (WALK_NAME, ARM_NAME):
-            deleted = stack.client("--timeout", "60", "delete", f"/{name}")
-            assert deleted.returncode == 0, deleted.stdout + deleted.stderr
+        if interrupt == "delete":
+            for name in (WALK_NAME, ARM_NAME):
+                deleted = stack.client("--timeout", "60", "delete", f"/{name}")
+                assert deleted.returncode == 0, deleted.stdout + deleted.stderr
+        else:
+            stopped = stack.client("--timeout", "60", "stop")
+            assert stopped.returncode == 0, stopped.stdout + stopped.stderr
+            assert "stopped execution: the robot shows it" in stopped.stdout
+            assert f"stopped '{WALK_NAME}', '{ARM_NAME}'; next is '{WALK_NAME}'" in stopped.stdout
         done_at_delete = len(stack.completed)
         stack.wait_for(
             "walking to end",
@@ -270,9 +281,16 @@ def test_deleting_a_running_walk_and_arm_stops_both_motions(
             lambda: all(f"stopped '{n}'" in stack.output("watch") for n in (WALK_NAME, ARM_NAME)),
             "watch",
         )
+        if interrupt == "stop":  # paused on the walk; the nodes are still there
+            shown = stack.client("--timeout", "60", "show")
+            assert shown.returncode == 0, shown.stdout + shown.stderr
+            assert "execution: automaticExecution false," in shown.stdout, shown.stdout
+            assert "[executing]" not in shown.stdout, shown.stdout
+            walk_lines = [line for line in shown.stdout.splitlines() if WALK_NAME in line]
+            assert walk_lines and "[next]" in walk_lines[0], shown.stdout
     finally:
         watched = stack.output("watch")
     robot_log = stack.output("behavior")
     for name in (WALK_NAME, ARM_NAME):
-        assert f"stopped '{name}': deleted from the tree" in robot_log, robot_log[-3000:]
-        assert f"stopped '{name}': deleted from the tree" in watched, watched[-3000:]
+        assert f"stopped '{name}': {reason}" in robot_log, robot_log[-3000:]
+        assert f"stopped '{name}': {reason}" in watched, watched[-3000:]

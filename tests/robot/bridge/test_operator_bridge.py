@@ -116,6 +116,31 @@ def test_an_operator_without_the_key_changes_nothing_and_is_told_why(
     assert not client.link.accepted_by_robot()
 
 
+def test_a_keyed_operator_stops_execution_and_an_unkeyed_one_cannot(setup: Setup) -> None:
+    keyed, unkeyed = setup.client(KEY), setup.client(None)
+    setup.tick(10)
+    keyed.set_field("/", "automaticExecution", True)
+    tree = setup.host.replica.tree
+    assert tree is not None
+    setup.tick(20)
+    running = [leaf for leaf in tree.leaves() if leaf.is_executing]
+    assert running and keyed.heard_by_robot() and not unkeyed.heard_by_robot()
+
+    unkeyed.stop()
+    setup.tick(20)
+    assert [leaf for leaf in tree.leaves() if leaf.is_executing] == running
+
+    shown = keyed.stop()
+    setup.tick(10)
+    assert shown()
+    assert not any(leaf.is_executing for leaf in tree.leaves())
+    assert setup.host.replica.control.automatic_execution is False
+    # (with no robot state here, holding the neck then fails, saying so)
+    assert "stopped: by the operator" in [m["message"] for m in running[0].recent_log_messages]
+    root_log = keyed.replica.tree.root.recent_log_messages  # mirrored on the operator
+    assert root_log[-1]["message"].startswith("the operator stopped execution: stopped")
+
+
 def test_replayed_and_tampered_messages_are_refused(setup: Setup) -> None:
     client = setup.client(KEY)
     captured: list[tuple[str, bytes]] = []
