@@ -49,13 +49,16 @@ from robot.command_api.command_parsing import (
     trajectory_frame,
     whole_body_command,
 )
+from robot.command_api.hand_motion_durations import (
+    gripper_trajectory_duration_s,
+    hand_trajectory_duration_s,
+)
 from robot.command_api.lcm_conversions import (
     check_finite,
     rotation_from_quaternion,
     se3_from_pose,
 )
 from robot.command_api.trajectories import (
-    MINIMUM_JERK_PEAK_SPEED_RATIO,
     JointTrajectory,
     PoseTrajectory,
     Segment,
@@ -362,12 +365,7 @@ class BodyPartIntake:
             duration_s = float(np.max(np.abs(target - start) / speeds))
         else:
             target = np.clip(command.positions, lower, upper)
-            speeds = np.where(
-                np.abs(velocities) > 0.0, np.abs(velocities), self.limits.hand_speed_rad_per_s
-            )
-            duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
-                np.max(np.abs(target - start) / speeds)
-            )
+            duration_s = hand_trajectory_duration_s(start, target, velocities, self.limits)
         trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
         self.joint_queues["left_hand"].override(
             Segment(
@@ -382,9 +380,7 @@ class BodyPartIntake:
         target = gripper_slides(message, self.description)
         indices = list(self.description.joint_indices("right_gripper"))
         start = self.joints[indices]
-        duration_s = MINIMUM_JERK_PEAK_SPEED_RATIO * float(
-            2.0 * np.max(np.abs(target - start)) / self.limits.gripper_speed_m_per_s
-        )
+        duration_s = gripper_trajectory_duration_s(start, target, self.limits)
         trajectory = JointTrajectory(self.now_s, start, (duration_s,), target[np.newaxis, :])
         self.joint_queues["right_gripper"].override(
             Segment(

@@ -24,6 +24,10 @@ from robot.behavior.motion.trajectory_tracking import (
     require_finite,
     robot_description,
 )
+from robot.command_api.hand_motion_durations import (
+    expected_duration_s,
+    hand_trajectory_duration_s,
+)
 
 GRIPS_RAD: Mapping[str, tuple[float, ...]] = MappingProxyType(
     {
@@ -36,8 +40,6 @@ GRIPS_RAD: Mapping[str, tuple[float, ...]] = MappingProxyType(
 )
 """Grip presets: index, middle, ring, pinky, thumb flexor, thumb rotator [rad]."""
 
-MIN_DURATION_S = 0.5
-"""The shortest expected time of a hand motion (actuator acceleration and settling)."""
 STALL_TIME_S = 1.0
 """Without this long of progress the fingers wiggle, when the node asks for it."""
 STALL_MOTION_RAD = math.radians(1.0)
@@ -51,7 +53,9 @@ WIGGLE_OPEN_S = 0.3
 class AbilityHandActionExecutor(ActionExecutor[AbilityHandActionState]):
     """Drives the six actuators of the dexterous hand to a grip preset or to joint targets.
 
-    Targets outside the joint limits and non-positive speeds are refused. Completion: WAIT after
+    Targets outside the joint limits and non-positive speeds are refused. It expects the motion
+    to take what the robots' hand trajectory takes (``robot.command_api.hand_motion_durations``).
+    Completion: WAIT after
     ``waitDuration``; TOLERANCE when every measured joint is within ``toleranceInDegrees``;
     CUMULATIVE_MOTION when the joints have travelled ``cumulativeMotionInDegrees`` in total.
     With ``wiggleOnStall``, a hand that has made no progress for 1 s opens a little and closes
@@ -160,10 +164,11 @@ class AbilityHandActionExecutor(ActionExecutor[AbilityHandActionState]):
         if measured is None:  # not measured yet: assume a full stroke
             description = robot_description()
             indices = list(description.joint_indices(self.group))
-            distance_rad = description.position_upper[indices] - description.position_lower[indices]
-        else:
-            distance_rad = np.abs(self.targets_rad - measured)
-        return max(MIN_DURATION_S, float(np.max(distance_rad / self.velocities_rad_s)))
+            lower, upper = description.position_lower[indices], description.position_upper[indices]
+            measured = np.where(self.targets_rad - lower > upper - self.targets_rad, lower, upper)
+        return expected_duration_s(
+            hand_trajectory_duration_s(measured, self.targets_rad, self.velocities_rad_s)
+        )
 
     def _track(self, measured: FloatArray, now_s: float) -> None:
         self.state.joint_error = math.degrees(float(np.max(np.abs(self.targets_rad - measured))))

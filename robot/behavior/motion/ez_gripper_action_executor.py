@@ -14,18 +14,20 @@ from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.trajectory_tracking import (
+    FloatArray,
     MotionCommandError,
     TaskTracker,
     require_finite,
     robot_description,
 )
+from robot.command_api.command_parsing import gripper_slides
+from robot.command_api.hand_motion_durations import (
+    expected_duration_s,
+    gripper_trajectory_duration_s,
+)
 
 APERTURE_TOLERANCE_M = 0.005
 """The gripper is done when its measured aperture is this close to the target."""
-EXPECTED_SPEED_M_PER_S = 0.05
-"""Aperture change per second the expected duration assumes."""
-MIN_DURATION_S = 0.5
-"""The shortest expected time of a gripper motion."""
 SETTLED_WINDOW_S = 0.2
 """Once the controller's trajectory has ended, the fingers must have moved less than"""
 SETTLED_MOTION_M = 0.001
@@ -36,10 +38,11 @@ class EZGripperActionExecutor(ActionExecutor[EZGripperActionState]):
     """Opens or closes the parallel gripper to an aperture, stopping at a force limit.
 
     The aperture is the sum of the two finger slides; a target beyond the fingers' stroke is
-    refused. Done when the measured aperture is within 5 mm of the target, or when the gripper
-    task (``right_gripper``) reports our command at progress 1 and the fingers have settled
-    (moved under 1 mm in 0.2 s: stopped on what they hold); a command of another node on that
-    task fails this one.
+    refused. It expects the motion to take what the robots' gripper trajectory takes
+    (``robot.command_api.hand_motion_durations``). Done when the measured aperture is within
+    5 mm of the target, or when the gripper task (``right_gripper``) reports our command at
+    progress 1 and the fingers have settled (moved under 1 mm in 0.2 s: stopped on what they
+    hold); a command of another node on that task fails this one.
     """
 
     def __init__(self, state: EZGripperActionState) -> None:
@@ -73,16 +76,21 @@ class EZGripperActionExecutor(ActionExecutor[EZGripperActionState]):
             )
         self.aperture_m = float(aperture_m)
         self.samples = []
-        measured_m = self._measured_m(context)
-        distance_m = stroke_m if measured_m is None else abs(self.aperture_m - measured_m)
-        self.state.nominal_execution_duration = max(
-            MIN_DURATION_S, distance_m / EXPECTED_SPEED_M_PER_S
-        )
         message = gripper_command_t()
         message.side = gripper_command_t.LEFT if side == "LEFT" else gripper_command_t.RIGHT
         message.aperture = self.aperture_m
         message.force_limit = float(force_limit_n)
         self.message = message
+        measured = self._measured_slides(context)
+        if measured is None:  # not measured yet: assume a full stroke
+            measured = np.where(
+                message.aperture > 0.5 * stroke_m,
+                description.position_lower[indices],
+                description.position_upper[indices],
+            )
+        self.state.nominal_execution_duration = expected_duration_s(
+            gripper_trajectory_duration_s(measured, gripper_slides(message, description))
+        )
         command_id = context.command(channels.CONTROLLER_GRIPPER_COMMAND, message)
         self.tracker = TaskTracker(
             self.group,
@@ -112,11 +120,14 @@ class EZGripperActionExecutor(ActionExecutor[EZGripperActionState]):
             return ActionOutcome.SUCCEEDED
         return ActionOutcome.RUNNING
 
-    def _measured_m(self, context: ExecutionContext) -> float | None:
+    def _measured_slides(self, context: ExecutionContext) -> FloatArray | None:
         names = robot_description().joint_group(self.group)
         if not all(name in context.joint_positions for name in names):
             return None
-        slides_m = require_finite(
+        return require_finite(
             (context.joint_positions[name] for name in names), f"measured {self.group} joints"
         )
-        return float(np.sum(slides_m))
+
+    def _measured_m(self, context: ExecutionContext) -> float | None:
+        slides_m = self._measured_slides(context)
+        return None if slides_m is None else float(np.sum(slides_m))

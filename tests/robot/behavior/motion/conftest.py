@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import Any
 
 import numpy as np
@@ -15,6 +15,9 @@ from lcmtypes import task_tracking_t
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
+from robot.command_api.body_part_intake import BodyPartIntake
+from robot.model import load_robot_description
+from robot.state.robot_frames import RobotFrames
 
 TICK_S = 0.1
 
@@ -78,3 +81,30 @@ def tick() -> Callable[..., list[ActionOutcome]]:
         return outcomes
 
     return run
+
+
+def standing_intake() -> BodyPartIntake:
+    """Both robots' body-part intake with the robot standing still at t = 0."""
+    description = load_robot_description()
+    frames = RobotFrames(description)
+    standing = np.array(description.standing_posture, dtype=float)
+    pelvis = pin.SE3(np.eye(3), np.array([0.0, 0.0, description.standing_pelvis_height_m]))
+    poses = frames.poses_in_world(pelvis, standing)
+    intake = BodyPartIntake(description, poses["MidFeetZUp"].actInv(pelvis))
+    intake.observe(0.0, standing, poses)
+    return intake
+
+
+def measure_standing(context: ExecutionContext, joint_names: Iterable[str]) -> None:
+    """The joints measured where the standing robot holds them."""
+    description = load_robot_description()
+    standing = dict(zip(description.joint_names, description.standing_posture, strict=True))
+    context.joint_positions.update({name: standing[name] for name in joint_names})
+
+
+def robot_trajectory_duration_s(kind: str, group: str, message: Any) -> float:
+    """How long the trajectory is that a command gives a standing robot's joint group [s]."""
+    intake = standing_intake()
+    intake.handle(kind, message, walking=False)
+    trajectory = intake.joint_queues[group].segments[-1].trajectory
+    return trajectory.end_time_s - trajectory.start_time_s

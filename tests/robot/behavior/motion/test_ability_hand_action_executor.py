@@ -14,6 +14,9 @@ from lcmtypes import channels, dexterous_hand_command_t
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.motion.ability_hand_action_executor import GRIPS_RAD, AbilityHandActionExecutor
 from robot.behavior.motion.trajectory_tracking import MotionCommandError, robot_description
+from robot.command_api.hand_motion_durations import MIN_EXPECTED_DURATION_S
+from robot.command_api.trajectories import MINIMUM_JERK_PEAK_SPEED_RATIO
+from tests.robot.behavior.motion.conftest import measure_standing, robot_trajectory_duration_s
 
 RUNNING, SUCCEEDED, FAILED = ActionOutcome.RUNNING, ActionOutcome.SUCCEEDED, ActionOutcome.FAILED
 HAND_JOINTS = robot_description().joint_group("left_hand")
@@ -38,8 +41,19 @@ def test_preset_sends_six_position_targets_with_speeds_in_radians(context) -> No
     assert message.mode == dexterous_hand_command_t.MODE_POSITION
     assert message.positions == pytest.approx(GRIPS_RAD["CLOSE"])
     assert message.velocities == pytest.approx([math.radians(90.0)] * 6)
-    # the farthest actuator travels 1.5 rad at 90 deg/s
-    assert executor.state.nominal_execution_duration == pytest.approx(1.5 / math.radians(90.0))
+    # the farthest actuator travels 1.5 rad, peaking at 90 deg/s on a minimum-jerk profile
+    assert executor.state.nominal_execution_duration == pytest.approx(
+        MINIMUM_JERK_PEAK_SPEED_RATIO * 1.5 / math.radians(90.0)
+    )
+
+
+def test_expects_what_the_robots_hand_trajectory_takes(context) -> None:
+    measure_standing(context, HAND_JOINTS)
+    executor = hand(grip="PINCH", joint_velocities_in_degrees_per_second=(60.0,) * 6)
+    executor.start(context)
+    duration_s = robot_trajectory_duration_s("hand", "left_hand", context.outbox[0][1])
+    assert duration_s > MIN_EXPECTED_DURATION_S
+    assert executor.state.nominal_execution_duration == pytest.approx(duration_s)
 
 
 def test_joint_targets_are_converted_and_limits_refused(context) -> None:

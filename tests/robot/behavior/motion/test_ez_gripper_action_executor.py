@@ -13,6 +13,10 @@ from lcmtypes import channels, gripper_command_t
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.motion.ez_gripper_action_executor import EZGripperActionExecutor
 from robot.behavior.motion.trajectory_tracking import MotionCommandError
+from robot.command_api.command_limits import COMMAND_LIMITS
+from robot.command_api.hand_motion_durations import MIN_EXPECTED_DURATION_S
+from robot.command_api.trajectories import MINIMUM_JERK_PEAK_SPEED_RATIO
+from tests.robot.behavior.motion.conftest import measure_standing, robot_trajectory_duration_s
 
 RUNNING, SUCCEEDED, FAILED = ActionOutcome.RUNNING, ActionOutcome.SUCCEEDED, ActionOutcome.FAILED
 FINGERS = ("right_gripper_left_finger", "right_gripper_right_finger")
@@ -35,7 +39,25 @@ def test_sends_aperture_and_force_limit(context) -> None:
     assert channel == channels.CONTROLLER_GRIPPER_COMMAND
     assert message.side == gripper_command_t.RIGHT
     assert (message.aperture, message.force_limit) == (0.02, 25.0)
-    assert executor.state.nominal_execution_duration == pytest.approx(0.06 / 0.05)
+    # both slides close 4 cm, on the robots' minimum-jerk profile at the gripper's speed
+    expected_s = MINIMUM_JERK_PEAK_SPEED_RATIO * 0.08 / COMMAND_LIMITS.gripper_speed_m_per_s
+    assert executor.state.nominal_execution_duration == pytest.approx(expected_s)
+
+
+def test_expects_what_the_robots_gripper_trajectory_takes(context) -> None:
+    measure_standing(context, FINGERS)
+    executor = gripper(aperture=0.07, force_limit=25.0)
+    executor.start(context)
+    duration_s = robot_trajectory_duration_s("gripper", "right_gripper", context.outbox[0][1])
+    assert duration_s > MIN_EXPECTED_DURATION_S
+    assert executor.state.nominal_execution_duration == pytest.approx(duration_s)
+
+
+def test_a_short_motion_is_expected_to_take_the_least_expected_time(context) -> None:
+    measure(context, 0.05)
+    executor = gripper(aperture=0.051)
+    executor.start(context)
+    assert executor.state.nominal_execution_duration == MIN_EXPECTED_DURATION_S
 
 
 def test_succeeds_when_the_task_reports_our_command_done(context, report, tick) -> None:
