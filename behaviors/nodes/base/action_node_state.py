@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from typing import TypeVar
+
 from behaviors.fields.field_spec import StatusSpec
 from behaviors.nodes.base.action_node_definition import ActionNodeDefinition
 from behaviors.nodes.base.common_values import DURATION
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.values.scalar_types import Boolean
 
+ActionDefinitionT = TypeVar("ActionDefinitionT", bound=ActionNodeDefinition)
 
-class ActionNodeState(NodeState):
+
+class ActionNodeState(NodeState[ActionDefinitionT]):
     """Execution status of a leaf. Every field here is written by the robot only."""
 
     definition_type = ActionNodeDefinition

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Generic, TypeVar
 
 from behaviors.fields.field_holder import FieldHolder
 from behaviors.fields.field_spec import StatusSpec
@@ -17,9 +17,16 @@ from behaviors.values.value_error import InvalidValueError
 
 MAX_LOG_MESSAGES = 20
 
+DefinitionT = TypeVar("DefinitionT", bound=NodeDefinition)
 
-class NodeState(FieldHolder):
-    """Runtime state over one definition.
+
+class NodeState(FieldHolder, Generic[DefinitionT]):
+    """Runtime state over one definition, generic in the definition's type.
+
+    A node type's state names its definition type twice: as the type argument, for the type
+    checker (``WaitActionState(ActionNodeState[WaitActionDefinition])``, so that an executor's
+    ``self.state.definition`` is a ``WaitActionDefinition``), and as ``definition_type``,
+    checked when a state is built.
 
     Written by the robot: every ``StatusSpec`` field (here ``isActive`` and the recent log
     messages). Written by either side: the definition's fields. The node id is assigned once, by
@@ -45,7 +52,7 @@ class NodeState(FieldHolder):
     )
 
     def __init__(
-        self, definition: NodeDefinition, node_id: int, role: ReplicaRole = ReplicaRole.ROBOT
+        self, definition: DefinitionT, node_id: int, role: ReplicaRole = ReplicaRole.ROBOT
     ) -> None:
         if not isinstance(definition, self.definition_type):
             raise TypeError(
@@ -53,10 +60,10 @@ class NodeState(FieldHolder):
                 f"not a {type(definition).__name__}"
             )
         super().__init__(definition.stamper, role)
-        self.definition = definition
+        self.definition: DefinitionT = definition
         self.id = node_id
-        self.children: list[NodeState] = []
-        self.parent: NodeState | None = None
+        self.children: list[NodeState[Any]] = []
+        self.parent: NodeState[Any] | None = None
 
     @classmethod
     def lcm_type_name(cls) -> str:
@@ -68,9 +75,9 @@ class NodeState(FieldHolder):
         entry = LOG_MESSAGE.validate({"level": level, "message": message, "timeS": time_s})
         self.recent_log_messages = (*self.recent_log_messages, entry)[-MAX_LOG_MESSAGES:]
 
-    def walk(self) -> Iterator[NodeState]:
+    def walk(self) -> Iterator[NodeState[Any]]:
         """This state and every state below it, depth first."""
-        stack = [self]
+        stack: list[NodeState[Any]] = [self]
         while stack:
             state = stack.pop()
             yield state

@@ -8,7 +8,7 @@ from behaviors.nodes.control.condition_node_definition import ConditionNodeDefin
 from behaviors.values.scalar_types import Choice, Integer
 
 
-class ConditionNodeState(ActionNodeState):
+class ConditionNodeState(ActionNodeState[ConditionNodeDefinition]):
     """Runtime state of a condition: its count and last result, written by the robot."""
 
     definition_type = ConditionNodeDefinition

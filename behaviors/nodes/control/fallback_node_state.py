@@ -8,7 +8,7 @@ from behaviors.nodes.control.fallback_node_definition import FallbackNodeDefinit
 from behaviors.values.scalar_types import Choice
 
 
-class FallbackNodeState(NodeState):
+class FallbackNodeState(NodeState[FallbackNodeDefinition]):
     """Runtime state of a fallback. ``phase`` is written by the robot."""
 
     definition_type = FallbackNodeDefinition

@@ -8,7 +8,7 @@ from behaviors.nodes.base.common_values import ANGLE
 from behaviors.nodes.motion.ability_hand_action_definition import AbilityHandActionDefinition
 
 
-class AbilityHandActionState(ActionNodeState):
+class AbilityHandActionState(ActionNodeState[AbilityHandActionDefinition]):
     """Runtime state of an ability hand action: joint error and travel, written by the robot."""
 
     definition_type = AbilityHandActionDefinition

@@ -9,7 +9,7 @@ from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 
 
-class ArmActionState(PoseTrackingStatus, ActionNodeState):
+class ArmActionState(PoseTrackingStatus, ActionNodeState[ArmActionDefinition]):
     """Runtime state of an arm action: joint and palm tracking errors, written by the robot."""
 
     definition_type = ArmActionDefinition

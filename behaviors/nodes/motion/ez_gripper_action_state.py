@@ -8,7 +8,7 @@ from behaviors.nodes.base.common_values import LENGTH
 from behaviors.nodes.motion.ez_gripper_action_definition import EZGripperActionDefinition
 
 
-class EZGripperActionState(ActionNodeState):
+class EZGripperActionState(ActionNodeState[EZGripperActionDefinition]):
     """Runtime state of a gripper action: the measured aperture, written by the robot."""
 
     definition_type = EZGripperActionDefinition

@@ -7,7 +7,7 @@ from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
 from behaviors.nodes.motion.leg_action_definition import LegActionDefinition
 
 
-class LegActionState(PoseTrackingStatus, ActionNodeState):
+class LegActionState(PoseTrackingStatus, ActionNodeState[LegActionDefinition]):
     """Runtime state of a leg action: foot tracking error, written by the robot."""
 
     definition_type = LegActionDefinition

@@ -8,7 +8,7 @@ from behaviors.nodes.base.common_values import RATIO
 from behaviors.nodes.motion.mimic_action_definition import MimicActionDefinition
 
 
-class MimicActionState(ActionNodeState):
+class MimicActionState(ActionNodeState[MimicActionDefinition]):
     """Runtime state of a mimic action: replay progress, written by the robot."""
 
     definition_type = MimicActionDefinition

@@ -8,7 +8,7 @@ from behaviors.nodes.base.common_values import ANGLE
 from behaviors.nodes.motion.neck_action_definition import NeckActionDefinition
 
 
-class NeckActionState(ActionNodeState):
+class NeckActionState(ActionNodeState[NeckActionDefinition]):
     """Runtime state of a neck action: joint tracking error, written by the robot."""
 
     definition_type = NeckActionDefinition

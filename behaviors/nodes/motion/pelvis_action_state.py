@@ -7,7 +7,7 @@ from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
 from behaviors.nodes.motion.pelvis_action_definition import PelvisActionDefinition
 
 
-class PelvisActionState(PoseTrackingStatus, ActionNodeState):
+class PelvisActionState(PoseTrackingStatus, ActionNodeState[PelvisActionDefinition]):
     """Runtime state of a pelvis action: pelvis tracking error, written by the robot."""
 
     definition_type = PelvisActionDefinition

@@ -7,7 +7,9 @@ from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
 from behaviors.nodes.motion.screw_primitive_action_definition import ScrewPrimitiveActionDefinition
 
 
-class ScrewPrimitiveActionState(PoseTrackingStatus, ActionNodeState):
+class ScrewPrimitiveActionState(
+    PoseTrackingStatus, ActionNodeState[ScrewPrimitiveActionDefinition]
+):
     """Runtime state of a screw primitive: hand tracking error, written by the robot."""
 
     definition_type = ScrewPrimitiveActionDefinition

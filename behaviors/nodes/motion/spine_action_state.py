@@ -7,7 +7,7 @@ from behaviors.nodes.base.pose_tracking_status import PoseTrackingStatus
 from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
 
 
-class SpineActionState(PoseTrackingStatus, ActionNodeState):
+class SpineActionState(PoseTrackingStatus, ActionNodeState[SpineActionDefinition]):
     """Runtime state of a spine action: torso tracking error, written by the robot."""
 
     definition_type = SpineActionDefinition

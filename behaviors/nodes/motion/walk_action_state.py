@@ -9,7 +9,7 @@ from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.values.scalar_types import Integer
 
 
-class WalkActionState(PoseTrackingStatus, ActionNodeState):
+class WalkActionState(PoseTrackingStatus, ActionNodeState[WalkActionDefinition]):
     """Runtime state of a walk: footstep progress and goal error, written by the robot."""
 
     definition_type = WalkActionDefinition

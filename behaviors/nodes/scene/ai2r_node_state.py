@@ -8,7 +8,7 @@ from behaviors.nodes.scene.ai2r_node_definition import AI2RNodeDefinition
 from behaviors.values.scalar_types import Integer, Text
 
 
-class AI2RNodeState(NodeState):
+class AI2RNodeState(NodeState[AI2RNodeDefinition]):
     """Runtime state of an AI2R node: the reasoning module's last request; written by the robot."""
 
     definition_type = AI2RNodeDefinition

@@ -8,7 +8,7 @@ from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinit
 from behaviors.values.scalar_types import Choice, Text
 
 
-class DoorTraversalState(NodeState):
+class DoorTraversalState(NodeState[DoorTraversalDefinition]):
     """Runtime state of a door traversal: the detected door and chosen branch; robot-written."""
 
     definition_type = DoorTraversalDefinition

@@ -8,7 +8,7 @@ from behaviors.nodes.scene.scene_action_definition import SceneActionDefinition
 from behaviors.values.scalar_types import Boolean, Integer
 
 
-class SceneActionState(ActionNodeState):
+class SceneActionState(ActionNodeState[SceneActionDefinition]):
     """Runtime state of a scene action: progress of establishing its object; robot-written."""
 
     definition_type = SceneActionDefinition

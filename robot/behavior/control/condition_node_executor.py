@@ -27,7 +27,6 @@ class ConditionNodeExecutor(ActionExecutor[ConditionNodeState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, ConditionNodeDefinition)
         self.state.count = self.state.count + 1
         self.result = self._evaluate(definition, context)
         self.state.last_result = "SUCCESS" if self.result else "FAILURE"

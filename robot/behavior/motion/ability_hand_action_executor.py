@@ -77,7 +77,6 @@ class AbilityHandActionExecutor(ActionExecutor[AbilityHandActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, AbilityHandActionDefinition)
         self.side = str(definition.side)
         hand_type = robot_description().hand_type(self.side)
         if hand_type != "ABILITY_HAND":
@@ -121,7 +120,6 @@ class AbilityHandActionExecutor(ActionExecutor[AbilityHandActionState]):
 
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
         definition = self.state.definition
-        assert isinstance(definition, AbilityHandActionDefinition)
         assert self.tracker is not None
         other_id = self.tracker.superseded_by(context)
         if other_id is not None:

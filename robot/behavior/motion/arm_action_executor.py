@@ -36,7 +36,6 @@ class ArmActionExecutor(TrackedCommandExecutor[ArmActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, ArmActionDefinition)
         side = str(definition.side)
         group = f"{side.lower()}_arm"
         duration_s = float(definition.trajectory_duration)
@@ -98,5 +97,4 @@ class ArmActionExecutor(TrackedCommandExecutor[ArmActionState]):
 
     def hold_command(self, context: ExecutionContext) -> Command:
         definition = self.state.definition
-        assert isinstance(definition, ArmActionDefinition)
         return hold_arm(str(definition.side), context)

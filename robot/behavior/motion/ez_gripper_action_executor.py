@@ -7,7 +7,6 @@ from typing import Any
 
 import numpy as np
 
-from behaviors.nodes.motion.ez_gripper_action_definition import EZGripperActionDefinition
 from behaviors.nodes.motion.ez_gripper_action_state import EZGripperActionState
 from lcmtypes import channels, gripper_command_t
 from robot.behavior.action_executor import ActionExecutor
@@ -55,7 +54,6 @@ class EZGripperActionExecutor(ActionExecutor[EZGripperActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, EZGripperActionDefinition)
         side = str(definition.side)
         description = robot_description()
         hand_type = description.hand_type(side)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from behaviors.nodes.motion.leg_action_definition import LegActionDefinition
 from behaviors.nodes.motion.leg_action_state import LegActionState
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.hold_commands import Command, foot_command, hold_foot
@@ -19,7 +18,6 @@ class LegActionExecutor(TrackedCommandExecutor[LegActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, LegActionDefinition)
         pose_in_world = resolve_in_world(
             context, definition.foot_pose, definition.parent_frame_name
         )
@@ -30,5 +28,4 @@ class LegActionExecutor(TrackedCommandExecutor[LegActionState]):
 
     def hold_command(self, context: ExecutionContext) -> Command:
         definition = self.state.definition
-        assert isinstance(definition, LegActionDefinition)
         return hold_foot(str(definition.side), context)

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from behaviors.io.behavior_library import DEFAULT_LIBRARY
-from behaviors.nodes.motion.mimic_action_definition import MimicActionDefinition
 from behaviors.nodes.motion.mimic_action_state import MimicActionState
 from lcmtypes import channels, whole_body_trajectory_t
 from robot.behavior.action_outcome import ActionOutcome
@@ -34,7 +33,6 @@ class MimicActionExecutor(TrackedCommandExecutor[MimicActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, MimicActionDefinition)
         message = whole_body_trajectory_t()
         message.execution_mode = whole_body_trajectory_t.OVERRIDE
         message.frame_name = "World"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from behaviors.nodes.motion.neck_action_definition import NeckActionDefinition
 from behaviors.nodes.motion.neck_action_state import NeckActionState
 from lcmtypes import channels, neck_trajectory_t
 from robot.behavior.execution_context import ExecutionContext
@@ -21,7 +20,6 @@ class NeckActionExecutor(TrackedCommandExecutor[NeckActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, NeckActionDefinition)
         yaw_rad, pitch_rad = joint_targets_rad(
             "neck", (definition.yaw_in_degrees, definition.pitch_in_degrees), "neck yaw, pitch"
         )

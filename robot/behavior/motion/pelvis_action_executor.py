@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME
-from behaviors.nodes.motion.pelvis_action_definition import PelvisActionDefinition
 from behaviors.nodes.motion.pelvis_action_state import PelvisActionState
 from lcmtypes import channels, pelvis_trajectory_t
 from robot.behavior.execution_context import ExecutionContext
@@ -23,7 +22,6 @@ class PelvisActionExecutor(TrackedCommandExecutor[PelvisActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, PelvisActionDefinition)
         pose_in_world = resolve_in_world(
             context, definition.pelvis_pose, definition.parent_frame_name
         )

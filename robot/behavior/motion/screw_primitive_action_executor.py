@@ -7,9 +7,6 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from behaviors.nodes.motion.screw_primitive_action_definition import (
-    ScrewPrimitiveActionDefinition,
-)
 from behaviors.nodes.motion.screw_primitive_action_state import ScrewPrimitiveActionState
 from lcmtypes import channels
 from robot.behavior.execution_context import ExecutionContext
@@ -52,7 +49,6 @@ class ScrewPrimitiveActionExecutor(TrackedCommandExecutor[ScrewPrimitiveActionSt
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, ScrewPrimitiveActionDefinition)
         side = str(definition.side)
         axis_in_world = resolve_in_world(
             context, definition.screw_axis_pose, str(definition.object_frame_name)
@@ -98,5 +94,4 @@ class ScrewPrimitiveActionExecutor(TrackedCommandExecutor[ScrewPrimitiveActionSt
 
     def hold_command(self, context: ExecutionContext) -> Command:
         definition = self.state.definition
-        assert isinstance(definition, ScrewPrimitiveActionDefinition)
         return hold_arm(str(definition.side), context)

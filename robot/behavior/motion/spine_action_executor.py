@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
 from behaviors.nodes.motion.spine_action_state import SpineActionState
 from lcmtypes import channels, chest_trajectory_t, so3_waypoint_t
 from robot.behavior.execution_context import ExecutionContext
@@ -29,7 +28,6 @@ class SpineActionExecutor(TrackedCommandExecutor[SpineActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, SpineActionDefinition)
         duration_s = float(definition.trajectory_duration)
         message = chest_trajectory_t()
         message.execution_mode = chest_trajectory_t.OVERRIDE

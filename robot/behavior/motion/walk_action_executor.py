@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.motion.walk_action_state import WalkActionState
 from lcmtypes import channels, footstep_list_t, footstep_status_t, footstep_t
 from robot.behavior.action_executor import ActionExecutor
@@ -52,7 +51,6 @@ class WalkActionExecutor(ActionExecutor[WalkActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, WalkActionDefinition)
         frame = str(definition.parent_frame_name)
         if definition.mode == "MANUAL_FOOTSTEPS":
             self.plan = [

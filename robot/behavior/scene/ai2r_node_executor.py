@@ -14,7 +14,6 @@ from behaviors.frames.frame_errors import FrameError
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.control.checkpoint_node_state import CheckpointNodeState
-from behaviors.nodes.scene.ai2r_node_definition import AI2RNodeDefinition
 from behaviors.nodes.scene.ai2r_node_state import AI2RNodeState
 from lcmtypes import ai2r_status_t, channels
 from robot.behavior.execution_context import ExecutionContext
@@ -178,7 +177,6 @@ class AI2RNodeExecutor(NodeExecutor[AI2RNodeState]):
         self.last_request_error = ""
         self.requests_accepted += 1
         definition = self.state.definition
-        assert isinstance(definition, AI2RNodeDefinition)
         self._targets = targets
         self._cycle = 0
         self._rng = (

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from behaviors.nodes.base.node_state import NodeState
-from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinition
 from behaviors.nodes.scene.door_traversal_state import DoorTraversalState
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.node_executor import NodeExecutor
@@ -25,7 +24,6 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
 
     def _branches(self) -> dict[str, NodeState]:
         definition = self.state.definition
-        assert isinstance(definition, DoorTraversalDefinition)
         names = {
             "LEFT_PUSH": definition.left_push_branch,
             "LEFT_PULL": definition.left_pull_branch,
@@ -37,7 +35,6 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
 
     def update(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, DoorTraversalDefinition)
         scene = context.scene
         door = scene.objects.get(str(definition.door_frame_object_name)) if scene else None
         if door is None or not door.is_established or door.door_type == "UNKNOWN":
@@ -81,7 +78,6 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
         if self.state.children.index(top) < first_branch:
             return None
         definition = self.state.definition
-        assert isinstance(definition, DoorTraversalDefinition)
         return (
             f"the door type is not known: the behavior scene has no established "
             f"'{definition.door_frame_object_name}' with a door type, so no branch is chosen"

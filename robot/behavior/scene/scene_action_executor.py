@@ -59,7 +59,6 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        assert isinstance(definition, SceneActionDefinition)
         self.state.object_established = False
         self.state.history_size = 0
         self.state.nominal_execution_duration = 0.0
@@ -89,7 +88,6 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
 
     def update_while_executing(self, context: ExecutionContext) -> ActionOutcome:
         definition = self.state.definition
-        assert isinstance(definition, SceneActionDefinition)
         action = definition.scene_action_type
         spec = definition.scene_object_definition
         object_type = str(spec["objectType"])
@@ -156,7 +154,6 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
         self, context: ExecutionContext, object_type: str, spec: Mapping[str, Any]
     ) -> PerceivedObject:
         definition = self.state.definition
-        assert isinstance(definition, SceneActionDefinition)
         if object_type == "DOOR_PANEL":
             return door_panel(context, spec, int(definition.minimum_history_size), self.start_s)
         if object_type == "DOOR_FRAME":
