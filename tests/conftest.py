@@ -7,11 +7,16 @@ from pathlib import Path
 
 import lcm
 import pytest
+from hypothesis import settings
 
 from behaviors.link.operator_key import new_key, write_key
 
 # MuJoCo fixes its GL backend when first imported; offscreen rendering here needs EGL
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+# hypothesis's per-example deadline is a wall-clock assertion, which a loaded host fails
+settings.register_profile("no-deadline", deadline=None)
+settings.load_profile("no-deadline")
 
 
 @pytest.fixture

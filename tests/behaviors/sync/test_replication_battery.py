@@ -55,6 +55,8 @@ TEXT_ALPHABET = string.ascii_letters + string.digits + " _-/.é门→"
 
 _env_seed = os.environ.get("BATTERY_SEED")
 FAST_SEEDS = [int(_env_seed)] if _env_seed else list(range(20))
+QUICK_SEEDS = 4
+"""The first seeds run in ``bin/test --fast``; the rest are slow, so that it stays short."""
 SLOW_SEEDS = [int(_env_seed)] if _env_seed else list(range(1000, 1030))
 TRACE = bool(os.environ.get("BATTERY_TRACE"))
 
@@ -636,7 +638,13 @@ def run_battery(seed: int, settings: Settings) -> Battery:
     return battery
 
 
-@pytest.mark.parametrize("seed", FAST_SEEDS)
+@pytest.mark.parametrize(
+    "seed",
+    [
+        pytest.param(seed, marks=[pytest.mark.slow] if index >= QUICK_SEEDS else [])
+        for index, seed in enumerate(FAST_SEEDS)
+    ],
+)
 def test_replicas_converge_and_keep_every_edit(seed: int) -> None:
     battery = run_battery(seed, Settings())
 
@@ -654,6 +662,7 @@ def test_replicas_converge_and_keep_every_edit_heavy(seed: int) -> None:
     )
 
 
+@pytest.mark.slow
 def test_battery_exercises_every_kind_of_action() -> None:
     # the fast seeds together must have done everything the battery claims to cover
     counts: dict[str, int] = {}

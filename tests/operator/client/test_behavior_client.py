@@ -27,15 +27,16 @@ def test_a_snapshot_of_only_changed_nodes_is_not_the_whole_tree() -> None:
     while robot.publish(0).all_headers:
         pass  # past the first, complete set of headers
     client = BehaviorClient(lc, monotonic=clock)
-    robot.tree.root.log("INFO", "a status change", clock())  # the next one has only the root
+    # the next has the root, and the nodes of this tick's rolling keyframe slot, if any
+    robot.tree.root.log("INFO", "a status change", clock())
     partial = robot.publish(0)
-    assert not partial.all_headers and len(partial.headers) == 1
+    size = len(list(robot.tree))
+    assert not partial.all_headers and len(partial.headers) < size
     robot_link.publish(partial)
     lc.handle_timeout(0)
     client.loop.step()
-    assert client.replica.tree is not None and len(list(client.replica.tree)) == 1
+    assert client.replica.tree is not None and len(list(client.replica.tree)) < size
     assert not client.synced()
-    size = len(list(robot.tree))
     for _ in range(100):  # a complete set comes within a second
         clock.now_s += 0.05  # past the client loop's next tick, so that it never waits
         robot_link.publish(robot.publish(0))

@@ -82,6 +82,7 @@ def timeline(run_log: Path) -> Timeline:
     return Timeline(LogIndex(run_log, keyframe_every_s=3.0))
 
 
+@pytest.mark.slow
 def test_the_tree_at_sampled_times_is_what_a_replica_fed_the_log_builds(
     run_log: Path, timeline: Timeline
 ) -> None:

@@ -85,6 +85,7 @@ def start_pose(name: str) -> pin.SE3:
 # ----------------------------------------------------------------------------- walking
 
 
+@pytest.mark.slow
 def test_walk_to_a_goal_frame_ends_within_a_centimetre_and_a_degree() -> None:
     goal = POSE.default(x=0.8, y=0.3, yawInDegrees=30.0)
     session = run(node("WalkAction", "walk", goal_pose=goal, parent_frame_name="MidFeetZUp"))

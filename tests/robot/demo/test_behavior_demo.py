@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import pytest
+
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from robot.demo.behavior_demo import run_behavior
 
 
+@pytest.mark.slow
 def test_look_around_runs_every_leaf_on_the_kinematic_robot() -> None:
     run = run_behavior(BehaviorFileLoader().load("look/LookAround.json").root, echo=False)
     assert run.succeeded, run.failures
@@ -14,6 +17,7 @@ def test_look_around_runs_every_leaf_on_the_kinematic_robot() -> None:
     assert 10.0 < run.robot_time_s < 20.0  # the authored durations, not host speed
 
 
+@pytest.mark.slow
 def test_a_behavior_that_needs_perception_fails_and_says_why() -> None:
     run = run_behavior(BehaviorFileLoader().load("table/ApproachTable.json").root, echo=False)
     assert not run.succeeded
@@ -23,6 +27,7 @@ def test_a_behavior_that_needs_perception_fails_and_says_why() -> None:
     ]
 
 
+@pytest.mark.slow
 def test_a_run_that_outlasts_its_limit_says_so() -> None:
     run = run_behavior(
         BehaviorFileLoader().load("look/LookAround.json").root, limit_s=2.0, echo=False

@@ -471,6 +471,7 @@ def test_hand_pose_beyond_the_arm_reach_is_refused_and_shown_on_its_task(
     np.testing.assert_allclose(robot.joint_positions, before, atol=1e-9)
 
 
+@pytest.mark.slow
 def test_hand_pose_the_ik_cannot_reach_ends_closest_with_its_error_shown(
     robot: KinematicRobot,
 ) -> None:

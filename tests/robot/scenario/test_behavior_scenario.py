@@ -69,6 +69,7 @@ def test_help_documents_every_parameter_and_the_library_trees(
     assert "kinematic=0  1 runs on the kinematic robot instead of the dynamic stack" in out
 
 
+@pytest.mark.slow
 def test_a_kinematic_run_reports_its_leaves_and_time(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["behavior", "--param", "tree=gestures/Wave.json", "--param", "kinematic=1"]) == 0
     out = capsys.readouterr().out
@@ -77,6 +78,7 @@ def test_a_kinematic_run_reports_its_leaves_and_time(capsys: pytest.CaptureFixtu
     assert "  leaves: 8" in out and "controller_damping" not in out
 
 
+@pytest.mark.slow
 def test_a_run_past_its_duration_fails_and_says_so() -> None:
     params = BEHAVIOR_SCENARIO.parameters({"kinematic": "1", "duration_s": "2"})
     result = BehaviorScenario(BEHAVIOR_SCENARIO, params, {"tree": "look/LookAround.json"}).run()

@@ -74,6 +74,7 @@ def _hand_pose(
     return message
 
 
+@pytest.mark.slow
 def test_it_stands_balanced_and_reports_status(loop: Loop) -> None:
     loop.advance(2.0)
     status = loop.output.status
@@ -88,6 +89,7 @@ def test_it_stands_balanced_and_reports_status(loop: Loop) -> None:
     assert len(loop.output.joint_command.joint_names) == 38
 
 
+@pytest.mark.slow
 def test_a_hand_pose_is_reached_in_task_space_while_balancing(loop: Loop) -> None:
     loop.advance(0.1)
     palm = loop.session._poses["LeftPalm"]
@@ -104,6 +106,7 @@ def test_a_hand_pose_is_reached_in_task_space_while_balancing(loop: Loop) -> Non
     assert tracking.command_id == 11 and tracking.linear_error < 0.02
 
 
+@pytest.mark.slow
 def test_zero_orientation_weights_leave_the_palm_orientation_free(loop: Loop) -> None:
     loop.advance(0.1)
     palm = loop.session._poses["LeftPalm"]
@@ -119,6 +122,7 @@ def test_zero_orientation_weights_leave_the_palm_orientation_free(loop: Loop) ->
     assert math.degrees(np.linalg.norm(pin.log3(rotation.T @ turned))) > 30.0
 
 
+@pytest.mark.slow
 def test_nan_and_unknown_frames_are_refused_and_the_rest_keeps_working(loop: Loop) -> None:
     loop.advance(0.1)
     palm = loop.session._poses["LeftPalm"]
@@ -161,6 +165,7 @@ class _FailingSolver(QpSolver):
         raise QpFailedError("no solution (scripted)")
 
 
+@pytest.mark.slow
 def test_a_failed_qp_damps_and_walking_can_be_requested_again(loop: Loop) -> None:
     loop.advance(0.2)
     working = loop.session.controller.solver
