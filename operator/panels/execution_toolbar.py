@@ -35,13 +35,13 @@ class ExecutionToolbar(Panel):
                 )
             dpg.add_button(label="Manually", tag="exec-step", callback=self._manual_step)
             dpg.add_button(label="Reset failures", callback=self._reset_failures)
+        with dpg.group(horizontal=True):
             dpg.add_button(label="Stop", tag="exec-stop", callback=self._stop)
             with dpg.tooltip("exec-stop"):
                 dpg.add_text(
                     "stop every executing leaf (a walk after its current step, a hand where it "
                     "is) and pause on the first one stopped"
                 )
-        with dpg.group(horizontal=True):
             for name, label in TOGGLES[1:]:
                 dpg.add_checkbox(
                     label=label, tag=f"exec-{name}", user_data=name, callback=self._toggle
