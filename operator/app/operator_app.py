@@ -239,6 +239,10 @@ class OperatorApp:
         """Select the node at ``path`` as soon as the tree holds it."""
         self._select_path = path
 
+    def selection_pending(self) -> bool:
+        """Whether the robot's whole tree, or the node ``select_when_synced`` names, is not here."""
+        return self._select_path is not None or not self.client.synced()
+
     # ------------------------------------------------------------------ snapshot
 
     def state(self) -> dict[str, Any]:

@@ -17,6 +17,8 @@ from behaviors.io.behavior_library import BehaviorLibrary
 from lcmtypes.connection import LcmUnavailableError, open_lcm
 
 DEFAULT_SNAPSHOT_AFTER_S = 2.0
+# with --snapshot and --select: how much longer the app waits for the robot's tree [s]
+SELECT_TIMEOUT_S = 60.0
 
 
 def parser() -> argparse.ArgumentParser:
@@ -59,7 +61,8 @@ def parser() -> argparse.ArgumentParser:
     top.add_argument(
         "--select",
         metavar="NODE_PATH",
-        help="select this node once the tree is here (e.g. '/Approach door/Head up')",
+        help="select this node once the tree is here (e.g. '/Approach door/Head up'); with "
+        f"--snapshot, the snapshot waits for it up to {SELECT_TIMEOUT_S:g} s after --after",
     )
     return top
 
@@ -109,6 +112,8 @@ def main(argv: list[str] | None = None) -> int:
             app.select_when_synced(args.select)
         if args.snapshot is not None:
             app.run(args.after, stop=lambda: bool(stopping))
+            if args.select:  # the snapshot is of the selected node in the robot's whole tree
+                app.run(SELECT_TIMEOUT_S, stop=lambda: bool(stopping) or not app.selection_pending())
             app.snapshot(args.snapshot)
         else:
             app.run(stop=lambda: bool(stopping))

@@ -139,7 +139,8 @@ def play(name: str, tmp_path: Path) -> None:
 
 
 def edit_in_inspector(tmp_path: Path) -> None:
-    """An operator selects Head up and enters a pitch, then watches until the robot settles."""
+    """An operator selects Head up and enters a pitch, then watches the robot settle: 6 s after
+    the test says done (its own edits are over), or after its entry when it never does."""
     import lcm
     from operator_ui.app.layout_files import LayoutFiles
     from operator_ui.app.operator_app import OperatorApp
@@ -169,6 +170,7 @@ def edit_in_inspector(tmp_path: Path) -> None:
         import dearpygui.dearpygui as dpg
 
         dpg.get_item_callback(item)(item, float(os.environ["PITCH"]), dpg.get_item_user_data(item))
+        app.run(duration_s=60.0, stop=(tmp_path / "done").exists)
         app.run(duration_s=6.0)
         app.snapshot(tmp_path)
     finally:
@@ -209,6 +211,8 @@ def test_two_apps_and_a_client_editing_one_field_converge(
             (folder / "go").touch()
         edit = client(env, "set", HEAD_UP, "pitchInDegrees", "33.0")
         assert edit.returncode in (0, 1), edit.stderr  # 1: another edit won, as it may
+        for folder in folders:
+            (folder / "done").touch()
         for app in apps:
             output, _ = app.communicate(timeout=120)
             assert app.returncode == 0, output
@@ -244,6 +248,7 @@ def edit_with_key(env: dict[str, str], folder: Path, pitch: str) -> dict[str, ob
             assert app.poll() is None, app.communicate()
             time.sleep(0.1)
         (folder / "go").touch()
+        (folder / "done").touch()  # no other edit to wait for
         output, _ = app.communicate(timeout=120)
         assert app.returncode == 0, output
     finally:
