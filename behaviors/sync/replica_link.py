@@ -16,6 +16,7 @@ from behaviors.sync.tree_replica import TreeReplica
 from behaviors.sync.tree_snapshot import TreeSnapshot
 from lcmtypes import channels, clock_ping_t, clock_pong_t, link_refusal_t
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.message_checks import MessageRefused
 
 US = 1e6
 
@@ -156,13 +157,25 @@ class ReplicaLink:
             self.scene.reject(error)
             raise
 
+    def _refuse_plain_operator(self, channel: str, role: ReplicaRole, sender_id: int) -> None:
+        """On the operator link only the robot's bridge sends plain tree and scene messages: a
+        keyed operator merges no other operator's plain edits (it would pass them on signed)."""
+        if self.signer is not None and role is not ReplicaRole.ROBOT:
+            raise MessageRefused(
+                "unsigned",
+                f"a plain {channel} message from operator {sender_id}: operators on the link "
+                "are heard through the robot, which takes signed edits only",
+            )
+
     def _on_tree(self, channel: str, snapshot: TreeSnapshot) -> None:
+        self._refuse_plain_operator(channel, snapshot.sender_role, snapshot.sender_id)
         self.replica.receive(snapshot)
         for listener in self.snapshot_listeners:
             listener(snapshot)
 
     def _on_scene(self, channel: str, snapshot: SceneSnapshot) -> None:
         assert self.scene is not None
+        self._refuse_plain_operator(channel, snapshot.sender_role, snapshot.sender_id)
         self.scene.receive(snapshot)
 
     def _on_ping(self, channel: str, message: Any) -> None:

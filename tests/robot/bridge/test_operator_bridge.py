@@ -161,6 +161,25 @@ def test_an_unkeyed_operator_joining_late_is_synced_only_with_the_whole_tree(
     assert sorted(s.id for s in client_tree) == sorted(s.id for s in robot_tree)
 
 
+def test_a_keyed_operator_does_not_pass_on_an_unkeyed_operators_edits(setup: Setup) -> None:
+    """Both share the multicast link: the keyed one must not merge the unkeyed one's plain tree
+    and scene and resend them signed."""
+    import pinocchio as pin
+
+    setup.host.scene.put("Box", object_type="YOLO_ONLY", is_established=True)
+    setup.host.context.frames.add("Box", "World", pin.SE3.Identity())
+    keyed, unkeyed = setup.client(KEY), setup.client(None)
+    setup.tick(10)
+    before = setup.robot_value()
+    unkeyed.set_field(NODE, "yawInDegrees", before + 21.0)
+    unkeyed.scene.request_delete("Box")
+    setup.tick(30)
+    assert setup.robot_value() == before and "Box" in setup.host.scene.objects
+    assert keyed.link.edge.rejections.of(channels.BEHAVIOR_TREE, "unsigned") > 0
+    assert keyed.link.edge.rejections.of(channels.BEHAVIOR_SCENE, "unsigned") > 0
+    assert keyed.find(NODE).definition.values()["yawInDegrees"] == before
+
+
 def test_replayed_and_tampered_messages_are_refused(setup: Setup) -> None:
     client = setup.client(KEY)
     captured: list[tuple[str, bytes]] = []
@@ -264,7 +283,7 @@ def test_an_operator_deletes_a_scene_object_signed_and_the_robot_drops_its_frame
     unkeyed.scene.request_delete("Box")
     setup.tick(10)
     assert "Box" in scene.objects and frames.has("Box")  # refused: it was not signed
-    setup.clients.remove(unkeyed)  # gone (a keyed peer would merge and resend its request)
+    setup.clients.remove(unkeyed)
     keyed = setup.client(KEY)
     setup.tick(10)
     assert keyed.scene.objects["Box"].delete_requested is False
