@@ -84,6 +84,15 @@ class SwingTrajectory:
         # the rotation turns about one axis fixed in the start frame
         self._axis_angle = pin.log3(start.rotation.T @ end.rotation)
 
+    def move_end_xy(self, end_xy: FloatArray) -> None:
+        """Puts the touchdown at ``end_xy`` (world, height and rotation kept), mid-swing.
+
+        The sample at every phase moves by the minimum-jerk fraction of the shift, so a shift
+        that changes little per tick moves the desired sole little per tick [m].
+        """
+        self.end.translation = np.array([end_xy[0], end_xy[1], self.end.translation[2]])
+        self._delta = self.end.translation - self.start.translation
+
     def sample(self, s: float, rate_per_s: float) -> SwingSample:
         """The sole at phase ``s`` moving through the phase at ``rate_per_s`` [1/s]."""
         s = min(max(s, 0.0), 1.0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from typing import NamedTuple
 
@@ -28,6 +29,8 @@ SWING = controller_status_t.SWING
 PLAN_LOOKAHEAD_STEPS = 6
 # the ICP comes to rest over the final stance in this time after the last transfer [s]
 PLAN_REST_DURATION_S = 1.0
+# a touchdown moved this much further than the ICP plan knows makes it plan again [m]
+PLAN_SHIFT_M = 0.01
 
 
 class WalkingTargets(NamedTuple):
@@ -57,6 +60,14 @@ class _Swing:
         self.start_s = start_s
         self.phase = 0.0
         self.rate_per_s = 1.0 / footstep.swing_duration_s
+        # where the foot lands: the footstep's sole, moved by the step adjustment
+        self.offset_xy = np.zeros(2)
+        self.planned_offset_xy = np.zeros(2)
+
+    def landing(self) -> pin.SE3:
+        pose = pin.SE3(self.footstep.sole_pose)
+        pose.translation = pose.translation + np.array([*self.offset_xy, 0.0])
+        return pose
 
 
 def sole_center_xy(pose: pin.SE3) -> FloatArray:
@@ -72,11 +83,24 @@ class WalkingStateMachine:
     rate rises so the foot lands sooner (never faster than ``min_swing_duration_s`` for a whole
     swing); the ICP plan is read at the swing's phase, so it keeps pace.
 
+    Step adjustment: an ICP error vector past ``step_adjust_deadband_m`` moves the swinging
+    foot's touchdown by the part of the error beyond the deadband, so the next CMP lands under
+    the drifting capture point (a steady push, such as a door against an arm, keeps the single
+    support foot's CMP saturated and nothing else can catch it). The shift is at most
+    ``step_adjust_max_m``, never more than ``step_adjust_inward_m`` toward the support foot
+    (no crossed feet), changes at most ``step_adjust_rate_m_per_s``, and freezes after
+    ``step_adjust_until_phase`` of the swing so the touchdown settles; the ICP plan follows it.
+
     Args:
         omega_per_s: the pendulum frequency of the ICP plan [1/s].
         speed_up_error_m: ICP error above which a swing is sped up [m].
         min_swing_duration_s: the fastest a sped-up swing may go [s].
         first_transfer_min_s: the shortest transfer starting from standing [s].
+        step_adjust_deadband_m: ICP error the touchdown ignores [m].
+        step_adjust_max_m: largest touchdown shift [m].
+        step_adjust_inward_m: largest shift toward the support foot [m].
+        step_adjust_rate_m_per_s: fastest change of the shift [m/s].
+        step_adjust_until_phase: swing phase after which the shift is held [-].
     """
 
     def __init__(
@@ -86,8 +110,18 @@ class WalkingStateMachine:
         speed_up_error_m: float = 0.04,
         min_swing_duration_s: float = 0.3,
         first_transfer_min_s: float = 0.4,
+        step_adjust_deadband_m: float = 0.03,
+        step_adjust_max_m: float = 0.08,
+        step_adjust_inward_m: float = 0.01,
+        step_adjust_rate_m_per_s: float = 0.5,
+        step_adjust_until_phase: float = 0.7,
     ) -> None:
         self.omega_per_s = omega_per_s
+        self.step_adjust_deadband_m = step_adjust_deadband_m
+        self.step_adjust_max_m = step_adjust_max_m
+        self.step_adjust_inward_m = step_adjust_inward_m
+        self.step_adjust_rate_m_per_s = step_adjust_rate_m_per_s
+        self.step_adjust_until_phase = step_adjust_until_phase
         self.speed_up_error_m = speed_up_error_m
         self.min_swing_duration_s = min_swing_duration_s
         self.first_transfer_min_s = first_transfer_min_s
@@ -137,6 +171,7 @@ class WalkingStateMachine:
         soles: Mapping[str, pin.SE3],
         contacts: Mapping[str, bool],
         icp_error_m: float,
+        icp_error_xy: FloatArray | None = None,
     ) -> WalkingTargets:
         """Advances the phases to ``now_s`` and returns this tick's targets.
 
@@ -146,6 +181,8 @@ class WalkingStateMachine:
             soles: the measured sole poses, in world.
             contacts: the foot switches.
             icp_error_m: distance of the measured ICP from the reference last tick [m].
+            icp_error_xy: that error as a vector, measured minus reference, in world; None
+                turns the step adjustment off [m].
         """
         if self.phase == STANDING:
             if self.queue:
@@ -157,7 +194,7 @@ class WalkingStateMachine:
                 self.phase = STANDING
                 self._plan = None
         elif self.phase == SWING:
-            self._advance_swing(now_s, dt_s, soles, contacts, icp_error_m)
+            self._advance_swing(now_s, dt_s, soles, contacts, icp_error_m, icp_error_xy)
         if self._plan_dirty and self.phase != STANDING:
             self._replan(soles)
         return self._targets(now_s, soles)
@@ -199,9 +236,12 @@ class WalkingStateMachine:
         soles: Mapping[str, pin.SE3],
         contacts: Mapping[str, bool],
         icp_error_m: float,
+        icp_error_xy: FloatArray | None,
     ) -> None:
         swing = self._swing
         assert swing is not None
+        if icp_error_xy is not None and swing.phase < self.step_adjust_until_phase:
+            self._adjust_step(swing, icp_error_xy, soles, dt_s)
         if icp_error_m > self.speed_up_error_m:
             fastest = 1.0 / self.min_swing_duration_s
             swing.rate_per_s = min(fastest, swing.rate_per_s * (1.0 + 2.0 * dt_s))
@@ -219,7 +259,33 @@ class WalkingStateMachine:
         self._transfer_from_xy = sole_center_xy(soles[support])
         self._swing = None
         self._final_transfer_s = footstep.final_transfer_duration_s
-        self._start_transfer(now_s, {**soles, side: footstep.sole_pose}, first=False)
+        self._start_transfer(now_s, {**soles, side: swing.landing()}, first=False)
+
+    def _adjust_step(
+        self, swing: _Swing, error_xy: FloatArray, soles: Mapping[str, pin.SE3], dt_s: float
+    ) -> None:
+        error_m = math.hypot(float(error_xy[0]), float(error_xy[1]))
+        wanted = np.zeros(2)
+        if error_m > self.step_adjust_deadband_m:
+            beyond_m = min(error_m - self.step_adjust_deadband_m, self.step_adjust_max_m)
+            wanted = np.asarray(error_xy, dtype=float) * (beyond_m / error_m)
+        # no more than step_adjust_inward_m toward the support foot, along its lateral axis
+        side = swing.footstep.side
+        support = soles[SIDES[1 - SIDES.index(side)]]
+        outward = support.rotation[:2, 1] * (1.0 if side == "LEFT" else -1.0)
+        outward = outward / max(float(np.linalg.norm(outward)), 1e-9)
+        along = float(wanted @ outward)
+        if along < -self.step_adjust_inward_m:
+            wanted = wanted + (-self.step_adjust_inward_m - along) * outward
+        step = wanted - swing.offset_xy
+        step_m = float(np.linalg.norm(step))
+        limit_m = self.step_adjust_rate_m_per_s * dt_s
+        if step_m > limit_m:
+            step = step * (limit_m / step_m)
+        swing.offset_xy = swing.offset_xy + step
+        swing.trajectory.move_end_xy(swing.landing().translation[:2])
+        if float(np.linalg.norm(swing.offset_xy - swing.planned_offset_xy)) > PLAN_SHIFT_M:
+            self._plan_dirty = True
 
     # --------------------------------------------------------------------------------- plan
 
@@ -239,7 +305,8 @@ class WalkingStateMachine:
             support = SIDES[1 - SIDES.index(footstep.side)]
             cmp_xy = sole_center_xy(stance[support])
             segments.append(CmpSegment(footstep.swing_duration_s, cmp_xy, cmp_xy))
-            stance[footstep.side] = footstep.sole_pose
+            stance[footstep.side] = self._swing.landing()
+            self._swing.planned_offset_xy = self._swing.offset_xy.copy()
             final_transfer_s = footstep.final_transfer_duration_s
         elif self.phase == TRANSFER and self.queue:
             footstep = self.queue[0]

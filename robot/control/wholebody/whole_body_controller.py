@@ -183,6 +183,7 @@ class WholeBodyController:
         self._position_upper = np.asarray(description.position_upper, dtype=float)
         self._last_time_s: float | None = None
         self.icp_error_m = 0.0
+        self.icp_error_xy = np.zeros(2)
         p = self.parameters
         self._palm_linear_integral = IntegralFeedback(
             p.palm_linear_ki, p.palm_linear_integral_limit
@@ -247,7 +248,9 @@ class WholeBodyController:
         model_s = self._clock()
 
         soles = {side: model.pose(SOLE_FRAMES[side]) for side in SIDES}
-        walking = self.walking.update(now_s, dt_s, soles, state.contacts, self.icp_error_m)
+        walking = self.walking.update(
+            now_s, dt_s, soles, state.contacts, self.icp_error_m, self.icp_error_xy
+        )
         support = walking.support_sides
         # a foot under a single-foot command is lifted once its trajectory has started
         lifted = targets.lifted_foot if targets.lifted_foot_target is not None else None
@@ -370,6 +373,7 @@ class WholeBodyController:
             reference = CapturePointReference(rest, np.zeros(2), rest.copy())
         error = icp - reference.icp_xy
         self.icp_error_m = math.hypot(float(error[0]), float(error[1]))
+        self.icp_error_xy = error
         cmp_xy = reference.cmp_xy + self.parameters.cmp_feedback_gain * error
         cmp_xy = project_into(hull, cmp_xy)
         return BalanceState(icp, reference, cmp_xy)

@@ -61,7 +61,12 @@ class _Walk:
     targets: list[WalkingTargets] = field(default_factory=list)
     swing_started_s: float | None = None
 
-    def tick(self, icp_error_m: float = 0.0, swing_contact: ContactRule | None = None) -> None:
+    def tick(
+        self,
+        icp_error_m: float = 0.0,
+        swing_contact: ContactRule | None = None,
+        icp_error_xy: tuple[float, float] | None = None,
+    ) -> None:
         self.now_s += DT_S
         swing = self.machine.swing_footstep
         contacts = {"LEFT": True, "RIGHT": True}
@@ -69,7 +74,10 @@ class _Walk:
             assert self.swing_started_s is not None
             elapsed_s = self.now_s - self.swing_started_s
             contacts[swing.side] = bool(swing_contact and swing_contact(elapsed_s, swing.side))
-        targets = self.machine.update(self.now_s, DT_S, self.soles, contacts, icp_error_m)
+        error_xy = None if icp_error_xy is None else np.array(icp_error_xy)
+        targets = self.machine.update(
+            self.now_s, DT_S, self.soles, contacts, icp_error_m, error_xy
+        )
         self.targets.append(targets)
         self.phases.append((self.now_s, targets.phase))
         for event in self.machine.take_events():
@@ -242,6 +250,35 @@ def test_an_icp_error_below_the_threshold_leaves_the_swing_alone() -> None:
     walk.run_until_standing(icp_error_m=0.039)
     (duration_s,) = walk.swing_durations_s()
     assert duration_s == pytest.approx(SWING_S, abs=DT_S + 1e-9)
+
+
+def _touchdown_xy(walk: _Walk) -> np.ndarray:
+    return [t.swing for t in walk.targets if t.swing is not None][-1].pose.translation[:2]
+
+
+def test_a_drifting_capture_point_moves_the_touchdown_beyond_the_deadband_and_bounded() -> None:
+    # deadband 0.03 m, at most 0.08 m: an error of 0.07 m to the left and 0.02 m forward (norm
+    # 0.0728 m) moves the left foot 0.0428 m along the error; a huge one by 0.08 m
+    for error_xy, expected_shift_m in (((0.02, 0.07), 0.0428), ((0.0, 0.5), 0.08)):
+        walk = _Walk()
+        walk.machine.enqueue([_step(0, "LEFT", 0.2)], override=False)
+        walk.run_until_standing(icp_error_xy=error_xy)
+        direction = np.array(error_xy) / np.linalg.norm(error_xy)
+        expected = np.array([0.2, 0.09]) + expected_shift_m * direction
+        np.testing.assert_allclose(_touchdown_xy(walk), expected, atol=2e-3)
+        (completed,) = [e for e in walk.events if e.status == COMPLETED]
+        assert completed.footstep.sole_pose.translation[0] == pytest.approx(0.2)  # as commanded
+
+
+def test_the_touchdown_barely_moves_toward_the_support_foot_or_inside_the_deadband() -> None:
+    # the left foot swings; an error to the right (toward the right support foot) moves it at
+    # most 0.01 m inward, and an error inside the deadband not at all
+    inward, small = _Walk(), _Walk()
+    for walk, error_xy in ((inward, (0.0, -0.2)), (small, (0.02, 0.02))):
+        walk.machine.enqueue([_step(0, "LEFT", 0.2)], override=False)
+        walk.run_until_standing(icp_error_xy=error_xy)
+    np.testing.assert_allclose(_touchdown_xy(inward), [0.2, 0.08], atol=2e-3)
+    np.testing.assert_allclose(_touchdown_xy(small), [0.2, 0.09], atol=1e-4)
 
 
 def test_stop_during_a_swing_lands_it_and_drops_the_rest() -> None:
