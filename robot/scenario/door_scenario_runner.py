@@ -32,16 +32,13 @@ from robot.scenario.scenario_definition import ScenarioDefinition
 from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_runner import (
     HANDLE_TIMEOUT_MS,
+    LOCKSTEP_WAIT_S,
     ScenarioResult,
     ScenarioRunner,
 )
 
 STOPPED_GRACE_S = 2.0
 """Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
-LOCKSTEP_WAIT_S = 5.0
-"""Wall time the lockstep sim waits for a joint command, and the controller for a state, before
-either gives up. Five processes share the host's cores here, and in lockstep nothing moves
-while one of them is late, so a late answer is waited for rather than damped [s]."""
 MISS_OFFSET_M = 0.10
 """How far below the lever ``miss_first_grasp`` puts the first door panel estimate [m]."""
 EVENTS_PERIOD_S = 0.5

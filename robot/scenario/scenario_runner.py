@@ -32,6 +32,11 @@ REPO = Path(__file__).resolve().parents[2]
 READY_TIMEOUT_S = 60.0
 # lockstep wait of the sim for each joint command; generous, the PD stand is up before it starts
 SIM_COMMAND_TIMEOUT_S = 1.0
+LOCKSTEP_WAIT_S = 5.0
+"""Wall time the lockstep sim waits for a joint command, and the whole-body controller for a
+state, before either gives up. In lockstep nothing moves while one process is late, so on a
+loaded host (several processes sharing few cores) a late answer is waited for rather than
+damped [s]."""
 # a run whose ground truth stops advancing this long has failed [s of wall time]
 STALL_TIMEOUT_S = 20.0
 # after the last tick, time for the estimator's last states to arrive [s]
@@ -323,14 +328,21 @@ class ScenarioRunner:
         if self.definition.stack == "controller":
             solver = "osqp" if self.params.get("osqp", 0.0) else "quadprog"
             control = self._start(
-                "controller", "robot.control.wholebody.controller_process", "--solver", solver
+                "controller",
+                "robot.control.wholebody.controller_process",
+                "--solver",
+                solver,
+                "--state-timeout",
+                f"{LOCKSTEP_WAIT_S:g}",
             )
+            command_timeout_s = LOCKSTEP_WAIT_S
         else:
             control = self._start("pd-stand", "robot.control.pd_stand.pd_stand_process")
+            command_timeout_s = SIM_COMMAND_TIMEOUT_S
         estimator = self._start("estimator", "robot.estimation.estimator_process")
         self._wait_ready(control, f"-> {channels.JOINT_COMMAND}")
         self._wait_ready(estimator, f"-> {channels.ROBOT_STATE}")
-        self._start_sim("flat", {})
+        self._start_sim("flat", {}, command_timeout_s=command_timeout_s)
         push = self.definition.push(self.params)
         progress = (time.monotonic(), metrics.last_truth_utime)
         while metrics.last_truth_utime is None or metrics.last_truth_utime < duration_utime:

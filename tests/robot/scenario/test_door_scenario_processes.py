@@ -48,12 +48,6 @@ def test_the_robot_opens_a_left_push_door_and_walks_through_on_the_full_stack(
     assert result["metrics"]["retries"] == 0.0
 
 
-@pytest.mark.xfail(
-    reason="known open (issue 13): on main after the controller-tick and door-branch merges the "
-    "retried grasp did not get the robot through within 120 s in a fresh-clone CI run; it "
-    "succeeded on the door branch before the merge",
-    strict=False,
-)
 def test_a_missed_first_grasp_is_recovered_by_the_branch_s_own_retry(multicast: None) -> None:
     result = run_door("hinge=LEFT", "opening=PUSH", "duration_s=120", "miss_first_grasp=1", seed=1)
     assert result["success"], result
