@@ -192,6 +192,8 @@ class OperatorApp:
         for panel in self.panels:
             if panel.shown():
                 panel.draw()
+            else:
+                panel.hidden()
         self.library_dialog.draw()
         dpg.render_dearpygui_frame()
         dpg.run_callbacks(dpg.get_callback_queue())
@@ -236,6 +238,10 @@ class OperatorApp:
     def select_when_synced(self, path: str) -> None:
         """Select the node at ``path`` as soon as the tree holds it."""
         self._select_path = path
+
+    def selection_pending(self) -> bool:
+        """Whether the robot's whole tree, or the node ``select_when_synced`` names, is not here."""
+        return self._select_path is not None or not self.client.synced()
 
     # ------------------------------------------------------------------ snapshot
 
