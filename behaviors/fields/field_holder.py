@@ -70,7 +70,7 @@ class FieldHolder:
             )
             for spec in self.specs
         }
-        by_name = {spec.lcm_name: spec for spec in self.specs}
+        by_name = {spec.lcm_name: spec for spec in self.specs} if values else {}
         for name, value in values.items():
             spec = by_name.get(name)
             if spec is None:

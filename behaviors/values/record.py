@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import functools
 import importlib
 from collections.abc import Mapping
 from types import MappingProxyType
@@ -15,8 +16,9 @@ if TYPE_CHECKING:
     from behaviors.fields.field_spec import FieldSpec
 
 
+@functools.cache
 def lcm_class(type_name: str) -> Any:
-    """The generated LCM class named ``type_name`` (e.g. ``authored_pose_t``)."""
+    """The generated LCM class named ``type_name`` (e.g. ``authored_pose_t``), looked up once."""
     module = importlib.import_module(f"lcmtypes.{type_name}")
     return getattr(module, type_name)
 

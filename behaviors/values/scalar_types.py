@@ -14,7 +14,11 @@ INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 
 
 def _is_number(raw: Any) -> bool:
-    # numbers.Real admits numpy scalars; bool is an int in Python but never a number in a file
+    # numbers.Real admits numpy scalars; bool is an int in Python but never a number in a file.
+    # The exact built-in types first: the abstract check is slow, and decoding calls this a lot.
+    kind = type(raw)
+    if kind is float or kind is int:
+        return True
     return isinstance(raw, numbers.Real) and not isinstance(raw, bool)
 
 

@@ -7,13 +7,13 @@ from typing import Any
 import pytest
 
 from behaviors.errors import OwnershipError
-from behaviors.fields.bidirectional_field import BidirectionalField
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io import BehaviorFileLoader
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
 from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.sync import tree_message_codec as codec
+from behaviors.sync.battery.replica_views import content, execution, shape, status
 from behaviors.sync.tree_replica import ALL_HEADERS_EVERY, KEYFRAME_TICKS, TreeReplica
 from behaviors.sync.tree_snapshot import TreeSnapshot
 from lcmtypes import behavior_tree_t
@@ -96,44 +96,8 @@ def by_name(replica: TreeReplica, name: str) -> int:
     return matches[0]
 
 
-def shape(replica: TreeReplica) -> list[tuple[int, str, int, list[int]]]:
-    """The tree depth first: (id, type, parent id, child ids)."""
-    return [
-        (
-            state.id,
-            state.definition.json_type,
-            state.parent.id if state.parent else 0,
-            [child.id for child in state.children],
-        )
-        for state in replica.tree or ()
-    ]
-
-
 def names(replica: TreeReplica) -> list[tuple[str, list[str]]]:
     return [(state.name, [child.name for child in state.children]) for state in replica.tree or ()]
-
-
-def content(replica: TreeReplica) -> dict[int, dict[str, tuple[Any, Any]]]:
-    """Node id -> field -> (value, record) of every definition field."""
-    return {
-        state.id: {
-            name: (field.value, field.modified)
-            for name, field in state.definition.fields.items()
-            if isinstance(field, BidirectionalField)
-        }
-        for state in replica.tree or ()
-    }
-
-
-def status(replica: TreeReplica) -> dict[int, dict[str, Any]]:
-    return {state.id: state.values() for state in replica.tree or ()}
-
-
-def execution(replica: TreeReplica) -> dict[str, tuple[Any, Any]]:
-    return {
-        name: (field.value, field.modified)  # type: ignore[union-attr]
-        for name, field in replica.control.fields.items()
-    }
 
 
 def assert_converged(first: TreeReplica, *others: TreeReplica) -> None:
