@@ -20,7 +20,7 @@ import os
 import statistics
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import replace
 
 from figures import Figure, print_table
@@ -28,7 +28,8 @@ from figures import Figure, print_table
 from behaviors.io import BehaviorFileLoader
 from behaviors.sync.battery import BatterySettings, ReplicationSchedule, ScheduleResult
 
-EDITING_TICKS = 60
+EDITING_TICKS = 45
+PROGRESS_EVERY = 500
 CHUNK = 25
 _loader: BehaviorFileLoader | None = None
 
@@ -48,14 +49,38 @@ def run_one(job: tuple[int, BatterySettings]) -> tuple[ScheduleResult, float]:
 
 
 def run_all(
-    seeds: Sequence[int], settings: BatterySettings, workers: int
+    seeds: Sequence[int], settings: BatterySettings, workers: int, progress: bool = False
 ) -> list[tuple[ScheduleResult, float]]:
-    """Every seed's schedule, in worker processes when ``workers`` > 1."""
+    """Every seed's schedule, in worker processes when ``workers`` > 1; with ``progress``, a
+    line on stderr every ``PROGRESS_EVERY`` schedules (a long run shows how far it is)."""
     jobs = [(seed, settings) for seed in seeds]
+    results: list[tuple[ScheduleResult, float]] = []
     if workers <= 1 or len(jobs) < 2 * CHUNK:
-        return [run_one(job) for job in jobs]
+        outcomes = map(run_one, jobs)
+        return _collect(outcomes, results, progress)
     with multiprocessing.get_context("fork").Pool(workers) as pool:
-        return list(pool.imap(run_one, jobs, chunksize=CHUNK))
+        return _collect(pool.imap(run_one, jobs, chunksize=CHUNK), results, progress)
+
+
+def _collect(
+    outcomes: Iterator[tuple[ScheduleResult, float]],
+    results: list[tuple[ScheduleResult, float]],
+    progress: bool,
+) -> list[tuple[ScheduleResult, float]]:
+    start_s = time.perf_counter()
+    for outcome in outcomes:
+        results.append(outcome)
+        if progress and len(results) % PROGRESS_EVERY == 0:
+            verdicts = [result for result, _ in results]
+            print(
+                f"  ... {len(results)} schedules, {sum(r.converged for r in verdicts)} converged, "
+                f"{sum(r.lost_edits for r in verdicts)} edits lost, worst ticks to converge "
+                f"{max(r.ticks_to_converge or 0 for r in verdicts)}, "
+                f"{time.perf_counter() - start_s:.0f} s",
+                file=sys.stderr,
+                flush=True,
+            )
+    return results
 
 
 def summary(results: list[tuple[ScheduleResult, float]]) -> dict[str, float | int | None]:
@@ -177,7 +202,7 @@ def main() -> int:
     reliable = replace(settings, max_loss=0.0, max_duplication=0.0, restart_probability=0.0)
     baseline_seeds = seeds[: max(10, min(500, args.schedules // 10))]
     wall_start = time.perf_counter()
-    battery_results = run_all(seeds, settings, args.workers)
+    battery_results = run_all(seeds, settings, args.workers, progress=True)
     battery_wall_s = time.perf_counter() - wall_start
     baseline_results = run_all(baseline_seeds, reliable, args.workers)
     battery, baseline = summary(battery_results), summary(baseline_results)

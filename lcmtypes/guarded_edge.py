@@ -84,6 +84,7 @@ class GuardedEdge:
         max_bytes: int | None = None,
         in_order: bool = False,
         same_utime_ok: bool = False,
+        max_step_s: float | None = None,
     ) -> Any:
         """Subscribe ``handler(channel, message)`` to ``channel``; returns LCM's subscription.
 
@@ -100,6 +101,8 @@ class GuardedEdge:
             in_order: refuse messages whose ``utime`` is not newer than the newest passed
                 (replays), following a sender's restart (``UtimeOrder``).
             same_utime_ok: with ``in_order``, pass a utime equal to the newest too.
+            max_step_s: with ``in_order``, refuse a utime further than this ahead of the newest
+                (``UtimeOrder.max_step_us``) [s].
         """
         if decode is None:
             if message_type is None:
@@ -116,7 +119,10 @@ class GuardedEdge:
         else:
             checks = [] if check is None else [check]
         limit = max_bytes or MAX_BYTES.get(channel, DEFAULT_MAX_BYTES)
-        order = UtimeOrder(allow_same=same_utime_ok) if in_order else None
+        max_step_us = None if max_step_s is None else round(max_step_s * 1e6)
+        order = (
+            UtimeOrder(allow_same=same_utime_ok, max_step_us=max_step_us) if in_order else None
+        )
 
         def receive(received_channel: str, data: bytes) -> None:
             if len(data) > limit:

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import sys
 import time
 from collections import Counter
 from collections.abc import Callable
+from pathlib import Path
 
 import lcm
 
@@ -74,6 +76,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--kinds", default=",".join(KINDS), help=f"comma-separated kinds (default all: {KINDS})"
     )
+    parser.add_argument(
+        "--report",
+        type=Path,
+        help="write what was sent to this JSON file: per URL, channel and kind, and the rate",
+    )
     args = parser.parse_args(argv)
     if not args.seconds > 0.0 or not args.rate > 0.0:
         parser.error("--seconds and --rate must be positive")
@@ -108,6 +115,7 @@ def main(argv: list[str] | None = None) -> int:
         flush=True,
     )
     sent: Counter[str] = Counter()
+    sent_to: Counter[tuple[int, str, str]] = Counter()
     period_s = 1.0 / args.rate
     start_s = next_s = time.monotonic()
     end_s = start_s + args.seconds
@@ -119,6 +127,7 @@ def main(argv: list[str] | None = None) -> int:
             index = traffic.random.randrange(len(handles))
         handles[index].publish(message.channel, message.data)
         sent[message.kind] += 1
+        sent_to[(index, message.channel, message.kind)] += 1
         next_s += period_s
         delay_s = next_s - time.monotonic()
         if delay_s > 0:
@@ -130,6 +139,15 @@ def main(argv: list[str] | None = None) -> int:
         + ", ".join(f"{kind} {sent[kind]}" for kind in KINDS if sent[kind]),
         flush=True,
     )
+    if args.report is not None:
+        report: dict[str, dict[str, dict[str, int]]] = {url: {} for url in urls}
+        for (index, channel, kind), count in sorted(sent_to.items()):
+            report[urls[index]].setdefault(channel, {})[kind] = count
+        args.report.write_text(
+            json.dumps(
+                {"seconds": elapsed_s, "rate_hz": total / elapsed_s, "sent": report}, indent=1
+            )
+        )
     return 0
 
 

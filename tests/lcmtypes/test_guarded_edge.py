@@ -162,3 +162,19 @@ def test_heartbeat_reports_the_edges_counts(lc: lcm.LCM) -> None:
     assert beats[-1].rejections == "ROBOT_STATE unknown-fingerprint=1"
     assert beats[-1].health == heartbeat_t.HEALTH_DEGRADED
     assert beats[-1].last_error.startswith("dropped ROBOT_STATE (unknown-fingerprint)")
+
+
+def test_utime_order_with_a_max_step_refuses_a_jump_ahead_and_follows_a_run_of_them() -> None:
+    order = UtimeOrder(restart_after=3, max_step_us=1_000_000)
+    passed, refused = [], []
+    for utime in (1_000, 2_000, 10**15, 3_000, 60_000_000, 60_004_000, 3_500, 60_008_000,
+                  60_012_000, 60_016_000):
+        try:
+            order.check(_state(utime))
+            passed.append(utime)
+        except MessageRefused as error:
+            refused.append((utime, error.reason))
+    # live traffic (3_000, 3_500) breaks each run of far-ahead states; three in a row are a jump
+    assert passed == [1_000, 2_000, 3_000, 3_500, 60_016_000]
+    assert refused[0] == (10**15, "time-jump")
+    assert {reason for _, reason in refused} == {"time-jump"}

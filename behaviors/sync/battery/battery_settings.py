@@ -30,7 +30,7 @@ class BatterySettings:
 
     ticks: int = 150
     quiet_ticks: int = 75
-    settle_ticks: int = 6
+    settle_ticks: int = 5
     operators: int = 3
     max_delay: int = 4
     max_loss: float = 0.3
