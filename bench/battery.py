@@ -70,6 +70,9 @@ def _collect(
     start_s = time.perf_counter()
     for outcome in outcomes:
         results.append(outcome)
+        if progress and not outcome[0].ok:
+            print(f"  FAILED seed {outcome[0].seed}: {outcome[0].problems[0]}", file=sys.stderr,
+                  flush=True)
         if progress and len(results) % PROGRESS_EVERY == 0:
             verdicts = [result for result, _ in results]
             print(

@@ -16,8 +16,8 @@ class BatterySettings:
         quiet_ticks: the most ticks the replicas get, once edits stop and the network is
             reliable, to agree; more than two complete header sets (every 30 ticks) so that lost
             headers heal.
-        settle_ticks: ticks run after they agree, before checking again that they still do
-            (every delivery queued before the agreement has arrived by then).
+        settle_ticks: ticks run after they first agree, before the final check (every delivery
+            queued before the agreement has arrived by then); the quiet ticks bound both.
         operators: operator replicas beside the robot; the last one joins late.
         max_delay: the longest delay of one delivery [ticks].
         max_loss: each schedule's loss probability is drawn from [0, max_loss].

@@ -413,6 +413,19 @@ class ReplicationSchedule:
             return "a manual step was replayed"
         return None
 
+    def quiet_until_agreed(self, first_tick: int, ticks: int) -> str | None:
+        """Check for agreement, ticking between checks, up to ``ticks`` ticks (the first before
+        the first check when ``first_tick``); None once agreed, else the last problem."""
+        if first_tick:
+            self.run_tick()
+            ticks -= 1
+        problem = self.agreement_problem()
+        while problem is not None and ticks > 0:
+            self.run_tick()
+            ticks -= 1
+            problem = self.agreement_problem()
+        return problem
+
     def run(self) -> ScheduleResult:
         """Edit under the bad network, go quiet, wait (bounded) for agreement, and judge."""
         settings = self.settings
@@ -434,21 +447,22 @@ class ReplicationSchedule:
                 self.run_tick()
             self.editing = False
             self.network.loss = self.network.duplication = 0.0
-            problem: str | None = "no quiet tick ran"
-            for quiet in range(1, settings.quiet_ticks + 1):
-                self.run_tick()
-                problem = self.agreement_problem()
-                if problem is None:
-                    ticks_to_converge = quiet
-                    break
+            # agreement once everything sent before it has arrived: a delivery that was still on
+            # its way when the replicas first agreed (an old header, say) may make one ask for a
+            # payload again, which it then gets; the verdict is the agreement after that
+            problem = self.quiet_until_agreed(1, settings.quiet_ticks)
+            if problem is None:
+                first = self.tick
+                for _ in range(settings.settle_ticks):
+                    self.run_tick()
+                quiet_left = settings.quiet_ticks - (self.tick - settings.ticks)
+                problem = self.quiet_until_agreed(0, max(quiet_left, 0))
+                if problem is not None:
+                    problem = f"agreed at quiet tick {first - settings.ticks}, then {problem}"
             if problem is not None:
                 problems.append(f"not agreed after {settings.quiet_ticks} quiet ticks: {problem}")
             else:
-                for _ in range(settings.settle_ticks):
-                    self.run_tick()
-                problem = self.agreement_problem()
-                if problem is not None:
-                    problems.append(f"agreed, then {settings.settle_ticks} ticks later: {problem}")
+                ticks_to_converge = self.tick - settings.ticks
             lost, checked = self.lost_writes()
             if checked == 0:
                 problems.append("no write survived to be checked")

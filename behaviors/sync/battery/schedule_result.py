@@ -13,7 +13,8 @@ class ScheduleResult(NamedTuple):
         converged: every live replica ended with the robot's tree, execution and status, nothing
             was rejected or left waiting, the one-shot requests were applied at most once each,
             and the tree stayed a tree on every replica on every tick.
-        ticks_to_converge: quiet ticks until the replicas first agreed; None if they never did.
+        ticks_to_converge: quiet ticks until the replicas agreed with every delivery sent before
+            their first agreement arrived; None if they never did.
         lost_edits: field writes that a live replica still held when they were lost (the field
             ends older than the write, or with the same record and another value).
         writes_checked: writes whose node survived, checked against the robot's final tree.
