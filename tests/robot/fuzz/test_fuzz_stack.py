@@ -69,6 +69,9 @@ def stack(
 ) -> Iterator[dict[str, subprocess.Popen[str]]]:
     processes: dict[str, subprocess.Popen[str]] = {}
     events = ["--events", str(tmp_path / "events.jsonl")]
+    # the behavior's log goes to a file: it logs the first drops of every channel and reason,
+    # and a pipe nobody reads fills up and blocks it (its robot time then seems to stall)
+    log = (tmp_path / "behavior.log").open("w")
     try:
         for name, args in [
             *STACKS[request.param],
@@ -78,12 +81,13 @@ def stack(
                 [sys.executable, "-m", *args],
                 cwd=REPO,
                 env=env,
-                stdout=subprocess.PIPE if name == "behavior" else subprocess.DEVNULL,
+                stdout=log if name == "behavior" else subprocess.DEVNULL,
                 stderr=subprocess.STDOUT if name == "behavior" else subprocess.DEVNULL,
                 text=True,
             )
         yield processes
     finally:
+        log.close()
         for process in processes.values():
             if process.poll() is None:
                 process.terminate()
