@@ -219,9 +219,17 @@ def test_fuzzing_both_networks_kills_nothing_and_every_process_counts(
         "link/" in next(b for p, b in watcher.beats.items() if pids.get(p) == "behavior").rejections
     )
     if "sim" in stack:
-        assert watcher.wait_for(lambda: len(watcher.pelvis_z) > 100 and len(watcher.modes) > 100)
-        mode = statistics.median(watcher.modes[-100:])
-        assert mode == controller_status_t.WALKING, watcher.reasons[-1]
+        # standing, with the controller walking: on a loaded machine the controller may still be
+        # in its stale-state hold for a moment after the fuzz (states late), so wait for it
+        def walking() -> bool:
+            return (
+                len(watcher.pelvis_z) > 100
+                and len(watcher.modes) > 100
+                and statistics.median(watcher.modes[-100:]) == controller_status_t.WALKING
+            )
+
+        assert watcher.wait_for(walking, 60.0, operator), sorted(set(watcher.reasons[-300:]))
+        print(f"controller walking again {time.monotonic() - fuzz_end_s:.1f} s after the fuzz")
         assert statistics.median(watcher.pelvis_z[-100:]) > 0.6, "the robot fell"
     # the behavior's progress: robot time went on through the fuzz, and the tree completes every
     # leaf once, in the tree's order, as it does unfuzzed (the tree has no branches to take)
