@@ -33,6 +33,7 @@ from behaviors.link.operator_key import load_key
 from lcmtypes import channels, controller_status_t
 from lcmtypes.guarded_edge import GuardedEdge
 from robot.command_api.command_intake import COMMAND_CHANNELS
+from robot.scenario.scenario_runner import LOCKSTEP_WAIT_S
 
 REPO = Path(__file__).resolve().parents[3]
 FUZZ_SECONDS = os.environ.get("HUMANOID_FUZZ_SECONDS", "6")
@@ -50,10 +51,19 @@ SUBSCRIBED = {
 
 STACKS = {
     "kinematic": [("kinematic-robot", ["robot.kinematic.kinematic_robot_process"])],
+    # in lockstep with the scenarios' waits: the fuzz takes both cores here, and a state or
+    # command later than the real robot's 0.5 s timeouts is starvation, not the fuzz's effect
     "dynamic": [
-        ("controller", ["robot.control.wholebody.controller_process"]),
+        (
+            "controller",
+            ["robot.control.wholebody.controller_process", "--state-timeout", f"{LOCKSTEP_WAIT_S:g}"],
+        ),
         ("estimator", ["robot.estimation.estimator_process"]),
-        ("sim", ["robot.sim.sim_process", "--world", "flat", "--camera-rate", "0"]),
+        (
+            "sim",
+            ["robot.sim.sim_process", "--world", "flat", "--camera-rate", "0",
+             "--command-timeout", f"{LOCKSTEP_WAIT_S:g}"],
+        ),  # fmt: skip
     ],
 }
 
