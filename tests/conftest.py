@@ -89,3 +89,12 @@ def pytest_runtest_protocol(item: pytest.Item, nextitem: pytest.Item | None) -> 
         runtestprotocol(item, nextitem=_next_mine(item))
         item.ihook.pytest_runtest_logfinish(nodeid=item.nodeid, location=item.location)
     return True  # run here, or by the process holding the claim
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """With shards, the files that hold slow tests come first: the long ones are taken early and
+    the short ones even out the end."""
+    if _CLAIMS is None:
+        return
+    slow_files = {_file_of(item) for item in items if item.get_closest_marker("slow")}
+    items.sort(key=lambda item: _file_of(item) not in slow_files)  # stable: order kept within
