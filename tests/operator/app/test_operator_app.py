@@ -344,6 +344,11 @@ def other_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     run_until(
         app, lambda: any("neck slow" in line for line in app.state()["LogsPanel"]["lines"]), robot
     )
+    run_until(  # the app's own heartbeat, heard back (it goes out at 2 Hz)
+        app,
+        lambda: any(r["process"] == "operator" for r in app.state()["SystemPanel"]["processes"]),
+        robot,
+    )
     lc.publish(channels.HEARTBEAT, beat.encode())  # fresh: this host may be slow
     app.step()
     state = app.state()
