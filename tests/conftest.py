@@ -23,6 +23,18 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 @pytest.fixture
+def multicast() -> None:
+    """Skips the test where LCM multicast is not available (bin/test provides it)."""
+    try:
+        lcm.LCM("udpm://239.255.76.67:7799?ttl=0")
+    except RuntimeError as error:
+        pytest.skip(
+            f"no LCM multicast here ({error}); bin/test runs the suite in a private network "
+            "namespace with a route for 239.0.0.0/8"
+        )
+
+
+@pytest.fixture
 def two_networks_env(tmp_path: Path) -> dict[str, str]:
     """Environment for robot processes on a robot network and an operator link of the test's own
     (loopback multicast), with an operator key file made for the test."""

@@ -7,22 +7,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import lcm
 import pytest
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
-
-
-@pytest.fixture
-def multicast() -> None:
-    try:
-        lcm.LCM("udpm://239.255.76.67:7799?ttl=0")
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private network "
-            "namespace with a route for 239.0.0.0/8"
-        )
 
 
 def run_door(*params: str, seed: int) -> dict:

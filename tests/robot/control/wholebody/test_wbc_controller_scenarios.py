@@ -7,19 +7,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import lcm
 import pytest
 
 REPO = Path(__file__).resolve().parents[4]
 pytestmark = pytest.mark.slow
-
-
-@pytest.fixture
-def multicast() -> None:
-    try:
-        lcm.LCM("udpm://239.255.76.67:7799?ttl=0")
-    except RuntimeError as error:
-        pytest.skip(f"no LCM multicast here ({error}); bin/test provides it")
 
 
 @pytest.mark.parametrize(
