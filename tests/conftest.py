@@ -6,12 +6,12 @@ import hashlib
 import os
 from pathlib import Path
 
-import lcm
 import pytest
 from hypothesis import settings
 from _pytest.runner import runtestprotocol
 
 from behaviors.link.operator_key import new_key, write_key
+from tests.lcm_multicast import multicast_url
 
 # tests assert no wall-clock time: Hypothesis's per-example deadline is one, and a loaded host
 # trips it
@@ -25,13 +25,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 @pytest.fixture
 def multicast() -> None:
     """Skips the test where LCM multicast is not available (bin/test provides it)."""
-    try:
-        lcm.LCM("udpm://239.255.76.67:7799?ttl=0")
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private network "
-            "namespace with a route for 239.0.0.0/8"
-        )
+    multicast_url(7799)
 
 
 @pytest.fixture
@@ -39,12 +33,8 @@ def two_networks_env(tmp_path: Path) -> dict[str, str]:
     """Environment for robot processes on a robot network and an operator link of the test's own
     (loopback multicast), with an operator key file made for the test."""
     port = 7900 + os.getpid() % 80
-    robot_url = f"udpm://239.255.76.67:{port}?ttl=0&recv_buf_size=4194304"
-    link_url = f"udpm://239.255.76.68:{port + 1}?ttl=0&recv_buf_size=4194304"
-    try:
-        lcm.LCM(link_url)
-    except RuntimeError as error:
-        pytest.skip(f"no LCM multicast here ({error}); bin/test gives a private network namespace")
+    robot_url = multicast_url(port)
+    link_url = multicast_url(port + 1, group="239.255.76.68")
     write_key(tmp_path / "robot.key", new_key())
     return {
         **os.environ,

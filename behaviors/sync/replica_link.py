@@ -19,6 +19,8 @@ from lcmtypes.guarded_edge import GuardedEdge
 from lcmtypes.message_checks import MessageRefused
 
 US = 1e6
+REPLICATION_QUEUE_MESSAGES = 300
+"""Tree and scene messages LCM holds for a replica that falls behind (10 s of one peer at 30 Hz)."""
 
 
 class ReplicaLink:
@@ -73,6 +75,10 @@ class ReplicaLink:
             self._subscriptions.append(
                 edge.subscribe(channels.BEHAVIOR_SCENE, self._on_scene, decode=self._decode_scene)
             )
+        for subscription in self._subscriptions:
+            # LCM keeps 30 unhandled messages per subscription and drops newer ones: a replica
+            # left a second behind by a loaded host would lose deltas until the next keyframe
+            subscription.set_queue_capacity(REPLICATION_QUEUE_MESSAGES)
         self.pinger: ClockPinger | None = None
         self.ponger: ClockPonger | None = None
         if replica.role is ReplicaRole.ROBOT:

@@ -14,26 +14,15 @@ import lcm
 import pytest
 
 from lcmtypes import channels, heartbeat_t
+from tests.lcm_multicast import multicast_url
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
 
 
-def multicast_url(port: int) -> str:
-    return f"udpm://239.255.76.67:{port}?ttl=0"
-
-
 @pytest.fixture
 def url() -> str:
-    candidate = multicast_url(7700 + os.getpid() % 200)
-    try:
-        lcm.LCM(candidate)
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-            "network namespace with a route for 239.0.0.0/8"
-        )
-    return candidate
+    return multicast_url(7700 + os.getpid() % 200)
 
 
 def start(url: str, module: str, *args: str) -> subprocess.Popen[str]:

@@ -9,8 +9,9 @@ import sys
 from collections.abc import Iterator
 from pathlib import Path
 
-import lcm
 import pytest
+
+from tests.lcm_multicast import multicast_url
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -63,18 +64,6 @@ class Processes:
     def stop_all(self) -> None:
         for process in reversed(self.started):
             self.stop(process)
-
-
-def multicast_url(port: int) -> str:
-    url = f"udpm://239.255.76.67:{port}?ttl=0&recv_buf_size=4194304"
-    try:
-        lcm.LCM(url)
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-            "network namespace with a route for 239.0.0.0/8"
-        )
-    return url
 
 
 @pytest.fixture

@@ -30,11 +30,14 @@ from robot.logs.log_sidecar import LogSidecar
 
 from ...operator.timeline.test_timeline import picture, reference_pictures
 from ..conftest import wait_for
-from .conftest import REPO, Processes, multicast_url
+from tests.lcm_multicast import multicast_url
+
+from .conftest import REPO, Processes
 
 pytestmark = pytest.mark.slow
 TREE = "look/LookAround.json"
 CLIENT = "operator_ui.client.behavior_client_command"
+MARK_CHANNEL = "TEST_LOG_MARK"
 STATUS = re.compile(r"^(/.*): status (isNextForExecution|isExecuting|hasFailed) (\S+) -> (\S+)$")
 
 
@@ -66,11 +69,21 @@ def recorded_run(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RecordedR
         run.start("kinematic", "robot.kinematic.kinematic_robot_process")
         run.start("behavior", "robot.behavior.behavior_command", TREE)
         recorder = run.start("record", "robot.logs.record_command", str(log))
-        watcher = run.start("watch", CLIENT, "watch")
+        watcher = run.start("watch", CLIENT, "--timeout", "240", "watch")  # a loaded host
         wait_for(lambda: "Look left" in run.output("watch"), 240, "the watcher to see the tree")
         started = run.run(CLIENT, "--timeout", "20", "set", "/", "automaticExecution", "true")
         assert started.returncode == 0, started.stdout + started.stderr
         wait_for(lambda: last_leaf_done(run.output("watch")), 300, "the behavior to finish")
+        # the robot published the last leaf's end before its bridge passed it to the watcher: a
+        # mark published now reaches the recorder after it, so once the log holds the mark it
+        # holds the end too (a loaded host can leave the recorder seconds behind)
+        marker = lcm.LCM(run.url)
+
+        def log_holds_the_mark() -> bool:
+            marker.publish(MARK_CHANNEL, b"end")
+            return MARK_CHANNEL.encode() in log.read_bytes()
+
+        wait_for(log_holds_the_mark, 120, "the recorder to write what came before the end")
         assert run.stop(recorder, signal.SIGINT) == 0, run.output("record")
         run.stop(watcher)
         yield RecordedRun(log, run.output("watch"))
@@ -104,13 +117,13 @@ def test_replay_shows_the_same_status_transitions_as_live(
     heard: list[bytes] = []
     lc.subscribe("BEHAVIOR_TREE", lambda _, data: heard.append(data))
     # a log holds the robot network's traffic: no bridge replays it onto the operator link
-    watcher = processes.start("watch", CLIENT, "--robot-network", "--timeout", "60", "watch")
+    watcher = processes.start("watch", CLIENT, "--robot-network", "--timeout", "240", "watch")
 
     def watcher_publishes() -> bool:  # then it is subscribed too
         lc.handle_timeout(50)
         return bool(heard)
 
-    wait_for(watcher_publishes, 30, "the watcher to start")
+    wait_for(watcher_publishes, 120, "the watcher to start")
 
     replayed = processes.run("robot.logs.replay_command", str(recorded_run.log), timeout_s=300)
     try:  # the watcher may still be working through the last messages
