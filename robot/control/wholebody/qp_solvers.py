@@ -14,6 +14,11 @@ from scipy.linalg import lapack
 
 from robot.control.wholebody.controller_errors import QpFailedError
 from robot.control.wholebody.momentum_qp import QpProblem
+from robot.control.wholebody.working_set_kkt import (
+    BoundRows,
+    bound_rows,
+    solve_with_working_set,
+)
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -39,13 +44,20 @@ class _Reduced(NamedTuple):
 class QuadprogSolver(QpSolver):
     """Goldfarb-Idnani dual active set (quadprog): exact, needs a positive definite Hessian.
 
-    The equality rows are solved for their first variables (the floating base's
-    accelerations, under the base's invertible inertia), which leaves quadprog a smaller problem
-    with no equality rows; its Hessian is factored here with LAPACK, much faster than quadprog's
-    own factorization. Finite bounds become one-sided inequality rows. Most bounds are far from
-    active, so a solve first keeps only the bounds that were active or violated before; if the
-    answer breaks any other bound, those join and it solves again. The problem is strictly
-    convex, so an answer that meets every bound is the minimizer of the full problem.
+    A tick first tries the bounds that were active on the tick before: the KKT system of that
+    working set is solved directly and the answer is kept only once it meets every bound and
+    every multiplier has the right sign (``working_set_kkt``), which for this strictly convex
+    problem makes it the minimizer quadprog would return. When no working set is verified that
+    way, quadprog solves it: the equality rows are solved for their first variables (the
+    floating base's accelerations, under the base's invertible inertia), which leaves quadprog a
+    smaller problem with no equality rows; its Hessian is factored here with LAPACK, much faster
+    than quadprog's own factorization. Finite bounds become one-sided inequality rows; quadprog
+    first gets only the rows of the working set; if the answer breaks any other bound, those
+    join and it solves again.
+
+    Attributes:
+        direct_solves: solves answered by a verified working set.
+        quadprog_solves: solves quadprog answered.
 
     Args:
         tolerance: how far past a bound a kept-out bound may be before it joins [-].
@@ -55,28 +67,39 @@ class QuadprogSolver(QpSolver):
 
     def __init__(self, tolerance: float = 1e-9) -> None:
         self.tolerance = tolerance
+        self.direct_solves = 0
+        self.quadprog_solves = 0
         self._working: npt.NDArray[np.bool_] | None = None
         self._finite: npt.NDArray[np.bool_] | None = None
-        self._sign = np.zeros(0)
-        self._variable = np.zeros(0, dtype=np.int64)
+        self._rows = BoundRows(np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(0))
 
     def solve(self, problem: QpProblem) -> FloatArray:
         """The exact minimizer."""
-        reduced = self._reduce(problem)
         # rows of the bounds: +x >= lower, -x >= -upper, for every finite one
         value = np.concatenate([problem.lower, -problem.upper])
         finite = np.isfinite(value)
         known = self._finite
         if known is None or len(finite) != len(known) or (finite != known).any():
-            n = len(problem.lower)
             self._finite = finite
-            self._sign = np.concatenate([np.ones(n), -np.ones(n)])[finite]
-            self._variable = np.concatenate([np.arange(n), np.arange(n)])[finite]
+            self._rows = bound_rows(problem.lower, problem.upper)
             self._working = None
-        sign, variable, value = self._sign, self._variable, value[finite]
+        rows = self._rows = self._rows._replace(value=value[finite])
         working = self._working
         if working is None:
-            working = np.ones(len(value), dtype=bool)
+            working = np.zeros(len(rows.value), dtype=bool)
+        verified = solve_with_working_set(problem, rows, working, self.tolerance)
+        if verified is not None:
+            self.direct_solves += 1
+            self._working = verified.active
+            return verified.solution
+        self.quadprog_solves += 1
+        return self._solve_quadprog(problem, rows, working)
+
+    def _solve_quadprog(
+        self, problem: QpProblem, rows: BoundRows, working: npt.NDArray[np.bool_]
+    ) -> FloatArray:
+        reduced = self._reduce(problem)
+        sign, variable, value = rows
         for _ in range(4):
             solution = self._solve(reduced, sign[working], variable[working], value[working])
             slack = sign * solution[variable] - value

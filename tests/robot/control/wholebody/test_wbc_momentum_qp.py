@@ -229,16 +229,24 @@ def test_an_unknown_solver_name_lists_the_known_ones() -> None:
         make_solver("nope")
 
 
-def test_the_reduced_quadprog_solve_is_the_minimizer_of_the_full_problem(
+def _moving_with_binding_bounds(
     description, standing_q: np.ndarray
-) -> None:
-    # quadprog straight on the whole problem: every equality row and every finite bound
+) -> tuple[WholeBodyModel, QpProblem]:
+    # a moving robot asked for a large momentum rate, with multipliers held at 20 N or more
     model = WholeBodyModel(description)
     rng = np.random.default_rng(5)
     model.update(standing_q, 0.05 * rng.standard_normal(model.nv))
     problem = _problem(
         model, momentum_rate=np.array([40.0, -30.0, 60.0, 2.0, -1.0, 0.5]), rho_min=20.0
     )
+    return model, problem
+
+
+def test_the_reduced_quadprog_solve_is_the_minimizer_of_the_full_problem(
+    description, standing_q: np.ndarray
+) -> None:
+    # quadprog straight on the whole problem: every equality row and every finite bound
+    model, problem = _moving_with_binding_bounds(description, standing_q)
     n = problem.hessian.shape[0]
     finite_lower, finite_upper = np.isfinite(problem.lower), np.isfinite(problem.upper)
     rows = np.vstack(
@@ -254,3 +262,19 @@ def test_the_reduced_quadprog_solve_is_the_minimizer_of_the_full_problem(
     np.testing.assert_allclose(reduced, full, rtol=0.0, atol=1e-8)
     # and again from the working set the first solve left
     np.testing.assert_allclose(solver.solve(problem), full, rtol=0.0, atol=1e-8)
+
+
+def test_quadprog_itself_answers_when_no_working_set_is_verified(
+    description, standing_q: np.ndarray
+) -> None:
+    _, problem = _moving_with_binding_bounds(description, standing_q)
+    direct = QuadprogSolver()
+    verified = direct.solve(problem)
+    assert (direct.direct_solves, direct.quadprog_solves) == (1, 0)
+    # without the size of its dense block the working-set solve declines: quadprog answers
+    general = QuadprogSolver()
+    answer = general.solve(problem._replace(dense_size=None))
+    assert (general.direct_solves, general.quadprog_solves) == (0, 1)
+    np.testing.assert_allclose(answer, verified, rtol=0.0, atol=1e-8)
+    np.testing.assert_allclose(general.solve(problem), verified, rtol=0.0, atol=1e-8)
+    assert general.direct_solves == 1
