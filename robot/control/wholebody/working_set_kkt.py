@@ -67,33 +67,30 @@ def bound_rows(lower: FloatArray, upper: FloatArray) -> BoundRows:
     return BoundRows(sign, variable, value[finite])
 
 
-class _Factored(NamedTuple):
-    # H = blockdiag(R^T R, diag(d)); solves with H of one tick
-    dense_size: int
-    factor: FloatArray
-    diagonal: FloatArray
+class _System(NamedTuple):
+    # what every guess of one tick shares: H^-1 of the equality rows and of the gradient
+    factor: FloatArray  # R of the dense block R^T R
+    diagonal: FloatArray  # the diagonal block, as a column
+    equality_solved: FloatArray
+    unconstrained: FloatArray
+    schur: FloatArray  # A H^-1 A' of the equality rows
+    target: FloatArray  # b + A H^-1 g of the equality rows
 
 
-def _factor(problem: QpProblem) -> _Factored | None:
-    k = problem.dense_size
-    if k is None:
-        return None
-    hessian = problem.hessian
-    factor, info = lapack.dpotrf(hessian[:k, :k], lower=0, clean=1)
-    diagonal = hessian.diagonal()[k:]
-    if info != 0 or not np.all(diagonal > 0.0):
-        return None
-    return _Factored(k, factor, diagonal)
-
-
-def _solve_hessian(factored: _Factored, right: FloatArray) -> FloatArray:
-    # H^-1 times right's columns (or one vector)
-    k = factored.dense_size
+def _solve_hessian(factor: FloatArray, diagonal: FloatArray, right: FloatArray) -> FloatArray:
+    # H^-1 times the columns of right, H = blockdiag(R^T R, diag(diagonal))
+    k = len(factor)
     out = np.empty_like(right)
-    out[:k] = lapack.dpotrs(factored.factor, right[:k], lower=0)[0]
-    diagonal = factored.diagonal if right.ndim == 1 else factored.diagonal[:, np.newaxis]
-    out[k:] = right[k:] / diagonal
+    out[:k] = lapack.dpotrs(factor, right[:k], lower=0)[0]
+    np.divide(right[k:], diagonal, out=out[k:])
     return out
+
+
+def _selector(n: int, rows: BoundRows, chosen: npt.NDArray[np.int64], columns: int) -> FloatArray:
+    # columns of zeros, then one column per chosen bound row: sign at its variable
+    right = np.zeros((n, columns + len(chosen)))
+    right[rows.variable[chosen], columns + np.arange(len(chosen))] = rows.sign[chosen]
+    return right
 
 
 def solve_with_working_set(
@@ -116,71 +113,84 @@ def solve_with_working_set(
         The verified minimizer, or None when no guess could be verified (the problem may still
         have one: a general solver must decide).
     """
-    factored = _factor(problem)
-    if factored is None:
+    k = problem.dense_size
+    if k is None:
         return None
-    equality = problem.equality_matrix
-    m = equality.shape[0]
-    gradient = problem.gradient
-    # H^-1 of the equality rows and of the gradient, shared by every guess
-    solved = _solve_hessian(factored, np.column_stack([equality.T, gradient]))
-    equality_solved, unconstrained = solved[:, :m], solved[:, m]
-    schur_equality = equality @ equality_solved
-    target_equality = problem.equality_vector + equality @ unconstrained
+    hessian = problem.hessian
+    factor, info = lapack.dpotrf(hessian[:k, :k], lower=0, clean=0)
+    curvature = hessian.diagonal()
+    diagonal = curvature[k:, np.newaxis]
+    if info != 0 or not np.all(diagonal > 0.0):
+        return None
+    equality, gradient = problem.equality_matrix, problem.gradient
+    n, m = len(gradient), len(equality)
     sign, variable, value = rows
-    curvature = problem.hessian.diagonal()[variable]
-    working = guess.copy()
+    working = guess
+    chosen = np.flatnonzero(working)
+    # the first guess's bound rows are solved with H together with the shared columns
+    right = _selector(n, rows, chosen, m + 1)
+    right[:, :m] = equality.T
+    right[:, m] = gradient
+    solved = _solve_hessian(factor, diagonal, right)
+    equality_solved, unconstrained = solved[:, :m], solved[:, m]
+    system = _System(
+        factor,
+        diagonal,
+        equality_solved,
+        unconstrained,
+        equality @ equality_solved,
+        problem.equality_vector + equality @ unconstrained,
+    )
+    bound_solved = solved[:, m + 1 :]
     for guesses in range(1, MAX_GUESSES + 1):
-        solution, multipliers = _solve_guess(
-            factored,
-            equality,
-            equality_solved,
-            schur_equality,
-            target_equality,
-            unconstrained,
-            rows,
-            working,
-        )
-        if solution is None:
+        if guesses > 1:
+            bound_solved = _solve_hessian(factor, diagonal, _selector(n, rows, chosen, 0))
+        solved_guess = _solve_guess(system, equality, rows, chosen, bound_solved)
+        if solved_guess is None:
             return None
-        slack = sign * solution[variable] - value
-        broken = ~working & (slack < -tolerance)
-        pulling = np.zeros_like(working)
-        pulling[working] = multipliers < -tolerance * curvature[working]
+        solution, multipliers = solved_guess
+        broken = sign * solution[variable] - value < -tolerance
+        broken[chosen] = False
+        pulling = multipliers < -tolerance * curvature[variable[chosen]]
         if not broken.any() and not pulling.any():
             return VerifiedSolution(solution, working, guesses)
-        working = (working & ~pulling) | broken
+        working = working.copy()
+        working[chosen[pulling]] = False
+        working |= broken
+        chosen = np.flatnonzero(working)
     return None
 
 
 def _solve_guess(
-    factored: _Factored,
+    system: _System,
     equality: FloatArray,
-    equality_solved: FloatArray,
-    schur_equality: FloatArray,
-    target_equality: FloatArray,
-    unconstrained: FloatArray,
     rows: BoundRows,
-    working: BoolArray,
-) -> tuple[FloatArray | None, FloatArray]:
+    chosen: npt.NDArray[np.int64],
+    bound_solved: FloatArray,
+) -> tuple[FloatArray, FloatArray] | None:
     # KKT of min 1/2 x'Hx + g'x s.t. A x = b: x = H^-1 (A' lambda - g), (A H^-1 A') lambda =
-    # b + A H^-1 g; A is the equality rows, then sign e_i' of each working bound
-    sign, variable = rows.sign[working], rows.variable[working]
-    m, w = equality.shape[0], len(variable)
-    selector = np.zeros((len(unconstrained), w))
-    selector[variable, np.arange(w)] = sign
-    bound_solved = _solve_hessian(factored, selector)
-    schur = np.empty((m + w, m + w))
-    schur[:m, :m] = schur_equality
-    schur[:m, m:] = equality @ bound_solved
-    schur[m:, :m] = schur[:m, m:].T
-    schur[m:, m:] = sign[:, np.newaxis] * bound_solved[variable]
-    target = np.concatenate([target_equality, rows.value[working] + sign * unconstrained[variable]])
-    factor, info = lapack.dpotrf(schur, lower=0, clean=1)
+    # b + A H^-1 g; A is the equality rows, then sign e_i' of each chosen bound row
+    m, w = len(equality), len(chosen)
+    if w == 0:
+        schur, target = system.schur, system.target
+    else:
+        sign, variable = rows.sign[chosen], rows.variable[chosen]
+        schur = np.empty((m + w, m + w))
+        schur[:m, :m] = system.schur
+        cross = equality @ bound_solved
+        schur[:m, m:] = cross
+        schur[m:, :m] = cross.T
+        schur[m:, m:] = sign[:, np.newaxis] * bound_solved[variable]
+        target = np.concatenate(
+            [system.target, rows.value[chosen] + sign * system.unconstrained[variable]]
+        )
+    factor, info = lapack.dpotrf(schur, lower=0, clean=0)
     if info != 0:
-        return None, np.zeros(0)
+        return None
     multipliers = lapack.dpotrs(factor, target, lower=0)[0]
-    solution = equality_solved @ multipliers[:m] + bound_solved @ multipliers[m:] - unconstrained
+    solution = system.equality_solved @ multipliers[:m] - system.unconstrained
+    if w:
+        solution += bound_solved @ multipliers[m:]
     return solution, multipliers[m:]
 
 
