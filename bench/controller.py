@@ -2,7 +2,10 @@
 
 Each solver drives the in-process sim and estimator through 2 s of standing and four steps;
 every tick's time is split into the model update, QP assembly, solve and inverse dynamics. The
-baseline, measured in the same run, is the MuJoCo physics step of the same robot. The
+baseline, measured in the same run, is the MuJoCo physics step of the same robot. Each tick and
+step is also timed on the thread's CPU-time clock, which leaves out the time spent waiting for a
+core: on a shared, loaded machine the wall-clock tail is the scheduler's, the CPU-time one the
+controller's. The
 real-time factor comes from ``bin/scenario walk`` (sim, estimator and controller as separate
 processes in lockstep over loopback UDP multicast, inside a private network namespace).
 """
@@ -29,7 +32,7 @@ from robot.sim.simulation import Simulation
 
 REPO = Path(__file__).resolve().parents[1]
 DURATION_S = 6.0
-STAGES = ("model_s", "assembly_s", "solve_s", "inverse_dynamics_s", "total_s")
+STAGES = ("model_s", "assembly_s", "solve_s", "inverse_dynamics_s", "total_s", "cpu_s")
 
 
 def _percentile(values: list[float], fraction: float) -> float:
@@ -44,6 +47,7 @@ def measure(solver: str) -> dict[str, float]:
     session = ControllerSession(description, solver=solver)
     stages: dict[str, list[float]] = {stage: [] for stage in STAGES}
     physics_s: list[float] = []
+    physics_cpu_s: list[float] = []
     for tick in range(int(DURATION_S / sim.timestep_s)):
         sensors = sim.sensors_message()
         state = estimator.update(sensors)
@@ -56,11 +60,21 @@ def measure(solver: str) -> dict[str, float]:
             for stage in STAGES:
                 stages[stage].append(getattr(result.timing, stage))
         sim.apply(output.joint_command)
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.thread_time()
         sim.step()
         physics_s.append(time.perf_counter() - start)
+        physics_cpu_s.append(time.thread_time() - start_cpu)
     fell = bool(session.mode != 0)
-    row = {"fell": float(fell), "physics_step_median_ms": 1e3 * statistics.median(physics_s)}
+    solver_counts = {
+        f"{kind}_solves": float(getattr(session.controller.solver, f"{kind}_solves", 0))
+        for kind in ("direct", "quadprog")
+    }
+    row = {
+        "fell": float(fell),
+        "physics_step_median_ms": 1e3 * statistics.median(physics_s),
+        "physics_step_cpu_median_ms": 1e3 * statistics.median(physics_cpu_s),
+        **solver_counts,
+    }
     for stage, values in stages.items():
         row[f"{stage[:-2]}_median_ms"] = 1e3 * statistics.median(values)
         row[f"{stage[:-2]}_p99_ms"] = 1e3 * _percentile(values, 0.99)
@@ -85,6 +99,8 @@ def figures(rows: dict[str, dict[str, float]], factor: float) -> list[Figure]:
     row = rows["quadprog"]
     step_ms = row["physics_step_median_ms"]
     baseline = f"MuJoCo step median {step_ms:.3f} ms"
+    cpu_step_ms = row["physics_step_cpu_median_ms"]
+    cpu_baseline = f"MuJoCo step CPU median {cpu_step_ms:.3f} ms"
     stack = [] if math.isnan(factor) else [
         Figure("lockstep 3-process real-time factor", factor, "x", 1.0, higher_is_better=True)
     ]
@@ -93,6 +109,10 @@ def figures(rows: dict[str, dict[str, float]], factor: float) -> list[Figure]:
                row["total_median_ms"] / step_ms, 3.5, baseline),
         Figure("controller tick p99 (quadprog)", row["total_p99_ms"], "ms", 1.0,
                row["total_p99_ms"] / step_ms, 7.0, baseline),
+        Figure("controller tick CPU median (quadprog)", row["cpu_median_ms"], "ms", 0.5,
+               row["cpu_median_ms"] / cpu_step_ms, 3.5, cpu_baseline),
+        Figure("controller tick CPU p99 (quadprog)", row["cpu_p99_ms"], "ms", 1.0,
+               row["cpu_p99_ms"] / cpu_step_ms, 7.0, cpu_baseline),
         Figure("controller tick median (osqp)", rows["osqp"]["total_median_ms"], "ms", None,
                rows["osqp"]["total_median_ms"] / rows["osqp"]["physics_step_median_ms"], None,
                f"MuJoCo step median {rows['osqp']['physics_step_median_ms']:.3f} ms"),
@@ -126,6 +146,10 @@ def main() -> None:
         ratio = row["total_median_ms"] / row["physics_step_median_ms"]
         print(f"{solver}: tick / MuJoCo step ({row['physics_step_median_ms']:.3f} ms) = "
               f"{ratio:.1f}; fell: {bool(row['fell'])}")
+    q = rows["quadprog"]
+    print(f"quadprog: {q['direct_solves']:.0f} ticks answered by a verified working set, "
+          f"{q['quadprog_solves']:.0f} by quadprog itself")
+    print(f"load average: {' '.join(Path('/proc/loadavg').read_text().split()[:3])}")
     print(f"full stack (sim + estimator + controller processes, lockstep) real-time factor: "
           f"{factor:.2f}")
     print()

@@ -122,12 +122,21 @@ class RobotFrames:
     ) -> dict[str, pin.SE3]:
         """The world pose of every frame of ``ROBOT_FRAME_NAMES``."""
         self.forward(pelvis_pose_in_world, joint_positions)
+        return self.poses_from(self.data)
+
+    def poses_from(self, data: pin.Data) -> dict[str, pin.SE3]:
+        """The world pose of every frame of ``ROBOT_FRAME_NAMES`` from placements already made.
+
+        Args:
+            data: pinocchio data of a model loaded like ``self.model`` (the description's MJCF
+                through ``load_pinocchio_model``), its frame placements updated.
+        """
         poses: dict[str, pin.SE3] = {}
         for name in ROBOT_FRAME_NAMES:
             if name == "MidFeetZUp":
                 continue
             spec = self.description.frame(name)
-            pose = pin.SE3(self.data.oMf[self._frame_ids[name][0]])
+            pose = pin.SE3(data.oMf[self._frame_ids[name][0]])
             poses[name] = z_up(pose) if spec.z_up else pose
         poses["MidFeetZUp"] = mid_feet_z_up(poses["LeftSole"], poses["RightSole"])
         return poses

@@ -25,7 +25,7 @@ from robot.command_api.command_limits import COMMAND_LIMITS, CommandLimits
 from robot.command_api.footstep_plan import FootstepEvent, footstep_status_message
 from robot.command_api.lcm_conversions import vector_message
 from robot.command_api.task_status_report import task_status
-from robot.control.wholebody.controller_errors import QpFailedError
+from robot.control.wholebody.controller_errors import ControllerError, QpFailedError
 from robot.control.wholebody.controller_parameters import ControllerParameters
 from robot.control.wholebody.robot_state import robot_state_from_message
 from robot.control.wholebody.safety_monitor import SafetyMonitor
@@ -103,6 +103,11 @@ class ControllerSession:
         )
         self.commands = self.intake.body_parts
         self.frames = RobotFrames(description)
+        if self.frames.model.nframes != model.model.nframes:
+            raise ControllerError(
+                "the robot frames and the controller's model differ: both must load the "
+                "description's MJCF through load_pinocchio_model"
+            )
         self.safety = SafetyMonitor(self.controller.standing_pelvis_height_m)
         self.ticks_overrun = 0
         self.ticks = 0
@@ -156,7 +161,9 @@ class ControllerSession:
         self._last_utime = state.utime
         pelvis = pin.XYZQUATToSE3(state.q[:7])
         self._joints = state.q[7:]
-        self._poses = self.frames.poses_in_world(pelvis, self._joints)
+        # the controller's own kinematics of this state gives the robot frames too
+        self.controller.observe(state)
+        self._poses = self.frames.poses_from(self.controller.model.data)
         self.intake.observe(state.time_s, self._joints, self._poses)
         stale = self.safety.stale(state.utime)
         if stale and self.mode == controller_mode_t.WALKING:

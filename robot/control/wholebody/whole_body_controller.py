@@ -77,13 +77,18 @@ class _TaskConstants(NamedTuple):
 
 
 class TickTiming(NamedTuple):
-    """Where one tick's compute time went [s]."""
+    """Where one tick's compute time went [s].
+
+    The stages are on the compute-time clock (wall time unless told otherwise); ``cpu_s`` is
+    the whole tick on the CPU-time clock, which leaves out the time the thread waited for a core.
+    """
 
     model_s: float
     assembly_s: float
     solve_s: float
     inverse_dynamics_s: float
     total_s: float
+    cpu_s: float
 
 
 class BalanceState(NamedTuple):
@@ -127,6 +132,7 @@ class WholeBodyController:
         solver: ``quadprog`` or ``osqp``.
         parameters: weights and gains.
         clock: the compute-time clock [s]; only timing uses it.
+        cpu_clock: this thread's CPU-time clock [s]; only timing uses it.
     """
 
     def __init__(
@@ -136,12 +142,17 @@ class WholeBodyController:
         solver: str | QpSolver = "quadprog",
         parameters: ControllerParameters | None = None,
         clock: Callable[[], float] = time.perf_counter,
+        cpu_clock: Callable[[], float] = time.thread_time,
     ) -> None:
         self.description = description
         self.parameters = parameters or ControllerParameters()
         self.model = WholeBodyModel(description)
         self.solver = make_solver(solver) if isinstance(solver, str) else solver
         self._clock = clock
+        self._cpu_clock = cpu_clock
+        self._observed: RobotState | None = None
+        self._observe_s = 0.0
+        self._observe_cpu_s = 0.0
         self._standing = np.array(description.standing_posture, dtype=float)
         q0 = np.concatenate(
             [[0.0, 0.0, description.standing_pelvis_height_m, 0.0, 0.0, 0.0, 1.0], self._standing]
@@ -231,6 +242,19 @@ class WholeBodyController:
 
     # -------------------------------------------------------------------------------- tick
 
+    def observe(self, state: RobotState) -> None:
+        """Updates the model to the state: the first stage of ``tick``, timed with it.
+
+        A caller that needs the model's frames before the tick (the session's robot frames)
+        observes first; the tick of that same state then reuses the update.
+        """
+        start_cpu_s = self._cpu_clock()
+        start_s = self._clock()
+        self.model.update(state.q, state.v)
+        self._observed = state
+        self._observe_s = self._clock() - start_s
+        self._observe_cpu_s = self._cpu_clock() - start_cpu_s
+
     def tick(self, state: RobotState, targets: BodyPartTargets | None = None) -> TickResult:
         """One control tick at the state's time.
 
@@ -239,13 +263,15 @@ class WholeBodyController:
         """
         p = self.parameters
         targets = targets or self.targets
-        start_s = self._clock()
+        if self._observed is not state:
+            self.observe(state)
+        self._observed = None
+        start_cpu_s = self._cpu_clock()
+        model_s = self._clock()
         now_s = state.time_s
         dt_s = 0.0 if self._last_time_s is None else max(now_s - self._last_time_s, 0.0)
         self._last_time_s = now_s
         model = self.model
-        model.update(state.q, state.v)
-        model_s = self._clock()
 
         soles = {side: model.pose(SOLE_FRAMES[side]) for side in SIDES}
         walking = self.walking.update(
@@ -295,11 +321,12 @@ class WholeBodyController:
         torques[self.hand_actuators] = self._hand_torques(state, targets)
         end_s = self._clock()
         timing = TickTiming(
-            model_s - start_s,
+            self._observe_s,
             assembly_s - model_s,
             solve_s - assembly_s,
             end_s - solve_s,
-            end_s - start_s,
+            end_s - model_s + self._observe_s,
+            self._cpu_clock() - start_cpu_s + self._observe_cpu_s,
         )
         return TickResult(torques, solution[: model.nv], walking, balance, support_hull, timing)
 
