@@ -83,7 +83,7 @@ class QuadprogSolver(QpSolver):
             self._finite = finite
             self._rows = bound_rows(problem.lower, problem.upper)
             self._working = None
-        rows = self._rows = self._rows._replace(value=value[finite])
+        rows = self._rows = BoundRows(self._rows.sign, self._rows.variable, value[finite])
         working = self._working
         if working is None:
             working = np.zeros(len(rows.value), dtype=bool)

@@ -418,7 +418,7 @@ class WholeBodyController:
         rate = np.zeros(6)
         rate[:2] = mass * self.omega_per_s**2 * (model.com_position_m[:2] - balance.cmp_xy)
         ground_z = sum(float(soles[side].translation[2]) for side in support) / len(support)
-        pelvis_z = float(model.pose("pelvis").translation[2])
+        pelvis_z = float(model.translation("pelvis")[2])
         pelvis_velocity_z = float(model.velocity("pelvis")[2])
         height_m = self.standing_pelvis_height_m + targets.pelvis_offset.translation[2]
         # the momentum rate is the net force, gravity included: zero when holding still

@@ -125,6 +125,13 @@ class WholeBodyModel:
         """The world pose of a task frame (``TASK_FRAMES``); a copy, the caller's to keep."""
         return pin.SE3(self.data.oMf[self.frame_ids[task_frame]])
 
+    def translation(self, task_frame: str) -> FloatArray:
+        """The world position of a task frame's origin, shared like ``jacobian``'s arrays [m]."""
+        key = ("translation", task_frame)
+        if key not in self._memo:
+            self._memo[key] = np.array(self.data.oMf[self.frame_ids[task_frame]].translation)
+        return self._memo[key]
+
     def rotation(self, task_frame: str) -> FloatArray:
         """The world orientation of a task frame, shared like ``jacobian``'s arrays."""
         key = ("rotation", task_frame)
