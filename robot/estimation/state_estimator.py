@@ -150,6 +150,12 @@ class StateEstimator:
                 f"joint arrays disagree: num_joints {count}, {len(names)} names, "
                 f"{len(sensors.position)} positions, {len(sensors.velocity)} velocities"
             )
+        if tuple(names) == self.description.joint_names:
+            # every joint in model order (what the sim sends): whole arrays, checked at once
+            positions = np.array(sensors.position, dtype=float)
+            velocities = np.array(sensors.velocity, dtype=float)
+            if np.isfinite(positions).all() and np.isfinite(velocities).all():
+                return positions, velocities
         positions = self.joint_positions_rad.copy()
         # a joint the message leaves out keeps its last value and is taken as still
         velocities = np.zeros(len(self.description.joint_names))
