@@ -74,6 +74,8 @@ class _TaskConstants(NamedTuple):
     joint_gains: PdGains
     joint_weights: FloatArray
     sole_wrenches: dict[str, FloatArray]
+    hand_kp: FloatArray
+    hand_kd: FloatArray
 
 
 class TickTiming(NamedTuple):
@@ -236,6 +238,11 @@ class WholeBodyController:
                 side: sole_wrench_basis(self.model.corners_in_sole[side], p.friction_coefficient)
                 for side in SIDES
             },
+            # the gripper is stiff so that, closed on an object, it squeezes at its force limit
+            hand_kp=np.where(self._gripper_among_hands, p.gripper_kp_n_per_m, p.hand_kp_nm_per_rad),
+            hand_kd=np.where(
+                self._gripper_among_hands, p.gripper_kd_n_s_per_m, p.hand_kd_nm_s_per_rad
+            ),
         )
         self._constants_of = p
         return self._constants
@@ -346,11 +353,9 @@ class WholeBodyController:
 
     def _hand_torques(self, state: RobotState, targets: BodyPartTargets) -> FloatArray:
         # light fingers are driven by joint PD rather than through the QP
-        p = self.parameters
         joints = self._hand_joints
-        # the gripper is stiff so that, closed on an object, it squeezes at its force limit
-        kp = np.where(self._gripper_among_hands, p.gripper_kp_n_per_m, p.hand_kp_nm_per_rad)
-        kd = np.where(self._gripper_among_hands, p.gripper_kd_n_s_per_m, p.hand_kd_nm_s_per_rad)
+        c = self._task_constants()
+        kp, kd = c.hand_kp, c.hand_kd
         torques = kp * (targets.joint_positions[joints] - state.q[7:][joints]) + kd * (
             targets.joint_velocities[joints] - state.v[6:][joints]
         )
