@@ -145,6 +145,7 @@ def main() -> None:
     shares = result["cpu_share"].items()  # type: ignore[attr-defined]
     print("CPU share of one core: " + ", ".join(f"{name} {100 * share:.0f} %"
                                                 for name, share in shares))
+    print(f"load average after the run: {' '.join(Path('/proc/loadavg').read_text().split()[:3])}")
     print()
     print_table(figures(result))
 
