@@ -8,6 +8,7 @@ import pytest
 
 from behaviors.frames import ReferenceFrameTree
 from lcmtypes import pose3d_t, quaternion_t, robot_state_estimate_t, vector3d_t
+from robot.control.wholebody.whole_body_model import WholeBodyModel
 from robot.model import load_robot_description
 from robot.model.model_errors import UnknownNameError
 from robot.model.robot_description import RobotDescription
@@ -142,3 +143,18 @@ def test_from_state_message_gives_the_pelvis_and_joints() -> None:
     np.testing.assert_allclose(pelvis.translation, [1.0, 2.0, 0.9])
     np.testing.assert_allclose(pelvis.rotation, pin.utils.rpyToMatrix(0.0, 0.0, 0.5), atol=1e-12)
     assert joints == {"neck_yaw": 0.1, "neck_pitch": -0.2}
+
+
+def test_poses_from_the_controllers_model_match_the_frames_own_kinematics(
+    description: RobotDescription, robot_frames: RobotFrames
+) -> None:
+    pelvis = _standing_pelvis(description, yaw_rad=0.7)
+    joints = np.array(description.standing_posture, dtype=float)
+    joints += 0.05 * np.random.default_rng(2).standard_normal(len(joints))
+    own = robot_frames.poses_in_world(pelvis, joints)
+    model = WholeBodyModel(description)
+    model.update(robot_frames.configuration(pelvis, joints), np.zeros(model.nv))
+    shared = robot_frames.poses_from(model.data)
+    assert list(shared) == list(own)
+    for name, pose in own.items():
+        np.testing.assert_allclose(shared[name].homogeneous, pose.homogeneous, atol=1e-12)

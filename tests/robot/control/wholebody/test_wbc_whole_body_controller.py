@@ -37,3 +37,32 @@ def test_a_joint_racing_at_its_limit_must_brake_and_one_past_it_may_only_return(
     assert low[elbow] > 0.0  # past the lower limit: only back towards the range
     free = description.joint_index("neck_yaw")
     assert low[free] < -100.0 and high[free] > 100.0
+
+
+def test_a_tick_after_observe_reuses_the_update_and_counts_it_in_its_timing(
+    description: RobotDescription,
+) -> None:
+    # a clock that moves 1 s per reading: each stage's time says how many readings it spans
+    readings = iter(range(1000))
+    controller = WholeBodyController(description, clock=lambda: float(next(readings)))
+    state = _state(
+        description,
+        np.array(description.standing_posture, dtype=float),
+        np.zeros(len(description.joint_names)),
+    )
+    updates = []
+    update = controller.model.update
+    controller.model.update = lambda q, v: (updates.append(q), update(q, v))[1]
+    controller.observe(state)
+    observed = controller.tick(state)
+    assert len(updates) == 1
+    assert observed.timing.model_s == 1.0
+    assert observed.timing.total_s == observed.timing.model_s + 3.0
+    # a state never observed is updated by the tick itself, once
+    later = state._replace(utime=2000)
+    controller.tick(later)
+    assert len(updates) == 2 and updates[-1] is later.q
+    # and observing one state then ticking another updates for the one ticked
+    controller.observe(state)
+    controller.tick(later)
+    assert len(updates) == 4 and updates[-1] is later.q
