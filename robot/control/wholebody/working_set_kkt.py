@@ -7,8 +7,9 @@ Hessian, whose only dense block is the joint-acceleration one (the contact multi
 diagonal block and no coupling, ``QpProblem.dense_size``), so one Cholesky factorization of that
 block serves every guess of the tick. The answer is returned only when it meets every bound and
 every guessed bound's multiplier has the right sign: for a strictly convex QP those conditions
-make it the unique minimizer, the one any exact solver finds. Otherwise the guess is corrected
-(bounds broken join, bounds pulling the wrong way leave) a few times before giving up.
+make it the unique minimizer, the one any exact solver finds (the equality rows are checked
+too, against a solve spoiled by rounding). Otherwise the guess is corrected (bounds broken
+join, bounds pulling the wrong way leave) a few times before giving up.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ BoolArray = npt.NDArray[np.bool_]
 
 # guesses tried before the caller's general solver takes over
 MAX_GUESSES = 6
+# how far the equality rows of an answer may miss, relative to their right-hand side [-]
+EQUALITY_TOLERANCE = 1e-10
 
 
 class BoundRows(NamedTuple):
@@ -142,6 +145,7 @@ def solve_with_working_set(
         problem.equality_vector + equality @ unconstrained,
     )
     bound_solved = solved[:, m + 1 :]
+    scale = float(np.abs(problem.equality_vector).max(initial=0.0))
     for guesses in range(1, MAX_GUESSES + 1):
         if guesses > 1:
             bound_solved = _solve_hessian(factor, diagonal, _selector(n, rows, chosen, 0))
@@ -153,6 +157,10 @@ def solve_with_working_set(
         broken[chosen] = False
         pulling = multipliers < -tolerance * curvature[variable[chosen]]
         if not broken.any() and not pulling.any():
+            # the solve itself is checked too: the equality rows must hold to rounding
+            residual = np.abs(equality @ solution - problem.equality_vector).max(initial=0.0)
+            if residual > EQUALITY_TOLERANCE * max(1.0, scale):
+                return None
             return VerifiedSolution(solution, working, guesses)
         working = working.copy()
         working[chosen[pulling]] = False
