@@ -24,6 +24,7 @@ def encode(snapshot: SceneSnapshot) -> bytes:
     message.sender_id = snapshot.sender_id
     message.sender_role = int(snapshot.sender_role)
     message.update_number = snapshot.update_number
+    message.robot_id = snapshot.robot_id
     objects = []
     for name, (values, records) in sorted(snapshot.objects.items()):
         carrier = SceneObject()
@@ -60,4 +61,5 @@ def decode(data: bytes) -> SceneSnapshot:
         message.update_number,
         message.utime,
         objects,
+        message.robot_id,
     )

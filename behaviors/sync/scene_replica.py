@@ -11,7 +11,7 @@ from behaviors.scene.scene_object import SceneObject
 from behaviors.sync.scene_snapshot import SceneSnapshot
 from behaviors.sync.sync_message_error import SyncMessageError
 from behaviors.sync.sync_statistics import SyncStatistics
-from behaviors.sync.tree_replica import TreeReplica
+from behaviors.sync.tree_replica import TreeReplica, check_followed_robot
 
 REMEMBERED_REMOVALS = 1000
 """How many removed objects' delete-request records the robot keeps (the oldest go first)."""
@@ -28,7 +28,9 @@ class SceneReplica:
     on the robot continues the ``deleteRequested`` record of the last removed object of its name
     with a write of False, newer than any request for that object, so a request still in
     flight never deletes its successor. A scene holds tens of objects, so every publication
-    carries all of them.
+    carries all of them. An operator whose tree goes over to another robot drops the old
+    robot's objects and their records; it names the robot it follows in each publication, and
+    the robot ignores an operator that follows another one (``other-robot``).
 
     Attributes:
         deleted_on_request: (name, requesting writer id) of each object the robot removed on
@@ -46,6 +48,7 @@ class SceneReplica:
         self.deleted_on_request: list[tuple[str, int]] = []
         self._removed_requests: dict[str, LastModified] = {}
         self._received: list[SceneSnapshot] = []
+        self._robot_id = tree.robot_id  # the robot whose objects these are
 
     @property
     def role(self) -> ReplicaRole:
@@ -108,6 +111,10 @@ class SceneReplica:
 
     def apply_received(self, local_now_s: float) -> None:
         """Merge the queued scenes."""
+        if self.role is ReplicaRole.OPERATOR and self.tree.robot_id != self._robot_id:
+            # the tree follows another robot now: the old one's objects and their records go
+            self.objects = {}
+            self._robot_id = self.tree.robot_id
         received, self._received = self._received, []
         for snapshot in received:
             self.statistics.received += 1
@@ -120,6 +127,12 @@ class SceneReplica:
                     "second-robot", f"replica {snapshot.sender_id} is not the robot followed"
                 )
                 continue
+            if snapshot.sender_role is ReplicaRole.OPERATOR:
+                try:
+                    check_followed_robot(snapshot.sender_id, snapshot.robot_id, self.tree.robot_id)
+                except SyncMessageError as error:
+                    self.statistics.reject(error.reason, error.detail)
+                    continue
             self.statistics.heard(
                 snapshot.sender_id, int(snapshot.sender_role), snapshot.update_number, local_now_s
             )
@@ -172,6 +185,7 @@ class SceneReplica:
                 )
                 for name, scene_object in self.objects.items()
             },
+            self.tree.robot_id or 0,
         )
         self.update_number += 1
         return snapshot

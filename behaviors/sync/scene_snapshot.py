@@ -19,6 +19,7 @@ class SceneSnapshot:
         update_number: the sender's publication count.
         utime: the sender's clock at publication [us].
         objects: object name -> (field values, records of the bidirectional fields).
+        robot_id: the robot the sender follows (a robot: itself; 0: none yet).
     """
 
     sender_id: int
@@ -26,3 +27,4 @@ class SceneSnapshot:
     update_number: int
     utime: int
     objects: dict[str, tuple[dict[str, Any], dict[str, LastModified]]] = field(default_factory=dict)
+    robot_id: int = 0

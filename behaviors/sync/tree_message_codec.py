@@ -50,6 +50,7 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     message.sender_id = snapshot.sender_id
     message.sender_role = int(snapshot.sender_role)
     message.update_number = snapshot.update_number
+    message.robot_id = snapshot.robot_id
     message.root_id = snapshot.root_id
     message.root_modified = _record_message(snapshot.root_modified)
     control = _CONTROL()
@@ -188,6 +189,7 @@ def decode(data: bytes) -> TreeSnapshot:
         sender_role=ReplicaRole(message.sender_role),
         update_number=message.update_number,
         utime=message.utime,
+        robot_id=message.robot_id,
         root_id=message.root_id,
         root_modified=_record(
             message.root_modified.number,

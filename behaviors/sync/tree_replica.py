@@ -57,7 +57,12 @@ class TreeReplica:
     - Manual-step and failure-reset requests: counted per sender, applied once on the robot.
 
     An operator follows one robot; when a different robot appears after its robot has been
-    silent for a second (a restart), the operator drops its copy and joins the new one.
+    silent for a second (a restart, or another robot), the operator drops its copy of the tree
+    and of the execution fields, with their last-modified records, and joins the new one: the
+    old robot's records would otherwise outrank the new robot's values and be sent to it. Each
+    publication names the robot its sender follows, and a replica ignores an operator that
+    follows another robot than its own (``other-robot``): an operator that has not noticed yet
+    that its robot went away cannot push the old robot's tree and records into the new one.
 
     Tombstones are forgotten ``tombstone_horizon_s`` after the deletion (see
     ``TOMBSTONE_HORIZON_S``), so they stay bounded however long the tree is edited.
@@ -359,6 +364,7 @@ class TreeReplica:
 
     def _check_sender(self, snapshot: TreeSnapshot, local_now_s: float) -> None:
         if snapshot.sender_role is not ReplicaRole.ROBOT:
+            check_followed_robot(snapshot.sender_id, snapshot.robot_id, self.robot_id)
             return
         if self.role is ReplicaRole.ROBOT:
             raise SyncMessageError(
@@ -376,6 +382,7 @@ class TreeReplica:
         # the first robot, or a new one after ours went silent (a restart): follow it
         if self.robot_id is not None:
             self._reset_tree()
+            self.control = ExecutionControl(self.stamper, self.role)
         self.robot_id = snapshot.sender_id
 
     def _merge(self, snapshot: TreeSnapshot) -> None:
@@ -591,6 +598,21 @@ class TreeReplica:
             headers=headers,
             payloads=payloads,
             tombstones=tombstones,
+            robot_id=self.robot_id or 0,
         )
         self.update_number += 1
         return snapshot
+
+
+def check_followed_robot(sender_id: int, followed_id: int, robot_id: int | None) -> None:
+    """Refuse an operator's publication made for another robot than the one followed here.
+
+    Raises:
+        SyncMessageError: ``other-robot``, when both follow a robot and not the same one.
+    """
+    if followed_id and robot_id is not None and followed_id != robot_id:
+        raise SyncMessageError(
+            "other-robot",
+            f"operator {sender_id:x} follows robot {followed_id:x}, this replica robot "
+            f"{robot_id:x}",
+        )

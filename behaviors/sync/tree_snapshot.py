@@ -65,6 +65,8 @@ class TreeSnapshot:
         payloads: node id -> full payload, for the nodes sent in full.
         tombstones: node id -> record of its deletion, for recently deleted nodes and for
             deleted nodes a peer still announced.
+        robot_id: the robot the sender follows (a robot: itself; 0: none yet). Replicas
+            ignore an operator that follows another robot than theirs.
     """
 
     sender_id: int
@@ -81,3 +83,4 @@ class TreeSnapshot:
     headers: list[NodeHeader] = field(default_factory=list)
     payloads: dict[int, NodePayload] = field(default_factory=dict)
     tombstones: dict[int, LastModified] = field(default_factory=dict)
+    robot_id: int = 0

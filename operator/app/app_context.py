@@ -55,14 +55,10 @@ class AppContext:
         monotonic: Callable[[], float],
     ) -> AppContext:
         """Wire the editor and the pending-edit tracker to a client."""
+        pending = PendingEdits(client.replica.id, lambda key: robot_record(client, key))
+        client.robot_changed.append(pending.clear)
         return cls(
-            client,
-            TreeEditor(client.replica),
-            PendingEdits(client.replica.id, lambda key: robot_record(client, key)),
-            inbox,
-            ViewState(),
-            library,
-            monotonic,
+            client, TreeEditor(client.replica), pending, inbox, ViewState(), library, monotonic
         )
 
     def messages(self) -> Any:

@@ -27,6 +27,11 @@ class BehaviorClient:
         monotonic: the local clock [s].
         key: the operator link's key: everything sent is signed with it; None sends plain
             messages, which a robot behind the operator link bridge refuses.
+
+    Attributes:
+        robot_changed: called when the replica has gone over to another robot (the old one
+            silent, see ``TreeReplica``); what was kept of the old robot's publications is
+            dropped first, so that nothing is taken as confirmed by the new one.
     """
 
     def __init__(
@@ -44,19 +49,29 @@ class BehaviorClient:
         # a snapshot with only the changed headers can name the root before its children; the
         # tree is whole here once a complete header set has come
         self.robot_headers_complete = False
+        self.robot_changed: list[Callable[[], None]] = []
         self.link.snapshot_listeners.append(self._on_snapshot)
 
     def _on_snapshot(self, snapshot: TreeSnapshot) -> None:
-        if snapshot.sender_role is ReplicaRole.ROBOT and snapshot.sender_id == (
+        if snapshot.sender_role is not ReplicaRole.ROBOT or snapshot.sender_id != (
             self.replica.robot_id or snapshot.sender_id
         ):
-            self.robot_snapshot = snapshot
-            if snapshot.all_headers:
-                self.robot_headers = {}
-                self.robot_headers_complete = True
-            self.robot_headers.update((header.node_id, header) for header in snapshot.headers)
-            self.robot_payloads.update(snapshot.payloads)
-            self.robot_tombstones.update(snapshot.tombstones)
+            return
+        if self.robot_snapshot is not None and self.robot_snapshot.sender_id != snapshot.sender_id:
+            self._forget_robot()
+            for listener in self.robot_changed:
+                listener()
+        self.robot_snapshot = snapshot
+        if snapshot.all_headers:
+            self.robot_headers = {}
+            self.robot_headers_complete = True
+        self.robot_headers.update((header.node_id, header) for header in snapshot.headers)
+        self.robot_payloads.update(snapshot.payloads)
+        self.robot_tombstones.update(snapshot.tombstones)
+
+    def _forget_robot(self) -> None:
+        self.robot_headers, self.robot_payloads, self.robot_tombstones = {}, {}, set()
+        self.robot_headers_complete = False
 
     def synced(self) -> bool:
         """Whether the robot's tree and status are here in full."""

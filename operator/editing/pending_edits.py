@@ -62,6 +62,11 @@ class PendingEdits:
                 if robot.writer_id != self.replica_id:
                     self.lost[key] = LostEdit(robot.writer_id, robot)
 
+    def clear(self) -> None:
+        """Drop every entry (the robot they were sent to is gone: another one is followed)."""
+        self._pending.clear()
+        self.lost.clear()
+
     def forget(self, keep: Callable[[int], bool]) -> None:
         """Drop entries of nodes that ``keep`` says are gone."""
         for table in (self._pending, self.lost):

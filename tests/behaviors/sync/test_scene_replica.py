@@ -95,6 +95,27 @@ def test_a_second_robot_is_refused_and_counted(trio) -> None:
     assert a.objects == {} and a.statistics.rejected["second-robot"] == 1
 
 
+def test_an_operator_following_another_robot_drops_the_old_robots_objects(trio) -> None:
+    robot, a, _ = trio
+    exchange(robot, a)
+    for _ in range(4):  # the freeze's record far ahead of the next robot's
+        a.set_field("door_panel", "frozen", True)
+    exchange(robot, a)
+    new_robot = SceneReplica(TreeReplica(ReplicaRole.ROBOT, 99))
+    new_robot.put("door_panel", object_type="DOOR_PANEL", is_established=True)
+    new_robot.receive(codec.decode(codec.encode(a.publish(5))))  # a still follows the old one
+    new_robot.apply_received(0.2)
+    assert new_robot.statistics.rejected["other-robot"] == 1
+    a.tree.robot_id = 99  # the tree replica went over to it (its robot was silent)
+    a.apply_received(0.3)  # the tick of the switch, before a publishes again
+
+    exchange(new_robot, a)
+
+    assert a.objects["door_panel"].values() == new_robot.objects["door_panel"].values()
+    assert new_robot.objects["door_panel"].frozen is False
+    assert a.objects["door_panel"].frozen is False
+
+
 def test_concurrent_freezes_settle_on_the_same_value_everywhere(trio) -> None:
     robot, a, b = trio
     exchange(robot, a, b)

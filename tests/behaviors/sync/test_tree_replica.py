@@ -790,3 +790,34 @@ def test_tombstones_stay_bounded_over_ten_minutes_of_churn() -> None:
     # one deletion a second, each remembered for the 60 s horizon
     assert most <= 62
     assert_converged(the_robot, a)
+
+
+def test_an_operator_that_goes_over_to_another_robot_takes_its_execution_fields() -> None:
+    first, a = robot(), operator()
+    first.replace_root(small_tree())
+    cluster = Cluster(first, a)
+    cluster.round(2)
+    for turn in range(5):  # records far ahead of what a fresh robot has
+        a.set_execution("automaticExecution", turn % 2 == 0)
+    a.set_execution("nextExecutionIndex", 2)
+    cluster.round(2)
+    assert first.control.automatic_execution is True
+    cluster.replicas.remove(first)
+    cluster.now_s += 2.0  # the first robot went silent
+    second = TreeReplica(ReplicaRole.ROBOT, 0x5555, now_s=cluster.now_s)
+    second.replace_root(seq("other", wait("o1")))
+    second.set_execution("concurrencyEnabled", False)
+    cluster.replicas.append(second)  # it hears the operator before the operator hears it
+
+    cluster.round(4)
+
+    assert second.statistics.rejected["other-robot"] == 1  # that first one, for the old robot
+    assert a.robot_id == second.id
+    assert execution(a) == execution(second)
+    assert second.control.automatic_execution is False
+    assert second.control.next_execution_index == 0
+    assert second.control.concurrency_enabled is False
+    assert_converged(second, a)
+    a.set_execution("automaticExecution", True)  # the operator's own later edits still win
+    cluster.round(2)
+    assert second.control.automatic_execution is True
