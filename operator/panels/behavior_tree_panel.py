@@ -19,6 +19,7 @@ from operator_ui.panels.tree_rows import (
     row_status,
     visible_rows,
 )
+from operator_ui.panels.wait_lines import WaitLine, wait_lines
 
 from behaviors.nodes.base.node_state import NodeState
 
@@ -34,6 +35,10 @@ STATUS_COLORS = {
     "control": (235, 215, 160),
 }
 FLASH_COLORS = {"executing": (40, 110, 160), "failed": (140, 40, 40)}
+LINE_COLOR = (170, 170, 245)
+LANE_PX = 7
+"""Spacing of the execute-after lines in the right margin [px]."""
+SCROLLBAR_PX = 16
 
 
 class BehaviorTreePanel(Panel):
@@ -41,7 +46,11 @@ class BehaviorTreePanel(Panel):
 
     Rows are rebuilt only when the visible structure changes; labels, colours and progress
     bars are updated in place every frame. Row tags derive from node ids (``row-<id>``). A
-    right click on a row opens its context menu (``RowMenu``).
+    right click on a row opens its context menu (``RowMenu``). Each leaf whose
+    ``executeAfterAction`` is not Previous gets a line in the right margin to the leaf it
+    waits for (``wait_lines``), a dot at the waiting leaf; one that waits for nothing
+    (Beginning) gets a ring alone. The lines are drawn on the window's own draw list from the
+    rows' positions of the last frame, cut to the part of the rows that is scrolled into view.
     """
 
     tag = window_tags.BEHAVIOR_TREE
@@ -53,13 +62,17 @@ class BehaviorTreePanel(Panel):
         self._drawn: dict[int, tuple[str, str, bool]] = {}
         self._saved_revisions: dict[int, int] | None = None
         self._themes: dict[tuple[int, int, int], int] = {}
+        self._lines_key: tuple[Any, ...] = ()
+        self._lines: list[WaitLine] = []
+        self._lines_drawn: set[int] = set()
         self.menu = RowMenu(ui, self._hovered_row, self._delete)
 
     # ------------------------------------------------------------------ build
 
     def build_content(self) -> None:
         self._structure, self._drawn, self._themes = [], {}, {}
-        with dpg.group(horizontal=True):
+        self._lines_key, self._lines, self._lines_drawn = (), [], set()
+        with dpg.group(horizontal=True, tag="tree-toolbar"):
             dpg.add_button(label="Insert...", callback=self._open_library)
             dpg.add_combo(
                 [BEFORE, AFTER, INSIDE],
@@ -93,6 +106,7 @@ class BehaviorTreePanel(Panel):
         with dpg.tooltip("tree-placeholder"):
             dpg.add_text(tree_keys.HELP, wrap=400)
         dpg.add_child_window(tag="tree-rows", border=False)
+        dpg.add_draw_layer(tag="tree-margin")  # window coordinates: 0, 0 is the toolbar's corner
         with dpg.handler_registry():
             dpg.add_key_press_handler(callback=self._key)
         self.menu.build()
@@ -162,6 +176,7 @@ class BehaviorTreePanel(Panel):
             if self._structure:
                 dpg.delete_item("tree-rows", children_only=True)
                 self._structure = []
+            self._draw_lines([])
             return
         if self._saved_revisions is None and self.ui.client.synced():
             self.mark_saved()
@@ -195,6 +210,55 @@ class BehaviorTreePanel(Panel):
                 dpg.configure_item(bar, show=fraction is not None)
                 if fraction is not None:
                     dpg.set_value(bar, fraction)
+        key = tuple(
+            (row.node_id, getattr(tree.node(row.node_id).definition, "execute_after_action", ""))
+            for row in rows
+            if row.is_leaf
+        )
+        if key != self._lines_key:
+            self._lines_key, self._lines = key, wait_lines(tree, rows)
+        self._draw_lines(self._lines)
+
+    def _draw_lines(self, lines: list[WaitLine]) -> None:
+        """Redraw the margin lines where the rows were laid out on the last frame."""
+        dpg.delete_item("tree-margin", children_only=True)
+        self._lines_drawn = set()
+        if not lines or not dpg.get_item_state(self.tag).get("visible"):
+            return
+        origin_x, origin_y = dpg.get_item_rect_min("tree-toolbar")
+        toolbar_x, toolbar_y = dpg.get_item_pos("tree-toolbar")
+        rows_x, rows_y = dpg.get_item_pos("tree-rows")
+        width, height = dpg.get_item_rect_size("tree-rows")
+        top, bottom = rows_y - toolbar_y, rows_y - toolbar_y + height
+        right = rows_x - toolbar_x + width - SCROLLBAR_PX
+
+        def middle(node_id: int) -> tuple[float, bool]:
+            tag = f"row-{node_id}"
+            y = dpg.get_item_rect_min(tag)[1] - origin_y + dpg.get_item_rect_size(tag)[1] / 2
+            return y, bool(dpg.is_item_visible(tag)) and top <= y <= bottom
+
+        for line in lines:
+            x = right - LANE_PX * (line.lane + 1)
+            y_leaf, leaf_shown = middle(line.leaf_id)
+            if line.end_row_id is None:
+                if leaf_shown:
+                    dpg.draw_circle((x, y_leaf), 3, color=LINE_COLOR, parent="tree-margin")
+                    self._lines_drawn.add(line.leaf_id)
+                continue
+            y_end, end_shown = middle(line.end_row_id)
+            if not (leaf_shown or end_shown or min(y_leaf, y_end) < top < max(y_leaf, y_end)):
+                continue  # scrolled away (or a row of a part the panel does not show)
+            clamp = lambda y: min(bottom, max(top, y))  # noqa: E731
+            dpg.draw_line(
+                (x, clamp(y_leaf)), (x, clamp(y_end)), color=LINE_COLOR, parent="tree-margin"
+            )
+            if leaf_shown:
+                dpg.draw_circle(
+                    (x, y_leaf), 2.5, color=LINE_COLOR, fill=LINE_COLOR, parent="tree-margin"
+                )
+            if end_shown:
+                dpg.draw_line((x - 6, y_end), (x, y_end), color=LINE_COLOR, parent="tree-margin")
+            self._lines_drawn.add(line.leaf_id)
 
     def _unsaved(self, state: NodeState) -> bool:
         saved = self._saved_revisions
@@ -229,7 +293,30 @@ class BehaviorTreePanel(Panel):
                     else None,
                 }
             )
-        return {"waiting": tree is None, "rows": rows, "menu": self.menu.state()}
+        lines = []
+        for line in self._lines if tree is not None else ():
+            if line.leaf_id not in tree:
+                continue
+            lines.append(
+                {
+                    "leaf": tree.path_of(tree.node(line.leaf_id)),
+                    "after": line.after,
+                    "waits_for": None
+                    if line.waited_id is None or line.waited_id not in tree
+                    else tree.path_of(tree.node(line.waited_id)),
+                    "ends_at": None
+                    if line.end_row_id is None or line.end_row_id not in tree
+                    else tree.path_of(tree.node(line.end_row_id)),
+                    "lane": line.lane,
+                    "drawn": line.leaf_id in self._lines_drawn,
+                }
+            )
+        return {
+            "waiting": tree is None,
+            "rows": rows,
+            "wait_lines": lines,
+            "menu": self.menu.state(),
+        }
 
     # ------------------------------------------------------------------ callbacks
 

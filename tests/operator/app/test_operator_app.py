@@ -86,6 +86,10 @@ def rows(app: OperatorApp) -> dict[str, dict[str, object]]:
     return {row["path"]: row for row in app.state()["BehaviorTreePanel"]["rows"]}
 
 
+def wait_lines(app: OperatorApp) -> list[dict[str, object]]:
+    return app.state()["BehaviorTreePanel"]["wait_lines"]  # type: ignore[no-any-return]
+
+
 def field_input(app: OperatorApp, name: str) -> int | str:
     widget = app.panels[2].widget  # type: ignore[attr-defined]
     assert widget is not None
@@ -115,6 +119,7 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert state["BehaviorTreePanel"] == {
         "waiting": True,
         "rows": [],
+        "wait_lines": [],
         "menu": {"shown": False, "path": None},
     }
     assert {"Behavior tree", "Execution", "Node inspector"} <= set(state["panels"])
@@ -161,6 +166,16 @@ def tree_and_edits(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     robot = Robot(lc)
     run_until(app, lambda: app.client.synced() and "/Look left" in rows(app), robot)
     run_until(app, lambda: app.state()["connection"]["state"] == "connected", robot)
+    # RDX's execute-after lines in the right margin: every leaf not after its previous one
+    run_until(
+        app, lambda: all(line["drawn"] for line in wait_lines(app)) and wait_lines(app), robot
+    )
+    assert [(line["leaf"], line["waits_for"], line["ends_at"]) for line in wait_lines(app)] == [
+        ("/Turn torso left", "/Look left", "/Look left"),
+        ("/Turn torso right", "/Scan left", "/Scan left"),
+        ("/Square torso", "/Look up", "/Look up"),
+    ]
+    assert {line["lane"] for line in wait_lines(app)} == {0}  # none overlap: one lane
     tree = robot.replica.tree
     assert tree is not None
     look_left, look_right = tree.find("/Look left"), tree.find("/Look right")

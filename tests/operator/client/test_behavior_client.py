@@ -95,4 +95,3 @@ def test_an_operator_going_over_to_another_robot_takes_its_tree_fields_and_scene
     shown = client.set_field("/", "nextExecutionIndex", 1)  # and edits reach the new robot
     network.tick(5)
     assert shown() and second.replica.control.next_execution_index == 1
-
