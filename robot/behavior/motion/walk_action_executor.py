@@ -12,13 +12,10 @@ from lcmtypes import channels, footstep_list_t, footstep_status_t, footstep_t
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
-from robot.behavior.motion.footstep_planner import PlannedStep, plan_footsteps
+from robot.behavior.motion.footstep_planner import PlannedStep
 from robot.behavior.motion.hold_commands import stop_walking
-from robot.behavior.motion.trajectory_tracking import (
-    MotionCommandError,
-    pose_message,
-    resolve_in_world,
-)
+from robot.behavior.motion.trajectory_tracking import MotionCommandError, pose_message
+from robot.behavior.motion.walk_plan import plan_walk
 from robot.command_api.command_limits import COMMAND_LIMITS
 from robot.command_api.footstep_plan import first_positive
 
@@ -30,6 +27,8 @@ FINAL_TRANSFER_S = 0.5
 """The double support after the last step, asked of the robot [s]."""
 FOOTSTEP_ID_STRIDE = 1000
 """Footstep ids are ``command_id * FOOTSTEP_ID_STRIDE + index``: unique for walks this short."""
+SHOWN_FOOTSTEPS = 100
+"""How many of a walk's first steps go into its state for the operators to draw."""
 
 
 class WalkActionExecutor(ActionExecutor[WalkActionState]):
@@ -39,7 +38,8 @@ class WalkActionExecutor(ActionExecutor[WalkActionState]):
     when the walk starts. The steps go to the controller as one footstep list; the walk
     succeeds when every step has completed and the mid-feet frame is within 5 cm and 5 degrees
     of the goal (for authored footsteps: of the last step pair). Preview plans and commands
-    nothing.
+    nothing. The steps go into the state's ``plannedFootsteps`` too (soles in World; the
+    first ``SHOWN_FOOTSTEPS``), so every operator draws what the robot walks.
     """
 
     def __init__(self, state: WalkActionState) -> None:
@@ -51,35 +51,7 @@ class WalkActionExecutor(ActionExecutor[WalkActionState]):
 
     def trigger(self, context: ExecutionContext) -> None:
         definition = self.state.definition
-        frame = str(definition.parent_frame_name)
-        if definition.mode == "MANUAL_FOOTSTEPS":
-            self.plan = [
-                PlannedStep(
-                    str(step["side"]),
-                    resolve_in_world(
-                        context, {**step, "pitchInDegrees": 0.0, "rollInDegrees": 0.0}, frame
-                    ),
-                )
-                for step in definition.footsteps
-            ]
-            if not self.plan:
-                raise ValueError("MANUAL_FOOTSTEPS with no footsteps; author some or use PLANNER")
-            ends = {step.side: step.sole_in_world for step in self.plan}
-            self.goal_in_world = context.frames.pose_in_world("MidFeetZUp")
-            if len(ends) == 2:
-                middle = (ends["LEFT"].translation + ends["RIGHT"].translation) / 2
-                self.goal_in_world = pin.SE3(ends["LEFT"].rotation, middle)
-        else:
-            goals = [resolve_in_world(context, point, frame) for point in definition.waypoints]
-            goals.append(resolve_in_world(context, definition.goal_pose, frame))
-            self.goal_in_world = goals[-1]
-            self.plan = plan_footsteps(
-                context.frames.pose_in_world("LeftSole"),
-                context.frames.pose_in_world("RightSole"),
-                goals,
-                float(definition.max_step_length),
-                math.radians(float(definition.max_step_yaw_in_degrees)),
-            )
+        self.plan, self.goal_in_world = plan_walk(definition, context.frames)
         if len(self.plan) > FOOTSTEP_ID_STRIDE:
             raise MotionCommandError(
                 f"a walk of {len(self.plan)} footsteps; one walk takes at most "
@@ -93,6 +65,9 @@ class WalkActionExecutor(ActionExecutor[WalkActionState]):
         )
         step_s = swing_s + transfer_s
         self.state.total_footsteps = len(self.plan)
+        self.state.planned_footsteps = tuple(
+            footstep_record(step) for step in self.plan[:SHOWN_FOOTSTEPS]
+        )
         self.state.completed_footsteps = 0
         self.state.nominal_execution_duration = len(self.plan) * step_s + FINAL_TRANSFER_S
         self.completed = set()
@@ -145,3 +120,10 @@ class WalkActionExecutor(ActionExecutor[WalkActionState]):
             )
             return ActionOutcome.FAILED
         return ActionOutcome.RUNNING
+
+
+def footstep_record(step: PlannedStep) -> dict[str, object]:
+    """A planned step as the state's ``plannedFootsteps`` record: side, sole position, yaw."""
+    x, y, z = (float(value) for value in step.sole_in_world.translation)
+    yaw_deg = math.degrees(float(pin.rpy.matrixToRpy(step.sole_in_world.rotation)[2]))
+    return {"side": step.side, "x": x, "y": y, "z": z, "yawInDegrees": yaw_deg}

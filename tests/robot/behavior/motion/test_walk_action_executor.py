@@ -20,6 +20,7 @@ from robot.behavior.motion.walk_action_executor import (
     FOOTSTEP_ID_STRIDE,
     WalkActionExecutor,
 )
+from robot.behavior.motion.walk_plan import plan_walk
 from robot.command_api.command_limits import COMMAND_LIMITS
 
 
@@ -124,6 +125,25 @@ def test_preview_plans_and_commands_nothing() -> None:
     executor = WalkActionExecutor(WalkActionState(WalkActionDefinition(goal_pose={"x": 1.0}), 1))
     executor.start(context)
     assert context.outbox == [] and executor.state.total_footsteps > 0
+
+
+def test_the_state_carries_the_steps_sent_soles_in_world() -> None:
+    context = stance_context(2.0, 1.0, 90.0)
+    definition = WalkActionDefinition(goal_pose={"x": 1.0, "y": 0.2, "yawInDegrees": -20.0})
+    before = plan_walk(definition, context.frames)  # what an operator previews
+    executor, _ = run_walk(definition, context)
+    ((_, message),) = context.outbox
+    planned = executor.state.planned_footsteps
+    assert len(planned) == message.num_footsteps == len(before.steps)
+    for record, sent, preview in zip(planned, message.footsteps, before.steps):
+        assert record["side"] == ("LEFT" if sent.side == 0 else "RIGHT") == preview.side
+        position = sent.sole_pose.position
+        assert (record["x"], record["y"], record["z"]) == pytest.approx(
+            (position.x, position.y, position.z), abs=1e-3
+        )
+        np.testing.assert_allclose(preview.sole_in_world.translation, [position.x, position.y, 0.0])
+    yaw = math.degrees(pin.rpy.matrixToRpy(executor.plan[-1].sole_in_world.rotation)[2])
+    assert planned[-1]["yawInDegrees"] == pytest.approx(yaw, abs=0.01)
 
 
 def test_an_unknown_goal_frame_raises_with_its_name() -> None:
