@@ -75,9 +75,11 @@ OPERATOR_OUTBOUND = (
     ROBOT_STATE,
     CAMERA_COLOR,
     DETECTIONS,
+    POINT_CLOUD,
 )
-"""What the bridge forwards from the robot to the operator link (state and camera rate-limited;
-detections, a few hundred bytes per image, at perception's rate for the camera panel's boxes)."""
+"""What the bridge forwards from the robot to the operator link (state, camera and point cloud
+rate-limited, the cloud also cut to a bounded number of points; detections, a few hundred bytes
+per image, at perception's rate for the camera panel's boxes)."""
 OPERATOR_INBOUND = (BEHAVIOR_TREE, BEHAVIOR_SCENE, CLOCK_PING, AI2R_COMMAND, CONTROLLER_FOOTSTEPS)
 """What operators may send the robot: signed, on SIGNED_<CHANNEL> of the operator link."""
 

@@ -14,9 +14,11 @@ from behaviors.link.signature_verifier import SignatureVerifier
 from lcmtypes import channels, link_refusal_t, operator_link_status_t
 from lcmtypes.guarded_edge import GuardedEdge
 from lcmtypes.message_checks import MessageRefused
+from robot.bridge.point_cloud_thinning import MAX_FORWARDED_POINTS, thin_point_cloud
 
 DEFAULT_STATE_RATE_HZ = 30.0
 DEFAULT_CAMERA_RATE_HZ = 5.0
+DEFAULT_CLOUD_RATE_HZ = 1.0
 STATUS_PERIOD_S = 0.5
 # digests of recent forwards, so that the bridge's own messages are not taken for new ones
 RECENT_DIGESTS = 512
@@ -28,8 +30,9 @@ _WITH_SENDER_ID = frozenset({channels.BEHAVIOR_TREE, channels.BEHAVIOR_SCENE, ch
 class OperatorBridge:
     """Forwards what operators need out to the operator link, and signed operator input in.
 
-    Outbound (robot network -> link): ``channels.OPERATOR_OUTBOUND``, robot state and camera
-    color rate-limited. Inbound (link -> robot network): only ``signed_message_t`` on
+    Outbound (robot network -> link): ``channels.OPERATOR_OUTBOUND``, robot state, camera
+    color and the point cloud rate-limited, the cloud cut to at most ``max_cloud_points``
+    (``thin_point_cloud``; a cloud that is not whole is refused as ``bad-cloud``). Inbound (link -> robot network): only ``signed_message_t`` on
     ``SIGNED_<CHANNEL>`` for ``channels.OPERATOR_INBOUND``, verified (``SignatureVerifier``) and
     within the sender's limits (``SenderLimits``); its inner message must be of the channel's type.
     Plain messages on the link's inbound channels are counted as ``unsigned``. Every refusal is
@@ -41,6 +44,10 @@ class OperatorBridge:
         link: the guarded edge on the operator link.
         verifier: checks signatures (the robot's key).
         limits: per-sender rate and size limits.
+        state_rate_hz: the most robot states forwarded per second [Hz].
+        camera_rate_hz: the most camera images forwarded per second [Hz].
+        cloud_rate_hz: the most point clouds forwarded per second [Hz].
+        max_cloud_points: the most points of a forwarded cloud [-].
         wall_clock: seconds since the epoch, for the freshness of signatures.
         monotonic: paces the rate-limited streams and the status [s].
     """
@@ -53,6 +60,8 @@ class OperatorBridge:
         limits: SenderLimits | None = None,
         state_rate_hz: float = DEFAULT_STATE_RATE_HZ,
         camera_rate_hz: float = DEFAULT_CAMERA_RATE_HZ,
+        cloud_rate_hz: float = DEFAULT_CLOUD_RATE_HZ,
+        max_cloud_points: int = MAX_FORWARDED_POINTS,
         wall_clock: Callable[[], float] = time.time,
         monotonic: Callable[[], float] = time.monotonic,
     ) -> None:
@@ -65,7 +74,9 @@ class OperatorBridge:
         self._periods_s = {
             channels.ROBOT_STATE: 1.0 / state_rate_hz,
             channels.CAMERA_COLOR: 1.0 / camera_rate_hz,
+            channels.POINT_CLOUD: 1.0 / cloud_rate_hz,
         }
+        self.max_cloud_points = max_cloud_points
         self._last_forward_s: dict[str, float] = {}
         self._sent_out = _RecentDigests()
         self._brought_in = _RecentDigests()
@@ -115,6 +126,11 @@ class OperatorBridge:
             if now_s - self._last_forward_s.get(channel, -1e9) < period_s:
                 return
             self._last_forward_s[channel] = now_s
+        if channel == channels.POINT_CLOUD:
+            try:
+                data = thin_point_cloud(data, self.max_cloud_points)
+            except ValueError as error:
+                raise MessageRefused("bad-cloud", str(error)) from None
         self._sent_out.add(data)
         self.link.publish(channel, data)
         self.forwarded_out += 1

@@ -19,6 +19,7 @@ from lcmtypes import (
     channels,
     clock_ping_t,
     footstep_list_t,
+    point_cloud_t,
     robot_state_estimate_t,
 )
 from lcmtypes.guarded_edge import GuardedEdge
@@ -268,6 +269,28 @@ def test_robot_state_goes_out_rate_limited(setup: Setup) -> None:
         setup.pump()
     setup.pump()
     assert 29 <= len(out) <= 31  # one second of robot state at 30 Hz
+
+
+def test_point_clouds_go_out_rate_limited_and_cut_to_a_bounded_size() -> None:
+    setup = Setup()
+    setup.bridge.max_cloud_points = 1000
+    out: list[point_cloud_t] = []
+    setup.link_lc.subscribe(channels.POINT_CLOUD, lambda c, d: out.append(point_cloud_t.decode(d)))
+    cloud = point_cloud_t()
+    cloud.frame_name, cloud.num_points, cloud.colors_size = "world", 5000, 0
+    cloud.x = cloud.y = cloud.z = [float(index) for index in range(5000)]
+    for k in range(20):  # 4 Hz for 5 s
+        cloud.utime = k
+        setup.internal.publish(channels.POINT_CLOUD, cloud.encode())
+        setup.clock.now_s += 0.25
+        setup.pump()
+    assert len(out) == 5  # one a second
+    assert {message.num_points for message in out} == {1000}
+    assert out[0].x[:2] == (0.0, 5.0)
+    setup.clock.now_s += 1.0
+    setup.internal.publish(channels.POINT_CLOUD, cloud.encode()[:-7])  # not a whole cloud
+    setup.pump()
+    assert len(out) == 5 and setup.host.edge.rejections.of(reason="bad-cloud") == 1
 
 
 def test_an_operator_deletes_a_scene_object_signed_and_the_robot_drops_its_frame(
