@@ -67,6 +67,7 @@ class MessageInbox:
         channels.CAMERA_COLOR,
         channels.DETECTIONS,
         channels.ROBOT_STATE,
+        channels.POINT_CLOUD,
     )
     records: dict[str, ChannelRecord] = field(default_factory=dict)
     heartbeats: dict[ProcessKey, tuple[Any, float]] = field(default_factory=dict)

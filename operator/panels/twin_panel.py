@@ -1,4 +1,4 @@
-"""The 3D twin panel: the robot at its estimated state and the scene's objects; orbit/pan/zoom."""
+"""The 3D twin panel: the robot, scene objects, leaves' footsteps and hand goals, point cloud."""
 
 from __future__ import annotations
 
@@ -8,14 +8,22 @@ import dearpygui.dearpygui as dpg
 import numpy as np
 from operator_ui.app import window_tags
 from operator_ui.panels.panel import Panel
-from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, standing_pose
+from operator_ui.twin.leaf_overlays import leaf_overlays
+from operator_ui.twin.live_frames import LiveFrames
+from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, TwinCloud, standing_pose
 from operator_ui.twin.twin_renderer import TwinRenderer
 
+from behaviors.nodes.base.action_node_state import ActionNodeState
+from behaviors.nodes.base.node_state import NodeState
 from lcmtypes import channels
 from robot.model.robot_description import load_robot_description
 
 OBJECT_RGBA = (1.0, 0.8, 0.1, 1.0)
-WORLD = "World"
+CLOUD_RGB = (0.45, 0.75, 1.0)
+"""Points of a cloud without colour."""
+MAX_DRAWN_POINTS = 1500
+"""The most points of a cloud the twin draws (every k-th): each is a geom of its own."""
+WORLD_FRAMES = ("world", "World")
 
 
 def robot_pose(message: Any) -> RobotPose:
@@ -30,13 +38,19 @@ def robot_pose(message: Any) -> RobotPose:
 
 
 class TwinPanel(Panel):
-    """Feeds the render thread the latest ``ROBOT_STATE`` and scene objects; shows its image.
+    """Feeds the render thread the robot, the scene, the leaves' overlays and the cloud.
 
     Before the first ``ROBOT_STATE`` the robot is drawn in its nominal stance at the origin.
     The image is a raw float texture updated in place only when the thread has a new frame.
-    Drag with the left button to orbit, the right to pan; the wheel zooms. Scene objects whose
-    pose is in the world frame are drawn as spheres. Planned footsteps, hand goals and the
-    point cloud are not drawn yet.
+    Drag with the left button to orbit, the right to pan; the wheel zooms. Poses resolve in
+    the live frames (``LiveFrames``: robot frames from ``ROBOT_STATE``, scene objects from the
+    scene replica), as the robot's executor resolves them: scene objects are drawn as yellow
+    spheres; the selected leaf and every executing leaf draw their footsteps (an executing
+    walk the steps the robot sent, done ones grey; any other walk a preview planned from the
+    stance now) or their palm goal (``leaf_overlays``); the latest ``POINT_CLOUD`` is drawn
+    as small cubes, at most ``MAX_DRAWN_POINTS``. What cannot be drawn (a frame that does not
+    resolve, a cloud in another frame than World) is said under the image. The overlays are
+    the live tree's, also while the timeline shows a log.
     """
 
     tag = window_tags.TWIN
@@ -46,7 +60,15 @@ class TwinPanel(Panel):
         super().__init__(ui)
         self.renderer = renderer
         self.camera = OrbitCamera()
-        self.default_pose = standing_pose(load_robot_description())
+        description = load_robot_description()
+        self.default_pose = standing_pose(description)
+        self.live = LiveFrames(description)
+        self._cloud: TwinCloud | None = None
+        self._cloud_message: Any = None
+        self._cloud_problem = ""
+        self._notes: list[str] = []
+        self._problems: list[str] = []
+        self._markers: tuple[Marker, ...] = ()
 
     def build_content(self) -> None:
         width, height = self.renderer.width_px, self.renderer.height_px
@@ -66,6 +88,7 @@ class TwinPanel(Panel):
         )
         dpg.add_text("waiting for ROBOT_STATE", tag="twin-status")
         dpg.add_image("twin-texture", tag="twin-image")
+        dpg.add_text("", tag="twin-overlays", wrap=width)
         with dpg.handler_registry():
             dpg.add_mouse_wheel_handler(callback=self._wheel)
             dpg.add_mouse_drag_handler(button=dpg.mvMouseButton_Left, callback=self._orbit)
@@ -81,12 +104,28 @@ class TwinPanel(Panel):
         if message is not None and message.utime != self._utime:
             self._utime = message.utime
             self._pose = robot_pose(message)
-        markers = tuple(
-            Marker((item.pose["x"], item.pose["y"], item.pose["z"]), OBJECT_RGBA, name)
-            for name, item in sorted(self.ui.client.scene.objects.items())
-            if item.parent_frame_name == WORLD
-        )
-        self.renderer.show(self._pose or self.default_pose, self.camera, markers)
+        scene_objects = self.ui.client.scene.objects
+        self.live.update(message, scene_objects)
+        frames = self.live.frames
+        markers = [
+            Marker(
+                tuple(float(v) for v in frames.pose_in_world(name).translation), OBJECT_RGBA, name
+            )
+            for name in sorted(scene_objects)
+            if frames.has(name)
+        ]
+        overlays = leaf_overlays(self._leaves(), frames)
+        for overlay in overlays:
+            markers.extend(overlay.markers)
+        self._markers = tuple(markers)
+        self._notes = [overlay.note for overlay in overlays if overlay.note]
+        self._cloud = self._latest_cloud(messages.latest(channels.POINT_CLOUD))
+        self._problems = [
+            *self.live.problems,
+            *(overlay.problem for overlay in overlays if overlay.problem),
+            *([self._cloud_problem] if self._cloud_problem else []),
+        ]
+        self.renderer.show(self._pose or self.default_pose, self.camera, self._markers, self._cloud)
         latest = self.renderer.frame(self._version)
         if latest is not None:
             image, self._version = latest
@@ -104,6 +143,44 @@ class TwinPanel(Panel):
                 f"last {1e3 * self.renderer.render_time_s:.0f} ms; drag to orbit/pan, wheel zooms"
             )
         dpg.set_value("twin-status", status)
+        cloud = "" if self._cloud is None else f"point cloud: {len(self._cloud)} points drawn"
+        dpg.set_value("twin-overlays", "\n".join([*self._notes, *self._problems, cloud]).strip())
+
+    def _leaves(self) -> list[NodeState]:
+        """The selected leaf, then every executing one."""
+        tree = self.ui.client.replica.tree
+        if tree is None:
+            return []
+        selected = self.ui.selected()
+        leaves = [selected] if selected is not None and selected.definition.is_leaf else []
+        leaves += [
+            leaf
+            for leaf in tree.leaves()
+            if isinstance(leaf, ActionNodeState) and leaf.is_executing and leaf is not selected
+        ]
+        return leaves
+
+    def _latest_cloud(self, message: Any) -> TwinCloud | None:
+        """The cloud to draw: one per message, at most ``MAX_DRAWN_POINTS`` (every k-th)."""
+        if message is self._cloud_message:
+            return self._cloud
+        self._cloud_message = message
+        self._cloud_problem = ""
+        if message is None or message.num_points == 0:
+            return None
+        if message.frame_name not in WORLD_FRAMES:
+            self._cloud_problem = (
+                f"point cloud in frame '{message.frame_name}' is not drawn: only World clouds are"
+            )
+            return None
+        stride = max(1, -(-message.num_points // MAX_DRAWN_POINTS))
+        positions = np.column_stack([message.x, message.y, message.z])[::stride].astype(float)
+        if message.colors_size == 3 * message.num_points:
+            colors = np.frombuffer(bytes(message.colors_rgb), dtype=np.uint8).reshape(-1, 3)
+            colors = colors[::stride].astype(np.float32) / 255.0
+        else:
+            colors = np.tile(np.array(CLOUD_RGB, dtype=np.float32), (len(positions), 1))
+        return TwinCloud(int(message.utime), positions, colors)
 
     def _hovered(self) -> bool:
         return bool(dpg.is_item_hovered("twin-image"))
@@ -136,4 +213,11 @@ class TwinPanel(Panel):
             "error": self.renderer.error,
             "camera": self.camera._asdict(),
             "mean_intensity": float(self._buffer.mean()),
+            "overlays": list(self._notes),
+            "problems": list(self._problems),
+            "markers": [
+                {"label": marker.label, "kind": marker.kind, "position": list(marker.position)}
+                for marker in self._markers
+            ],
+            "cloud_points": 0 if self._cloud is None else len(self._cloud),
         }

@@ -68,15 +68,43 @@ class OrbitCamera(NamedTuple):
         )
 
 
+IDENTITY_ROTATION = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+
+
 class Marker(NamedTuple):
-    """A small sphere the twin draws (scene object frames).
+    """A shape the twin draws over the scene (scene object frames, footsteps, hand goals).
 
     Attributes:
-        position: in world [m].
+        position: its centre, in world [m].
         rgba: colour [-].
-        label: shown beside it.
+        label: what it is.
+        kind: ``sphere``, ``box`` or ``arrow`` (along the rotation's z axis).
+        size: a sphere's radius, a box's half extents, an arrow's width, width and length [m].
+        rotation: its orientation in world, a row-major 3x3 matrix [-].
     """
 
     position: tuple[float, float, float]
     rgba: tuple[float, float, float, float]
     label: str
+    kind: str = "sphere"
+    size: tuple[float, float, float] = (0.05, 0.0, 0.0)
+    rotation: tuple[float, ...] = IDENTITY_ROTATION
+
+
+class TwinCloud:
+    """The points of the latest ``POINT_CLOUD`` the twin draws, a bounded few.
+
+    Compared by identity: the panel makes one per message, so the render thread redraws
+    only when a new cloud came.
+
+    Attributes:
+        utime: capture time of the cloud [us].
+        positions: N x 3, in world [m].
+        colors: N x 3, 0..1 [-].
+    """
+
+    def __init__(self, utime: int, positions: Any, colors: Any) -> None:
+        self.utime, self.positions, self.colors = utime, positions, colors
+
+    def __len__(self) -> int:
+        return len(self.positions)

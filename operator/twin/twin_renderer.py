@@ -8,11 +8,19 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose
+from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, TwinCloud
 
 from robot.model.worlds import build_world
 
-MARKER_RADIUS_M = 0.05
+POINT_HALF_SIZE_M = 0.006
+"""Half the edge of the small cube each cloud point is drawn as [m]."""
+GEOM_TYPES = {
+    "sphere": mujoco.mjtGeom.mjGEOM_SPHERE,
+    "box": mujoco.mjtGeom.mjGEOM_BOX,
+    "arrow": mujoco.mjtGeom.mjGEOM_ARROW,
+}
+MAX_GEOMS = 4000
+"""The scene's room for geoms: the robot and world (a few hundred), markers and points."""
 
 
 class TwinRenderer:
@@ -35,6 +43,7 @@ class TwinRenderer:
             OrbitCamera(),
             (),
         )
+        self._wanted_cloud: TwinCloud | None = None
         self._wanted_version = 0
         self._changed = threading.Event()
         self._image: np.ndarray | None = None
@@ -45,14 +54,21 @@ class TwinRenderer:
         self._stopping = False
         self._thread = threading.Thread(target=self._run, name="twin-renderer", daemon=True)
 
-    def show(self, pose: RobotPose, camera: OrbitCamera, markers: tuple[Marker, ...]) -> None:
-        """Ask for a frame of this pose, camera and markers (the thread renders on change)."""
+    def show(
+        self,
+        pose: RobotPose,
+        camera: OrbitCamera,
+        markers: tuple[Marker, ...],
+        cloud: TwinCloud | None = None,
+    ) -> None:
+        """Ask for a frame of this pose, camera, markers and cloud (rendered on change)."""
         if not self._thread.is_alive() and not self._stopping and not self.error:
             self._thread.start()  # first use: after the UI is up
         with self._lock:
-            if (pose, camera, markers) == self._wanted:
+            if (pose, camera, markers) == self._wanted and cloud is self._wanted_cloud:
                 return
             self._wanted = (pose, camera, markers)
+            self._wanted_cloud = cloud
             self._wanted_version += 1
         self._changed.set()
 
@@ -79,7 +95,9 @@ class TwinRenderer:
             model.vis.global_.offwidth = max(model.vis.global_.offwidth, self.width_px)
             model.vis.global_.offheight = max(model.vis.global_.offheight, self.height_px)
             data = mujoco.MjData(model)
-            renderer = mujoco.Renderer(model, height=self.height_px, width=self.width_px)
+            renderer = mujoco.Renderer(
+                model, height=self.height_px, width=self.width_px, max_geom=MAX_GEOMS
+            )
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
         except Exception as error:  # noqa: BLE001 - no GL here: the panel says why
@@ -94,11 +112,12 @@ class TwinRenderer:
             self._changed.clear()
             with self._lock:
                 pose, camera, markers = self._wanted
+                cloud = self._wanted_cloud
                 version = self._wanted_version
             if version == rendered_version or pose is None or self._stopping:
                 continue  # nothing new, or nothing asked for yet
             start_s = time.perf_counter()
-            image = self._render(model, data, renderer, addresses, pose, camera, markers)
+            image = self._render(model, data, renderer, addresses, pose, camera, markers, cloud)
             with self._lock:
                 self._image = image
                 self._image_version += 1
@@ -116,6 +135,7 @@ class TwinRenderer:
         pose: RobotPose,
         camera: OrbitCamera,
         markers: tuple[Marker, ...],
+        cloud: TwinCloud | None,
     ) -> np.ndarray:
         base = addresses["floating_base"]
         data.qpos[base : base + 3] = pose.pelvis_position
@@ -140,11 +160,28 @@ class TwinRenderer:
                 break
             mujoco.mjv_initGeom(
                 scene.geoms[scene.ngeom],
-                mujoco.mjtGeom.mjGEOM_SPHERE,
-                np.array([MARKER_RADIUS_M, 0.0, 0.0]),
+                GEOM_TYPES[marker.kind],
+                np.array(marker.size, dtype=float),
                 np.array(marker.position, dtype=float),
-                np.eye(3).ravel(),
+                np.array(marker.rotation, dtype=float),
                 np.array(marker.rgba, dtype=np.float32),
             )
             scene.ngeom += 1
+        if cloud is not None:
+            size = np.full(3, POINT_HALF_SIZE_M)
+            rotation = np.eye(3).ravel()
+            rgba = np.ones(4, dtype=np.float32)
+            for position, color in zip(cloud.positions, cloud.colors):
+                if scene.ngeom >= scene.maxgeom:
+                    break
+                rgba[:3] = color
+                mujoco.mjv_initGeom(
+                    scene.geoms[scene.ngeom],
+                    mujoco.mjtGeom.mjGEOM_BOX,
+                    size,
+                    position,
+                    rotation,
+                    rgba,
+                )
+                scene.ngeom += 1
         return renderer.render().copy()

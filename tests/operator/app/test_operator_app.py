@@ -8,6 +8,7 @@ import os
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import dearpygui.dearpygui as dpg
 import lcm
@@ -23,6 +24,10 @@ from operator_ui.timeline.synthetic_run import write_synthetic_run
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
+from behaviors.nodes.base.node_definition import NodeDefinition
+from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
+from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
+from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
@@ -37,6 +42,7 @@ from lcmtypes import (
     heartbeat_t,
     link_refusal_t,
     operator_link_status_t,
+    point_cloud_t,
     robot_state_estimate_t,
 )
 from tests.operator.conftest import run_scenario
@@ -47,10 +53,10 @@ TREE = "look/LookAround.json"
 class Robot:
     """A robot replica on the same memq:// handle, ticked by the test."""
 
-    def __init__(self, lc: lcm.LCM) -> None:
+    def __init__(self, lc: lcm.LCM, root: NodeDefinition | None = None) -> None:
         self.replica = TreeReplica(ReplicaRole.ROBOT)
         self.scene = SceneReplica(self.replica)
-        self.replica.replace_root(BehaviorFileLoader().load(TREE).root)
+        self.replica.replace_root(root or BehaviorFileLoader().load(TREE).root)
         start_s = time.monotonic()
         self.link = ReplicaLink(lc, self.replica, lambda: time.monotonic() - start_s, self.scene)
         self.loop = ReplicaLoop(self.link)
@@ -530,3 +536,86 @@ def timeline_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert state["CameraPanel"]["mean_intensity"] == 0.0
     assert state["CameraPanel"]["detections"] == []
     assert state["PlotsPanel"]["qp/QP solve"] == 0
+
+
+def test_the_twin_draws_footsteps_hand_goals_and_the_point_cloud(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "twin_overlays", tmp_path)
+
+
+def overlay_tree() -> NodeDefinition:
+    root = ActionSequenceDefinition(name="twin")
+    palm = {"x": 0.35, "y": -0.2, "z": 0.0, "yawInDegrees": 0.0}
+    root.children = [
+        WalkActionDefinition(name="Walk ahead", goal_pose={"x": 1.0, "yawInDegrees": 20.0}),
+        ArmActionDefinition(
+            name="Reach",
+            side="RIGHT",
+            mode="HAND_POSE",
+            palm_parent_frame_name="Chest",
+            palm_pose={**palm, "pitchInDegrees": 0.0, "rollInDegrees": 0.0},
+        ),
+        WalkActionDefinition(name="To door", parent_frame_name="DoorFrame"),
+    ]
+    return root
+
+
+def twin(app: OperatorApp) -> dict[str, Any]:
+    return app.state()["TwinPanel"]  # type: ignore[no-any-return]
+
+
+def twin_overlays(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc, overlay_tree())
+    run_until(app, lambda: app.client.synced() and "/Walk ahead" in rows(app), robot)
+    tree = robot.replica.tree
+    assert tree is not None
+    walk, reach = tree.find("/Walk ahead"), tree.find("/Reach")
+
+    app.ui.view.selected_id = walk.id  # a walk not started: its preview from the stance now
+    run_until(app, lambda: any("preview of" in note for note in twin(app)["overlays"]), robot)
+    shown = twin(app)
+    steps = [m for m in shown["markers"] if m["label"].startswith("Walk ahead step")]
+    assert len(steps) >= 4 and all(m["kind"] == "box" for m in steps)
+    assert steps[-1]["position"][0] > 0.9  # the last steps square up at the goal, 1 m ahead
+    assert shown["problems"] == []
+
+    walk.is_executing = True  # the robot starts it: what it sent, not the preview
+    walk.planned_footsteps = (
+        {"side": "LEFT", "x": 0.3, "y": 0.1, "z": 0.0, "yawInDegrees": 0.0},
+        {"side": "RIGHT", "x": 0.6, "y": -0.1, "z": 0.0, "yawInDegrees": 0.0},
+    )
+    walk.total_footsteps, walk.completed_footsteps = 2, 1
+    app.ui.view.selected_id = reach.id  # the executing walk stays drawn beside the selection
+    run_until(app, lambda: "Walk ahead: walking, step 1 of 2 done" in twin(app)["overlays"], robot)
+    shown = twin(app)
+    assert [m["position"][0] for m in shown["markers"] if "Walk ahead" in m["label"]] == [
+        pytest.approx(0.3),
+        pytest.approx(0.6),
+    ]
+    assert any(note.startswith("Reach: right palm goal at (") for note in shown["overlays"])
+    assert {"Reach palm", "Reach palm origin"} <= {m["label"] for m in shown["markers"]}
+
+    app.ui.view.selected_id = tree.find("/To door").id  # its frame is not in the scene
+    run_until(app, lambda: bool(twin(app)["problems"]), robot)
+    (problem,) = twin(app)["problems"]
+    assert problem.startswith("To door: ") and "DoorFrame" in problem
+    assert problem in dpg.get_value("twin-overlays")
+
+    cloud = point_cloud_t()
+    cloud.utime, cloud.frame_name, cloud.num_points = 9, "world", 3000
+    cloud.x = [1.0 + 0.001 * index for index in range(3000)]
+    cloud.y, cloud.z = [0.5] * 3000, [0.2] * 3000
+    cloud.colors_size, cloud.colors_rgb = 9000, bytes([200, 100, 50] * 3000)
+    lc.publish(channels.POINT_CLOUD, cloud.encode())
+    run_until(app, lambda: twin(app)["cloud_points"] == 1500, robot)
+    frames = twin(app)["frames_rendered"]
+    run_until(app, lambda: twin(app)["frames_rendered"] > frames, robot)
+    app.snapshot(tmp_path / "snap")
+    state = json.loads((tmp_path / "snap" / STATE).read_text())
+    assert state["TwinPanel"]["cloud_points"] == 1500
+    assert "point cloud: 1500 points drawn" in dpg.get_value("twin-overlays")
+    cloud.frame_name, cloud.utime = "Camera", 10
+    lc.publish(channels.POINT_CLOUD, cloud.encode())
+    run_until(app, lambda: twin(app)["cloud_points"] == 0, robot)
+    assert any("frame 'Camera' is not drawn" in p for p in twin(app)["problems"])
