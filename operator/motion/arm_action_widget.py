@@ -3,16 +3,39 @@
 from __future__ import annotations
 
 import dearpygui.dearpygui as dpg
+from operator_ui.twin.twin_overlay import EXECUTING_ALPHA, PREVIEW_ALPHA, TwinOverlay, palm_markers
 from operator_ui.widgets.action_node_widget import ActionNodeWidget
 
+from behaviors.frames.reference_frame_tree import ReferenceFrameTree
+from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
+from robot.behavior.motion.trajectory_tracking import authored_pose
 
 
 class ArmActionWidget(ActionNodeWidget):
-    """An arm motion; the tracking line (error against tolerance) comes from the leaf base."""
+    """An arm motion; the tracking line (error against tolerance) comes from the leaf base.
+
+    In the twin, a HAND_POSE arm draws its palm goal resolved in the live frames; joint
+    targets draw nothing.
+    """
 
     json_type = ArmActionDefinition.json_type
+
+    @classmethod
+    def twin_overlay(cls, state: NodeState, frames: ReferenceFrameTree) -> TwinOverlay | None:
+        assert isinstance(state, ActionNodeState)
+        definition = state.definition
+        if definition.mode != "HAND_POSE":
+            return None
+        palm = frames.resolve(
+            authored_pose(definition.palm_pose), str(definition.palm_parent_frame_name)
+        )
+        side = str(definition.side)
+        alpha = EXECUTING_ALPHA if state.is_executing else PREVIEW_ALPHA
+        x, y, z = (float(value) for value in palm.translation)
+        note = f"{state.name}: {side.lower()} palm goal at ({x:.2f}, {y:.2f}, {z:.2f}) m in World"
+        return TwinOverlay(palm_markers(palm, side, alpha, f"{state.name} palm"), note)
 
     def build_leaf_extras(self, parent: int | str, state: NodeState) -> None:
         dpg.add_text("", parent=parent, tag=self._tag("target"), wrap=420)

@@ -6,8 +6,10 @@ from typing import Any, ClassVar
 
 import dearpygui.dearpygui as dpg
 from operator_ui.app.app_context import AppContext
+from operator_ui.twin.twin_overlay import TwinOverlay
 from operator_ui.widgets.field_editor import FieldEditor
 
+from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.base.node_state import NodeState
 
 STATUS_COLOR = (150, 200, 255)
@@ -22,7 +24,8 @@ class NodeWidget:
     shared field editor, driven by the definition's specs; ``executeAfterAction`` first for
     leaves), the type's own additions (``build_extras`` / ``refresh_extras``), the robot-owned
     status, the node's log, then the notes. Subclasses set ``json_type`` and add only what
-    their type needs.
+    their type needs, in the inspector and, where the node has geometry, in the 3D twin
+    (``twin_overlay``).
 
     Args:
         ui: the app context.
@@ -66,6 +69,16 @@ class NodeWidget:
             leaves = tree.leaves()
             where = f"  leaf {leaves.index(state)} of {len(leaves)}" if state in leaves else ""
         return f"{state.definition.json_type}  id {state.id:x}{where}"
+
+    @classmethod
+    def twin_overlay(cls, state: NodeState, frames: ReferenceFrameTree) -> TwinOverlay | None:
+        """What the node draws in the 3D twin, its poses resolved in ``frames`` (nothing here).
+
+        Raises:
+            StackError: a frame does not resolve (the message names it and the known ones).
+            ValueError: the definition cannot be drawn (the message says why).
+        """
+        return None
 
     def build_extras(self, parent: int | str, state: NodeState) -> None:
         """Add the type's own items (nothing by default)."""

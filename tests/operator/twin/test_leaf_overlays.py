@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from operator_ui.twin.leaf_overlays import DONE_RGBA, SOLE_HALF_SIZE_M, leaf_overlays
+from operator_ui.twin.leaf_overlays import leaf_overlays
 from operator_ui.twin.live_frames import LiveFrames
+from operator_ui.twin.twin_overlay import DONE_RGBA, SOLE_HALF_SIZE_M
 
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 from behaviors.nodes.motion.arm_action_state import ArmActionState
