@@ -52,7 +52,9 @@ class NodeWidget:
         for spec in state.specs:
             if spec.json_name == "recentLogMessages":
                 continue
-            self._status[spec.json_name] = dpg.add_text("", parent=parent, color=STATUS_COLOR)
+            self._status[spec.json_name] = dpg.add_text(
+                "", parent=parent, color=STATUS_COLOR, wrap=420
+            )
         dpg.add_text("Log", parent=parent)
         self._log = dpg.add_text("", parent=parent, wrap=420)
         dpg.add_separator(parent=parent)
