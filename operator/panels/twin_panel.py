@@ -21,8 +21,9 @@ from robot.model.robot_description import load_robot_description
 OBJECT_RGBA = (1.0, 0.8, 0.1, 1.0)
 CLOUD_RGB = (0.45, 0.75, 1.0)
 """Points of a cloud without colour."""
-MAX_DRAWN_POINTS = 1500
-"""The most points of a cloud the twin draws (every k-th): each is a geom of its own."""
+MAX_DRAWN_POINTS = 300
+"""The most points of a cloud the twin draws (every k-th): each is a geom of its own, and on
+CPU-only Mesa each cost about 0.4-0.6 ms of render time (400 points took a 180 ms frame to 430)."""
 WORLD_FRAMES = ("world", "World")
 
 
@@ -220,4 +221,5 @@ class TwinPanel(Panel):
                 for marker in self._markers
             ],
             "cloud_points": 0 if self._cloud is None else len(self._cloud),
+            "cloud_points_rendered": self.renderer.points_rendered,
         }

@@ -12,7 +12,7 @@ from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, TwinCloud
 
 from robot.model.worlds import build_world
 
-POINT_HALF_SIZE_M = 0.006
+POINT_HALF_SIZE_M = 0.01
 """Half the edge of the small cube each cloud point is drawn as [m]."""
 GEOM_TYPES = {
     "sphere": mujoco.mjtGeom.mjGEOM_SPHERE,
@@ -51,6 +51,7 @@ class TwinRenderer:
         self.error = ""
         self.frames_rendered = 0
         self.render_time_s = 0.0
+        self.points_rendered = 0  # cloud points in the newest image
         self._stopping = False
         self._thread = threading.Thread(target=self._run, name="twin-renderer", daemon=True)
 
@@ -122,6 +123,7 @@ class TwinRenderer:
                 self._image = image
                 self._image_version += 1
             rendered_version = version
+            self.points_rendered = 0 if cloud is None else len(cloud)
             self.frames_rendered += 1
             self.render_time_s = time.perf_counter() - start_s
         renderer.close()

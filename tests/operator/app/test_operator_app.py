@@ -608,13 +608,12 @@ def twin_overlays(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     cloud.y, cloud.z = [0.5] * 3000, [0.2] * 3000
     cloud.colors_size, cloud.colors_rgb = 9000, bytes([200, 100, 50] * 3000)
     lc.publish(channels.POINT_CLOUD, cloud.encode())
-    run_until(app, lambda: twin(app)["cloud_points"] == 1500, robot)
-    frames = twin(app)["frames_rendered"]
-    run_until(app, lambda: twin(app)["frames_rendered"] > frames, robot)
+    run_until(app, lambda: twin(app)["cloud_points"] == 300, robot)
+    run_until(app, lambda: twin(app)["cloud_points_rendered"] == 300, robot)  # in the image
     app.snapshot(tmp_path / "snap")
     state = json.loads((tmp_path / "snap" / STATE).read_text())
-    assert state["TwinPanel"]["cloud_points"] == 1500
-    assert "point cloud: 1500 points drawn" in dpg.get_value("twin-overlays")
+    assert state["TwinPanel"]["cloud_points"] == 300
+    assert "point cloud: 300 points drawn" in dpg.get_value("twin-overlays")
     cloud.frame_name, cloud.utime = "Camera", 10
     lc.publish(channels.POINT_CLOUD, cloud.encode())
     run_until(app, lambda: twin(app)["cloud_points"] == 0, robot)
