@@ -3,8 +3,9 @@
 Detectors run on a 320 x 240 door render (the learned one only when its weights are present).
 The point-cloud step is back-projection to world plus open3d's voxel downsampling. The sweep
 is the door frame's: 97 yaw samples (pi/96 steps over +-90 deg) of a vertical capsule about a
-hinge, over the ~375k points of a 960 x 720 depth render; torch (CUDA when present) and the
-numpy crop-and-broadcast are compared with the plain numpy loop over capsules, all in this run.
+hinge, over the ~375k points of a 960 x 720 depth render: the interval-counting sweep in torch
+(CUDA when present) and in numpy, beside the crop-and-broadcast counter of a few capsules and
+the plain numpy loop over capsules, all in this run.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from robot.scene.capsule_counter import (
     count_in_vertical_capsules_loop,
     torch_device,
 )
+from robot.scene.yaw_capsule_sweep import count_in_yaw_swept_capsules
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.simulation import Simulation
 
@@ -83,21 +85,26 @@ def main() -> None:
     big.close()
     points = points_in_world(big_depth)
     hinge = np.array([1.5, 0.445])
-    yaws = np.arange(-48, 49) * math.pi / 96
-    centers = hinge + 0.945 * np.stack([np.cos(yaws - math.pi / 2), np.sin(yaws - math.pi / 2)], 1)
-    sweep = (points, centers, 0.7, 1.3, 0.07)
+    first, step, samples = -math.pi, math.pi / 96, 97
+    yaws = first + step * np.arange(samples)
+    centers = hinge + 0.945 * np.stack([np.cos(yaws), np.sin(yaws)], 1)
+    band = (0.7, 1.3, 0.07)
     results["sweep_points"] = float(len(points))
-    results["sweep_capsules"] = float(len(centers))
-    results["sweep_torch_ms"] = median_ms(
-        lambda: count_in_vertical_capsules(*sweep, backend="torch", pivot_xy_m=hinge),
-        args.repeats,
-    )
+    results["sweep_capsules"] = float(samples)
+    for backend in ("torch", "numpy"):
+        results[f"sweep_{backend}_ms"] = median_ms(
+            lambda b=backend: count_in_yaw_swept_capsules(
+                points, hinge, 0.945, first, step, samples, *band, backend=b
+            ),
+            args.repeats,
+        )
     results["sweep_numpy_broadcast_ms"] = median_ms(
-        lambda: count_in_vertical_capsules(*sweep, backend="numpy", pivot_xy_m=hinge),
-        args.repeats,
+        lambda: count_in_vertical_capsules(points, centers, *band, backend="numpy"),
+        max(3, args.repeats // 3),
     )
     results["sweep_numpy_loop_ms"] = median_ms(
-        lambda: count_in_vertical_capsules_loop(*sweep), max(3, args.repeats // 10)
+        lambda: count_in_vertical_capsules_loop(points, centers, *band),
+        max(3, args.repeats // 10),
     )
     if args.json:
         print(json.dumps({**results, "torch_device": torch_device()}))
@@ -117,7 +124,8 @@ def main() -> None:
         f"latch-post sweep: {int(results['sweep_capsules'])} capsules over "
         f"{int(results['sweep_points'])} points (torch on {torch_device()}):"
     )
-    for key in ("sweep_torch_ms", "sweep_numpy_broadcast_ms", "sweep_numpy_loop_ms"):
+    sweeps = ("sweep_torch_ms", "sweep_numpy_ms", "sweep_numpy_broadcast_ms", "sweep_numpy_loop_ms")
+    for key in sweeps:
         print(f"  {key:32} {results[key]:8.2f} ms   x{loop / results[key]:6.1f} vs the loop")
 
 

@@ -1,10 +1,11 @@
-"""Points inside many vertical capsules at once: crop to the capsules' slab, then broadcast.
+"""Points inside a few vertical capsules at once: crop to the capsules' slab, then broadcast.
 
 Counting each capsule over the whole cloud costs K passes over N points; cropping once to the
-region the capsules can reach and then testing the few points left against all K capsules in one
-K x M broadcast is what makes a 100-capsule sweep cheap (DESIGN §12: 6 ms instead of 850 ms).
-The crop is numpy, column by column on the survivors; the broadcast runs in torch (on CUDA when
-present, else on the CPU) or in numpy, the reference.
+box the capsules can reach and then testing the few points left against all K capsules in one
+K x M broadcast is cheap for a handful of capsules (the recess check, the table's forward
+sweeps). A sweep in yaw about a point has its own counter, ``yaw_capsule_sweep``. The crop is
+numpy, column by column on the survivors; the broadcast runs in torch (on CUDA when present,
+else on the CPU) or in numpy, the reference.
 """
 
 from __future__ import annotations
@@ -36,7 +37,6 @@ def count_in_vertical_capsules(
     z_max_m: float,
     radius_m: float,
     backend: str = "torch",
-    pivot_xy_m: FloatArray | None = None,
 ) -> npt.NDArray[np.int64]:
     """How many points lie within ``radius_m`` of each vertical segment.
 
@@ -47,8 +47,6 @@ def count_in_vertical_capsules(
         z_max_m: top of every segment [m].
         radius_m: capsule radius [m].
         backend: ``torch`` or ``numpy``.
-        pivot_xy_m: for a sweep about a point: the points are first cropped to the ring about
-            it that the capsules cover, not just to the capsules' bounding box [m].
 
     Returns:
         K counts.
@@ -61,13 +59,7 @@ def count_in_vertical_capsules(
     centers = np.asarray(centers_xy_m, dtype=float).reshape(-1, 2)
     low = centers.min(axis=0) - radius_m
     high = centers.max(axis=0) + radius_m
-    ring: tuple[np.ndarray, float, float] | None = None
-    if pivot_xy_m is not None:
-        pivot = np.asarray(pivot_xy_m, dtype=float)
-        distances = np.linalg.norm(centers - pivot, axis=1)
-        inner = max(float(distances.min()) - radius_m, 0.0)
-        ring = (pivot, inner**2, (float(distances.max()) + radius_m) ** 2)
-    near = _cropped(np.asarray(points_m, dtype=float), z_min_m, z_max_m, radius_m, low, high, ring)
+    near = _cropped(np.asarray(points_m, dtype=float), z_min_m, z_max_m, radius_m, low, high)
     if backend == "numpy":
         dz = np.maximum(np.maximum(z_min_m - near[:, 2], near[:, 2] - z_max_m), 0.0)
         dx = near[None, :, 0] - centers[:, 0, None]
@@ -90,7 +82,6 @@ def _cropped(
     radius_m: float,
     low: FloatArray,
     high: FloatArray,
-    ring: tuple[FloatArray, float, float] | None,
 ) -> FloatArray:
     # one column at a time, each test on the survivors of the last: a few passes over the cloud
     z = points[:, 2]
@@ -98,12 +89,7 @@ def _cropped(
     x = near[:, 0]
     near = near[(x >= low[0]) & (x <= high[0])]
     y = near[:, 1]
-    near = near[(y >= low[1]) & (y <= high[1])]
-    if ring is not None:
-        offset = near[:, :2] - ring[0]
-        d2 = offset[:, 0] ** 2 + offset[:, 1] ** 2
-        near = near[(d2 >= ring[1]) & (d2 <= ring[2])]
-    return near
+    return near[(y >= low[1]) & (y <= high[1])]
 
 
 def count_in_vertical_capsules_loop(

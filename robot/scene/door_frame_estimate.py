@@ -30,6 +30,7 @@ import pinocchio as pin
 
 from robot.scene.capsule_counter import count_in_vertical_capsules
 from robot.scene.door_panel_estimate import DoorPanelEstimate, frame_from_x
+from robot.scene.yaw_capsule_sweep import count_in_yaw_swept_capsules
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -163,16 +164,23 @@ def estimate_door_frame(
     points = points[~on_panel]
 
     steps = int(round(model.sweep_limit_rad / model.sweep_step_rad))
-    yaws = np.arange(-steps, steps + 1) * model.sweep_step_rad
     toward_latch = -x_panel
-    directions = np.stack([_rotate_z(toward_latch, yaw) for yaw in yaws])
-    centers = pivot[:2] + model.post_radius_m * directions[:, :2]
     z_low = float(lever[2]) - model.capsule_half_height_m
     z_high = float(lever[2]) + model.capsule_half_height_m
-    counts = count_in_vertical_capsules(
-        points, centers, z_low, z_high, model.capsule_radius_m, backend, pivot[:2]
+    counts = count_in_yaw_swept_capsules(
+        points,
+        pivot[:2],
+        model.post_radius_m,
+        math.atan2(toward_latch[1], toward_latch[0]) - steps * model.sweep_step_rad,
+        model.sweep_step_rad,
+        2 * steps + 1,
+        z_low,
+        z_high,
+        model.capsule_radius_m,
+        backend,
     )
     best = int(np.argmax(counts))
+    best_direction = _rotate_z(toward_latch, (best - steps) * model.sweep_step_rad)
     found_post = bool(counts[best] >= point_threshold)
     header_line = _header_line(points, pivot, ground_z_m, model)
     header = None if header_line is None else header_line[1]
@@ -181,21 +189,21 @@ def estimate_door_frame(
     if (
         found_post
         and header is not None
-        and abs(_signed_angle(header, directions[best])) > math.radians(model.header_agreement_deg)
+        and abs(_signed_angle(header, best_direction)) > math.radians(model.header_agreement_deg)
     ):
         found_post = False  # what the sweep found is off the doorway's line: not the post
     use_header = header is not None
     if not found_post and header is None:
         raise LatchPostNotFound(
-            f"no latch post: the best of {len(yaws)} capsules held {int(counts[best])} points, "
+            f"no latch post: the best of {len(counts)} capsules held {int(counts[best])} points, "
             f"fewer than the threshold {point_threshold}, and no door header in view"
         )
-    closed_direction = header if use_header and header is not None else directions[best]
+    closed_direction = header if use_header and header is not None else best_direction
     away = pivot - np.asarray(viewpoint_m, dtype=float)
     x_frame = _away_normal(closed_direction, away)
     open_angle = _signed_angle(closed_direction, toward_latch)
 
-    center = centers[best]
+    center = pivot[:2] + model.post_radius_m * best_direction[:2]
     horizontal = points[:, :2] - center
     in_post = (np.einsum("ij,ij->i", horizontal, horizontal) <= model.capsule_radius_m**2) & (
         (points[:, 2] >= z_low) & (points[:, 2] <= z_high)

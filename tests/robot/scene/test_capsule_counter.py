@@ -20,8 +20,6 @@ def test_backends_count_what_the_loop_counts(points: np.ndarray, backend: str) -
     centers = 0.8 * np.stack([np.cos(angles), np.sin(angles)], axis=1)
     expected = count_in_vertical_capsules_loop(points, centers, 0.7, 1.3, 0.05)
     counts = count_in_vertical_capsules(points, centers, 0.7, 1.3, 0.05, backend)
-    ringed = count_in_vertical_capsules(points, centers, 0.7, 1.3, 0.05, backend, np.zeros(2))
-    np.testing.assert_array_equal(ringed, counts)
     # torch counts in float32: a point on a capsule's surface may fall either way
     tolerance = 1 if backend == "torch" else 0
     assert np.abs(counts - expected).max() <= tolerance
