@@ -41,6 +41,8 @@ class DoorModel:
 
     Attributes:
         hinge_along_panel_m: hinge axis from the lever's centroid along the panel [m].
+        free_edge_from_lever_m: the panel's free edge from the lever's centroid, away from
+            the hinge; the edge's face and the strip of panel before it are not the post [m].
         panel_thickness_m: the hinge axis lies on the panel face the door opens toward [m].
         post_radius_m: latch post centre from the hinge axis [m].
         post_face_depth_m: the latch post's visible face from the hinge axis across the
@@ -60,9 +62,14 @@ class DoorModel:
             post (a door swung toward the robot hides it) [deg].
         intersect_angle_deg: beyond this open angle the hinge is where the panel's line meets
             the header's, not a fixed offset from the lever [deg].
+        hinge_post_reach_m: the hinge-side post's face is looked for between these distances
+            from the hinge, beyond it from the panel [m].
+        hinge_post_heights_m: ... and between these heights above the ground [m].
+        hinge_post_min_points: fewer points are no hinge-side post face [-].
     """
 
     hinge_along_panel_m: float = 0.755
+    free_edge_from_lever_m: float = 0.145
     panel_thickness_m: float = 0.04
     post_radius_m: float = 0.945
     post_face_depth_m: float = 0.12
@@ -79,6 +86,9 @@ class DoorModel:
     header_min_points: int = 80
     header_agreement_deg: float = 15.0
     intersect_angle_deg: float = 20.0
+    hinge_post_reach_m: tuple[float, float] = (0.02, 0.13)
+    hinge_post_heights_m: tuple[float, float] = (0.3, 1.9)
+    hinge_post_min_points: int = 200
 
 
 class DoorFrameEstimate(NamedTuple):
@@ -152,13 +162,14 @@ def estimate_door_frame(
     pivot = hinge_on_face + 0.5 * model.panel_thickness_m * normal
     points = np.asarray(points_m, dtype=float)
     relative = points - lever
-    # the panel's face and its free edge (its thickness) are not the post
+    # the panel's face and its free edge (its thickness) are not the post: on a door swung
+    # toward the robot the edge faces it, and the post behind is hidden
     across = relative @ normal - face
     along = relative @ x_panel
     on_panel = (
         (across > -0.03)
         & (across < model.panel_thickness_m + 0.03)
-        & (along > -0.085)
+        & (along > -model.free_edge_from_lever_m)
         & (along < model.hinge_along_panel_m + 0.1)
     )
     points = points[~on_panel]
@@ -183,6 +194,12 @@ def estimate_door_frame(
     best_direction = _rotate_z(toward_latch, (best - steps) * model.sweep_step_rad)
     found_post = bool(counts[best] >= point_threshold)
     header_line = _header_line(points, pivot, ground_z_m, model)
+    if header_line is None and not found_post:
+        # a door swung toward the robot hides the latch post; the hinge-side post beside the
+        # hinge stays in view, and its face is the frame's face, as the header's is
+        header_line = _hinge_post_line(
+            np.asarray(points_m, dtype=float), pivot, x_panel, ground_z_m, model
+        )
     header = None if header_line is None else header_line[1]
     if header is not None and float(np.dot(header, toward_latch)) < 0.0:
         header = -header
@@ -196,7 +213,8 @@ def estimate_door_frame(
     if not found_post and header is None:
         raise LatchPostNotFound(
             f"no latch post: the best of {len(counts)} capsules held {int(counts[best])} points, "
-            f"fewer than the threshold {point_threshold}, and no door header in view"
+            f"fewer than the threshold {point_threshold}, and neither the door header nor the "
+            "hinge-side post in view"
         )
     closed_direction = header if use_header and header is not None else best_direction
     away = pivot - np.asarray(viewpoint_m, dtype=float)
@@ -305,15 +323,47 @@ def _header_line(
         & (points[:, 2] <= ground_z_m + high)
         & (np.hypot(relative[:, 0], relative[:, 1]) <= model.header_reach_m)
     )
-    flat = relative[near][:, :2]
+    return _line(relative[near][:, :2], pivot, model.header_min_points, 0.03, 0.2)
+
+
+def _hinge_post_line(
+    points: FloatArray, pivot: FloatArray, x_panel: FloatArray, ground_z_m: float, model: DoorModel
+) -> tuple[FloatArray, FloatArray] | None:
+    """The hinge-side post's face seen from above: a point on it and its direction, or None.
+
+    The face starts at the hinge and runs away from the doorway: the points beside the hinge,
+    on the side away from the panel, that one line holds.
+    """
+    low, high = model.hinge_post_heights_m
+    relative = points - pivot
+    reach = np.hypot(relative[:, 0], relative[:, 1])
+    near = (
+        (reach >= model.hinge_post_reach_m[0])
+        & (reach <= model.hinge_post_reach_m[1])
+        & (relative[:, :2] @ x_panel[:2] > 0.01)
+        & (points[:, 2] >= ground_z_m + low)
+        & (points[:, 2] <= ground_z_m + high)
+    )
+    # the post's face is 0.1 m wide: its points spread less along it than the header's
+    return _line(relative[near][:, :2], pivot, model.hinge_post_min_points, 0.01, 0.25)
+
+
+def _line(
+    flat: FloatArray, pivot: FloatArray, min_points: int, inlier_m: float, max_spread: float
+) -> tuple[FloatArray, FloatArray] | None:
+    """A line fitted to points seen from above (relative to ``pivot``), outliers dropped.
+
+    Returns a point on it and its direction, or None with fewer than ``min_points`` inliers or
+    a spread across it over ``max_spread`` of the spread along it.
+    """
     for _ in range(3):
-        if len(flat) < model.header_min_points:
+        if len(flat) < min_points:
             return None
         center = flat.mean(axis=0)
         _, singular, vt = np.linalg.svd(flat - center, full_matrices=False)
         residual = (flat - center) @ np.array([-vt[0][1], vt[0][0]])
-        flat = flat[np.abs(residual) < 0.03]
-    if len(flat) < model.header_min_points or singular[1] > 0.2 * singular[0]:
+        flat = flat[np.abs(residual) < inlier_m]
+    if len(flat) < min_points or singular[1] > max_spread * singular[0]:
         return None
     center = flat.mean(axis=0) + pivot[:2]
     return np.array([center[0], center[1], 0.0]), np.array([vt[0][0], vt[0][1], 0.0])

@@ -5,6 +5,12 @@ opening mechanism (the lever's centroid); x horizontal, along the panel's face f
 toward the panel's centroid, i.e. toward the hinge (vertical hinge assumption); z up; y = z × x.
 The hinge side is the side of the panel the hinge is on as seen from where the robot looks
 (``LEFT``: the panel extends from the lever to the robot's left); the lever is on the other side.
+
+The lever detection's centroid is biased along the panel: its mask takes in the spindle and,
+on a door swung toward the robot, part of the far face's handle seen past the free edge. With
+the face fitted, the handle on the visible face is picked out of the cloud (it stands off the
+face by a known depth): its points give the lever's depth and height and, when its whole
+length is in view, its place along the panel, the middle of their extent.
 """
 
 from __future__ import annotations
@@ -26,6 +32,18 @@ _ACROSS_M = (-0.05, 0.20)
 _BELOW_M, _ABOVE_M = 0.6, 0.8
 _INLIER_M = 0.02
 _MIN_FACE_POINTS = 60
+# the face's direction is searched in these steps all around the lever [rad]
+_SEARCH_STEP_RAD = math.radians(2.0)
+# the visible handle: this far along the panel about the lever's centroid, this far in front of
+# the face, and this far above and below the centroid [m]
+_HANDLE_ALONG_M = 0.09
+_HANDLE_ACROSS_M = (-0.09, -0.04)
+_HANDLE_HEIGHT_M = 0.04
+# fewer handle points leave the detection's centroid; a shorter extent along the panel leaves
+# its place along the panel: the handle (0.12 m between its end caps' centres, 0.024 m thick)
+# is not all in view [-], [m]
+_MIN_HANDLE_POINTS = 20
+_MIN_HANDLE_EXTENT_M = 0.11
 
 
 class DoorPanelEstimate(NamedTuple):
@@ -106,26 +124,12 @@ def refine_door_panel(
     face_points = 0
     if points_m is not None and len(points_m):
         relative = np.asarray(points_m) - lever_m
-        along = relative @ x_axis
-        across = relative @ normal
-        near = (
-            (along >= _ALONG_M[0])
-            & (along <= _ALONG_M[1])
-            & (across >= _ACROSS_M[0])
-            & (across <= _ACROSS_M[1])
-            & (relative[:, 2] >= -_BELOW_M)
-            & (relative[:, 2] <= _ABOVE_M)
-        )
-        flat = relative[near][:, :2]
-        direction = x_axis[:2]
-        for _ in range(3):
-            if len(flat) < _MIN_FACE_POINTS:
-                break
-            center = flat.mean(axis=0)
-            _, _, vt = np.linalg.svd(flat - center, full_matrices=False)
-            direction = vt[0] if float(np.dot(vt[0], x_axis[:2])) >= 0.0 else -vt[0]
-            across_fit = (flat - center) @ np.array([-direction[1], direction[0]])
-            flat = flat[np.abs(across_fit) < _INLIER_M]
+        # the centroids' line may miss the face: a door swung toward the robot and seen
+        # edge-on shows little of its panel, whose centroid is then near the lever
+        searched = _face_direction(relative, lever_m - np.asarray(viewpoint_m))
+        if searched is not None:
+            x_axis, normal = searched
+        flat, direction = _face_fit(relative, x_axis, normal)
         if len(flat) >= _MIN_FACE_POINTS:
             x_axis = np.array([direction[0], direction[1], 0.0])
             x_axis /= np.linalg.norm(x_axis)
@@ -133,9 +137,114 @@ def refine_door_panel(
             normal = refined if float(np.dot(refined, normal)) >= 0.0 else -refined
             face_offset = float(np.median(flat @ normal[:2]))
             face_points = len(flat)
+            lever_m = _handle_center(relative, x_axis, normal, face_offset, lever_m)
     # seen from the viewer (looking along +normal), the robot's left is z × forward
     left = np.array([-normal[1], normal[0], 0.0])
     hinge_side = "LEFT" if float(np.dot(x_axis, left)) > 0.0 else "RIGHT"
     return DoorPanelEstimate(
         frame_from_x(lever_m, x_axis), hinge_side, normal, face_offset, face_points
     )
+
+
+def _face_fit(
+    relative: FloatArray, x_axis: FloatArray, normal: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The panel face's inlier points (seen from above, relative to the lever) and direction."""
+    along = relative @ x_axis
+    across = relative @ normal
+    near = (
+        (along >= _ALONG_M[0])
+        & (along <= _ALONG_M[1])
+        & (across >= _ACROSS_M[0])
+        & (across <= _ACROSS_M[1])
+        & (relative[:, 2] >= -_BELOW_M)
+        & (relative[:, 2] <= _ABOVE_M)
+    )
+    flat = relative[near][:, :2]
+    direction = x_axis[:2]
+    for _ in range(3):
+        if len(flat) < _MIN_FACE_POINTS:
+            break
+        center = flat.mean(axis=0)
+        _, _, vt = np.linalg.svd(flat - center, full_matrices=False)
+        direction = vt[0] if float(np.dot(vt[0], x_axis[:2])) >= 0.0 else -vt[0]
+        across_fit = (flat - center) @ np.array([-direction[1], direction[0]])
+        flat = flat[np.abs(across_fit) < _INLIER_M]
+    return flat, direction
+
+
+def _face_direction(
+    relative: FloatArray, away: FloatArray
+) -> tuple[FloatArray, FloatArray] | None:
+    """The panel's x axis and away normal that put the most points on one face line.
+
+    Every direction from the lever is tried; for each, the points along the panel's stretch
+    (toward the hinge) are binned by their distance across it, and the fullest few neighbouring
+    bins score it. The panel lies on one side of the lever only, so the score also tells which
+    way the hinge is. None when no direction gathers ``_MIN_FACE_POINTS``.
+
+    Args:
+        relative: N x 3 cloud points minus the lever's centroid [m].
+        away: from the viewpoint to the lever [m].
+    """
+    reach = np.hypot(relative[:, 0], relative[:, 1])
+    flat = relative[
+        (reach >= _ALONG_M[0])
+        & (reach <= _ALONG_M[1])
+        & (relative[:, 2] >= -_BELOW_M)
+        & (relative[:, 2] <= _ABOVE_M)
+    ][:, :2]
+    bins = np.arange(_ACROSS_M[0], _ACROSS_M[1] + 1e-9, _INLIER_M / 4)
+    best: tuple[int, FloatArray, FloatArray] | None = None
+    for yaw in np.arange(-math.pi, math.pi, _SEARCH_STEP_RAD):
+        x_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+        normal = np.array([-x_axis[1], x_axis[0], 0.0])
+        if float(np.dot(normal, away)) < 0.0:
+            normal = -normal
+        along = flat @ x_axis[:2]
+        across = flat @ normal[:2]
+        counts, _ = np.histogram(across[(along >= _ALONG_M[0]) & (along <= _ALONG_M[1])], bins)
+        score = int(np.convolve(counts, np.ones(4, dtype=int), "valid").max(initial=0))
+        if best is None or score > best[0]:
+            best = (score, x_axis, normal)
+    if best is None or best[0] < _MIN_FACE_POINTS:
+        return None
+    return best[1], best[2]
+
+
+def _handle_center(
+    relative: FloatArray, x_axis: FloatArray, normal: FloatArray, face_m: float, lever_m: FloatArray
+) -> FloatArray:
+    """The centre of the handle on the visible face, or ``lever_m`` where too little of it shows.
+
+    Its depth and height are its points' mean; its place along the panel the middle of their
+    extent when the whole handle is in view, else the detection's.
+
+    Args:
+        relative: N x 3 cloud points minus ``lever_m`` [m].
+        x_axis: along the panel toward the hinge.
+        normal: the panel's away normal.
+        face_m: the visible face behind the lever along ``normal`` [m].
+        lever_m: the lever detection's centroid [m].
+    """
+    along = relative @ x_axis
+    across = relative @ normal - face_m
+    handle = (
+        (np.abs(along) <= _HANDLE_ALONG_M)
+        & (across >= _HANDLE_ACROSS_M[0])
+        & (across <= _HANDLE_ACROSS_M[1])
+        & (np.abs(relative[:, 2]) <= _HANDLE_HEIGHT_M)
+    )
+    if int(handle.sum()) < _MIN_HANDLE_POINTS:
+        return lever_m
+    along = along[handle]
+    whole = float(along.max() - along.min()) >= _MIN_HANDLE_EXTENT_M
+    middle = 0.5 * float(along.max() + along.min()) if whole else 0.0
+    points = relative[handle]
+    offset = (
+        middle * x_axis
+        + float(np.mean(across[handle]) + face_m) * normal
+        + np.array([0.0, 0.0, float(np.mean(points[:, 2]))])
+    )
+    return lever_m + offset
+

@@ -70,13 +70,15 @@ def _frame(context: ExecutionContext, name: str) -> pin.SE3:
 
 
 def door_panel(
-    context: ExecutionContext, spec: Mapping[str, Any], minimum_history: int, since_s: float
+    context: ExecutionContext, spec: Mapping[str, Any], minimum_history: int
 ) -> PerceivedObject:
     """The door panel from the mechanism (frameNameA) and panel (frameNameB) detections."""
     lever = _established(context, str(spec["frameNameA"]), minimum_history)
     panel = _established(context, str(spec["frameNameB"]), minimum_history)
     cloud = context.point_cloud
-    points = cloud.points_m if cloud is not None and cloud.time_s >= since_s else None
+    # the newest cloud, even one from before the action: the door stands still, and a cloud
+    # that does not hold it leaves the detections' centroids as they are
+    points = cloud.points_m if cloud is not None else None
     viewpoint = _frame(context, "Camera").translation
     try:
         estimate = estimate_door_panel(_position(lever), _position(panel), viewpoint, points)

@@ -155,7 +155,7 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
     ) -> PerceivedObject:
         definition = self.state.definition
         if object_type == "DOOR_PANEL":
-            return door_panel(context, spec, int(definition.minimum_history_size), self.start_s)
+            return door_panel(context, spec, int(definition.minimum_history_size))
         if object_type == "DOOR_FRAME":
             return door_frame(context, spec, self.start_s)
         return approach_table(context, spec, self.start_s)

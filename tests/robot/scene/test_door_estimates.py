@@ -21,6 +21,8 @@ from tests.robot.scene.conftest import View
         # a pull door ajar toward the robot hides its latch post from closer up
         ("LEFT", "PULL", 18.0, 1.9),
         ("LEFT", "PUSH", 60.0, 1.6),
+        # swung toward the robot: the far face's handle shows past the free edge
+        ("RIGHT", "PULL", 50.0, 1.6),
         ("RIGHT", "PUSH", 85.0, 1.6),
     ],
 )
@@ -48,7 +50,8 @@ def test_the_door_frame_is_found_within_the_done_bounds(
         frame.hinge_side,
         frame.open_angle_deg,
         frame.pose_in_world,
-        lever,
+        # the door panel's origin is the lever as perceived (the scenario judges it so)
+        panel.pose_in_world.translation,
     )
     assert frame.door_type == f"{hinge}_{opening}"
     assert metrics["open_angle_error_deg"] < 5.0
@@ -70,16 +73,22 @@ def test_the_panel_frame_is_at_the_lever_and_points_at_the_hinge(
     assert panel.face_offset_m is not None and 0.03 < panel.face_offset_m < 0.09
 
 
-def test_no_post_and_no_header_in_the_cloud_is_said(door_view: Callable[..., View]) -> None:
+def test_no_post_no_header_and_no_hinge_post_in_the_cloud_is_said(
+    door_view: Callable[..., View],
+) -> None:
     view = door_view(1)
     lever = view.centroids["door_lever"]
     panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
     far_away = view.points_m + [0.0, 0.0, 10.0]
-    with pytest.raises(LatchPostNotFound, match="no latch post.*no door header"):
+    with pytest.raises(LatchPostNotFound, match="no latch post.*neither the door header nor"):
         estimate_door_frame(panel, far_away, view.camera_m, 0.0, 60)
 
 
-def test_a_latch_post_hidden_by_the_door_is_not_guessed(door_view: Callable[..., View]) -> None:
+def test_a_latch_post_hidden_by_the_door_gives_way_to_the_hinge_side_post(
+    door_view: Callable[..., View],
+) -> None:
+    # a pull door ajar toward the robot hides its latch post from here, and the header is out
+    # of view: the hinge-side post's face gives the doorway's line
     view = door_view(
         2,
         hinge="LEFT",
@@ -91,5 +100,18 @@ def test_a_latch_post_hidden_by_the_door_is_not_guessed(door_view: Callable[...,
     )
     lever = view.centroids["door_lever"]
     panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
-    with pytest.raises(LatchPostNotFound, match="no latch post"):
-        estimate_door_frame(panel, view.points_m, view.camera_m, 0.0, 60)
+    frame = estimate_door_frame(panel, view.points_m, view.camera_m, 0.0, 60)
+    assert frame.post_points < 60
+    metrics = door_metrics(
+        DoorTruth(view.sim),
+        view.camera_m,
+        frame.door_type,
+        frame.hinge_side,
+        frame.open_angle_deg,
+        frame.pose_in_world,
+        lever,
+    )
+    assert frame.door_type == "LEFT_PULL"
+    assert metrics["open_angle_error_deg"] < 5.0
+    assert metrics["door_frame_position_error_m"] < 0.03
+    assert metrics["door_frame_yaw_error_deg"] < 3.0
