@@ -36,13 +36,21 @@ from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.simulation import Simulation
 
 
-def median_ms(function: Callable[[], object], repeats: int) -> float:
+# the calling thread's CPU time of each timed step, by the same key as its wall time [ms]
+CPU_MS: dict[str, float] = {}
+
+
+def median_ms(function: Callable[[], object], repeats: int, key: str = "") -> float:
+    """The median wall time of ``function`` [ms]; with a key, its median CPU time in CPU_MS."""
     function()
-    times = []
+    times, cpu = [], []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.thread_time()
         function()
         times.append(time.perf_counter() - start)
+        cpu.append(time.thread_time() - start_cpu)
+    if key:
+        CPU_MS[key] = statistics.median(cpu) * 1e3
     return statistics.median(times) * 1e3
 
 
@@ -97,17 +105,21 @@ def main() -> None:
                 points, hinge, 0.945, first, step, samples, *band, backend=b
             ),
             args.repeats,
+            f"sweep_{backend}_ms",
         )
     results["sweep_numpy_broadcast_ms"] = median_ms(
         lambda: count_in_vertical_capsules(points, centers, *band, backend="numpy"),
         max(3, args.repeats // 3),
+        "sweep_numpy_broadcast_ms",
     )
     results["sweep_numpy_loop_ms"] = median_ms(
         lambda: count_in_vertical_capsules_loop(points, centers, *band),
         max(3, args.repeats // 10),
+        "sweep_numpy_loop_ms",
     )
     if args.json:
-        print(json.dumps({**results, "torch_device": torch_device()}))
+        cpu = {f"{key.removesuffix('_ms')}_cpu_ms": value for key, value in CPU_MS.items()}
+        print(json.dumps({**results, **cpu, "torch_device": torch_device()}))
         return
     print(f"detectors and point cloud on a 320x240 door render (median of {args.repeats}):")
     for key in (
@@ -122,11 +134,15 @@ def main() -> None:
     loop = results["sweep_numpy_loop_ms"]
     print(
         f"latch-post sweep: {int(results['sweep_capsules'])} capsules over "
-        f"{int(results['sweep_points'])} points (torch on {torch_device()}):"
+        f"{int(results['sweep_points'])} points (torch on {torch_device()}); wall time, and "
+        "this thread's CPU time (what the step costs on a machine others share):"
     )
     sweeps = ("sweep_torch_ms", "sweep_numpy_ms", "sweep_numpy_broadcast_ms", "sweep_numpy_loop_ms")
     for key in sweeps:
-        print(f"  {key:32} {results[key]:8.2f} ms   x{loop / results[key]:6.1f} vs the loop")
+        print(
+            f"  {key:32} {results[key]:8.2f} ms   x{loop / results[key]:6.1f} vs the loop   "
+            f"CPU {CPU_MS[key]:8.2f} ms   x{CPU_MS['sweep_numpy_loop_ms'] / CPU_MS[key]:6.1f}"
+        )
 
 
 if __name__ == "__main__":

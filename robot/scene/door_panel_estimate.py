@@ -9,8 +9,7 @@ The hinge side is the side of the panel the hinge is on as seen from where the r
 The lever detection's centroid is biased along the panel: its mask takes in the spindle and,
 on a door swung toward the robot, part of the far face's handle seen past the free edge. With
 the face fitted, the handle on the visible face is picked out of the cloud (it stands off the
-face by a known depth): its points give the lever's depth and height and, when its whole
-length is in view, its place along the panel, the middle of their extent.
+face by a known depth): its points give the lever's depth, height and place along the panel.
 """
 
 from __future__ import annotations
@@ -39,11 +38,12 @@ _SEARCH_STEP_RAD = math.radians(2.0)
 _HANDLE_ALONG_M = 0.09
 _HANDLE_ACROSS_M = (-0.09, -0.04)
 _HANDLE_HEIGHT_M = 0.04
-# fewer handle points leave the detection's centroid; a shorter extent along the panel leaves
-# its place along the panel: the handle (0.12 m between its end caps' centres, 0.024 m thick)
-# is not all in view [-], [m]
+# fewer handle points leave the detection's centroid; a shorter extent along the panel means
+# the handle (0.12 m between its end caps' centres, 0.024 m thick) is not all in view [-], [m]
 _MIN_HANDLE_POINTS = 20
 _MIN_HANDLE_EXTENT_M = 0.11
+# the handle's centre from the surface of its pivot end's cap [m]
+_HANDLE_HALF_M = 0.07
 
 
 class DoorPanelEstimate(NamedTuple):
@@ -218,7 +218,10 @@ def _handle_center(
     """The centre of the handle on the visible face, or ``lever_m`` where too little of it shows.
 
     Its depth and height are its points' mean; its place along the panel the middle of their
-    extent when the whole handle is in view, else the detection's.
+    extent when the whole handle is in view, else a half length from its pivot end (the end
+    toward the free edge, which the camera sees whenever it sees the handle). The points are
+    looked for about the detection's centroid, then again about that place: a centroid pulled
+    off along the panel would cut the handle's other end off.
 
     Args:
         relative: N x 3 cloud points minus ``lever_m`` [m].
@@ -229,17 +232,19 @@ def _handle_center(
     """
     along = relative @ x_axis
     across = relative @ normal - face_m
-    handle = (
-        (np.abs(along) <= _HANDLE_ALONG_M)
-        & (across >= _HANDLE_ACROSS_M[0])
+    beside = (
+        (across >= _HANDLE_ACROSS_M[0])
         & (across <= _HANDLE_ACROSS_M[1])
         & (np.abs(relative[:, 2]) <= _HANDLE_HEIGHT_M)
     )
-    if int(handle.sum()) < _MIN_HANDLE_POINTS:
-        return lever_m
-    along = along[handle]
-    whole = float(along.max() - along.min()) >= _MIN_HANDLE_EXTENT_M
-    middle = 0.5 * float(along.max() + along.min()) if whole else 0.0
+    middle = 0.0
+    handle = beside & (np.abs(along) <= _HANDLE_ALONG_M)
+    for _ in range(2):
+        handle = beside & (np.abs(along - middle) <= _HANDLE_ALONG_M)
+        if int(handle.sum()) < _MIN_HANDLE_POINTS:
+            return lever_m
+        low, high = float(along[handle].min()), float(along[handle].max())
+        middle = 0.5 * (low + high) if high - low >= _MIN_HANDLE_EXTENT_M else low + _HANDLE_HALF_M
     points = relative[handle]
     offset = (
         middle * x_axis
@@ -247,4 +252,3 @@ def _handle_center(
         + np.array([0.0, 0.0, float(np.mean(points[:, 2]))])
     )
     return lever_m + offset
-
