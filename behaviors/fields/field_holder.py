@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 from behaviors.errors import BehaviorDefinitionError
@@ -40,6 +41,9 @@ class FieldHolder:
         stamper: writer id and time that stamp local writes of bidirectional fields.
         role: the replica's role, checked on writes of robot-owned fields.
         revision: counts changes to any field, so derived data (hashes) can be cached.
+        on_write: called after a write of a bidirectional field (a local write, a stamp, or a
+            merge that won) and after a robot-owned field takes a new value; the tree sets it
+            (``TreeChanges``) so that work can follow the change. None: nobody listens.
     """
 
     specs: ClassVar[tuple[FieldSpec, ...]] = ()
@@ -60,6 +64,7 @@ class FieldHolder:
         **values: Any,
     ) -> None:
         self.revision = 0
+        self.on_write: Callable[[], None] | None = None
         self.stamper = stamper
         self.role = role
         self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = {
@@ -100,6 +105,8 @@ class FieldHolder:
             if isinstance(field, BidirectionalField):
                 field.write(field.value, self.stamper)
         self.revision += 1
+        if self.on_write is not None:
+            self.on_write()
 
     def modified(self, json_name: str) -> LastModified:
         """The last-modified record of a bidirectional field."""
@@ -113,6 +120,8 @@ class FieldHolder:
         assert isinstance(field, BidirectionalField)
         if field.merge(value, modified):
             self.revision += 1
+            if self.on_write is not None:
+                self.on_write()
             return True
         return False
 

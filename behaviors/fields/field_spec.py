@@ -50,6 +50,8 @@ class FieldSpec:
     def __set__(self, instance: Any, value: Any) -> None:
         instance.fields[self.json_name].write(self.value_type.validate(value), instance.stamper)
         instance.revision += 1
+        if instance.on_write is not None:
+            instance.on_write()
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.json_name!r})"
@@ -61,5 +63,8 @@ class StatusSpec(FieldSpec):
     owned_by_robot = True
 
     def __set__(self, instance: Any, value: Any) -> None:
-        instance.fields[self.json_name].write(self.value_type.validate(value), instance.role)
+        field = instance.fields[self.json_name]
+        field.write(self.value_type.validate(value), instance.role)
         instance.revision += 1
+        if field.fresh and instance.on_write is not None:  # a new value, not yet published
+            instance.on_write()

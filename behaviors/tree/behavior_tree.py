@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
+from functools import partial
 from itertools import count
 
 from behaviors.errors import BehaviorTreeError
@@ -10,6 +11,7 @@ from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.registry.node_registry import by_json_type
+from behaviors.tree.tree_changes import TreeChanges
 
 
 class BehaviorTree:
@@ -23,6 +25,9 @@ class BehaviorTree:
         role: the replica's role, checked on writes of robot-owned status.
         new_id: allocates node ids; the default counts from 1 (replication supplies ids that are
             unique across replicas).
+
+    Attributes:
+        changes: what changed and where, reported by hooks on every node of the tree.
     """
 
     def __init__(
@@ -34,6 +39,7 @@ class BehaviorTree:
         self.role = role
         self._new_id = new_id or count(1).__next__
         self._by_id: dict[int, NodeState] = {}
+        self.changes = TreeChanges()
         self.root = self.build(root)
 
     def build(self, definition: NodeDefinition, parent: NodeState | None = None) -> NodeState:
@@ -43,8 +49,15 @@ class BehaviorTree:
         )
         state.parent = parent
         self._by_id[state.id] = state
+        self._hook(state)
         state.children = [self.build(child, state) for child in definition.children]
+        self.changes.topology_changed()
         return state
+
+    def _hook(self, state: NodeState) -> None:
+        """Have the node's writes reported to ``changes``."""
+        state.on_write = partial(self.changes.status_written, state.id)
+        state.definition.on_write = partial(self.changes.definition_written, state.id)
 
     @classmethod
     def from_states(
@@ -59,6 +72,7 @@ class BehaviorTree:
         tree = cls.__new__(cls)
         tree.role = role
         tree._new_id = new_id
+        tree.changes = TreeChanges()
         tree.relayout(root, children_of, states)
         return tree
 
@@ -81,8 +95,10 @@ class BehaviorTree:
         self.root = root
         root.parent = None
         self._by_id = {node_id: states[node_id] for node_id in children_of}
+        self.changes.topology_changed()
         for node_id, children in children_of.items():
             state = states[node_id]
+            self._hook(state)
             state.children = [states[child] for child in children]
             state.definition.children = [child.definition for child in state.children]
             for child in state.children:
@@ -153,6 +169,7 @@ class BehaviorTree:
         for gone in state.walk():
             del self._by_id[gone.id]
         state.parent = None
+        self.changes.topology_changed()
 
     def move(self, state: NodeState, new_parent: NodeState, index: int) -> None:
         """Re-attach a node under another parent (or reorder it), refusing cycles."""
@@ -170,6 +187,7 @@ class BehaviorTree:
         new_parent.children.insert(index, state)
         new_parent.definition.children.insert(index, state.definition)
         state.parent = new_parent
+        self.changes.topology_changed()
 
     def _lineage(self, state: NodeState) -> Iterator[NodeState]:
         current: NodeState | None = state

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
-from typing import Generic, TypeVar
+from typing import Any, ClassVar, Generic, TypeVar
 
 from behaviors.nodes.base.node_state import NodeState
 from robot.behavior.execution_context import ExecutionContext
 
 StateT = TypeVar("StateT", bound=NodeState)
+
+PER_TICK_METHODS = frozenset({"update", "entry", "veto", "can_execute"})
+"""The methods the root executor calls only where they do something (``overrides``)."""
 
 
 class NodeExecutor(Generic[StateT]):
@@ -18,12 +21,31 @@ class NodeExecutor(Generic[StateT]):
     this node, with the message in the node's log. An executor is generic in its node's state
     type (``NodeExecutor[DoorTraversalState]``), so ``self.state`` has that type.
 
+    The root executor calls ``update``, ``entry``, ``veto`` and ``can_execute`` only on the
+    executors that define their own (``overrides``), so that a tick costs what the nodes that do
+    something cost; one assigned on an instance counts too, and is noticed (``rebinds``).
+
+    Attributes:
+        rebinds: counts assignments of those methods on instances, for every executor.
+
     Args:
         state: the node's runtime state (its definition is ``state.definition``).
     """
 
+    rebinds: ClassVar[int] = 0
+
     def __init__(self, state: StateT) -> None:
         self.state = state
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        super().__setattr__(name, value)
+        if name in PER_TICK_METHODS:
+            NodeExecutor.rebinds += 1
+
+    def overrides(self, name: str, base: type) -> bool:
+        """Whether this executor's method ``name`` is another than ``base``'s."""
+        method = getattr(self, name)
+        return getattr(method, "__func__", None) is not getattr(base, name)
 
     def update(self, context: ExecutionContext) -> None:
         """Every tick: keep status current (nothing for a plain grouping node)."""

@@ -93,12 +93,36 @@ class RootExecutor:
         self._try_failed: set[int] = set()
         self._now_s = 0.0
         self._parent_ids: dict[int, int] = {}
+        self._seen_changes: tuple[int, int] | None = None
+        self._seen_rebinds = -1
+        self._updating: list[NodeExecutor[Any]] = []
+        self._checking: list[tuple[ActionNodeState, ActionExecutor[Any]]] = []
+        self._entries: list[list[NodeExecutor[Any]]] = []
+        self._vetoes: list[list[NodeExecutor[Any]]] = []
+        self._spans_of: list[list[_FallbackSpan]] = []
+        self._spans_from: dict[int, list[_FallbackSpan]] = {}
+        self._leaf_from: dict[int, int] = {}
+        self._marked: list[ActionNodeState] = []
+        self._all_status_due = True
         self.events: list[tuple[str, ActionNodeState]] = []
         self._refresh_structure(None)
 
     # ----------------------------------------------------------------------------- structure
 
     def _refresh_structure(self, context: ExecutionContext | None) -> None:
+        """Rebuild what depends on the tree's shape, names and dependencies when they changed.
+
+        The tree counts its topology edits and definition writes, so a tick that sees the same
+        counts knows nothing here changed without visiting a node.
+        """
+        changes = (self.tree.changes.topology, self.tree.changes.definitions)
+        if changes != self._seen_changes:
+            self._seen_changes = changes
+            self._take_structure(context)
+        if NodeExecutor.rebinds != self._seen_rebinds:
+            self._index_lookups(list(self.tree))
+
+    def _take_structure(self, context: ExecutionContext | None) -> None:
         signature = tuple(
             (
                 state.id,
@@ -151,9 +175,51 @@ class RootExecutor:
                             if node.id in self._index_of
                         )
                     self._spans.append(_FallbackSpan(state, first, last, try_end))
+        self._index_lookups(states)
+
+    def _index_lookups(self, states: list[NodeState]) -> None:
+        """Per-leaf tables, so that a tick touches only the leaves it runs or starts: the
+        executors with an ``update`` or ``can_execute`` of their own, each leaf's ancestors that
+        redirect or forbid it, the fallbacks each leaf is tried in, and the first leaf at or
+        after every node."""
+        self._seen_rebinds = NodeExecutor.rebinds
+        self._updating = [
+            executor
+            for executor in self.executors.values()
+            if executor.overrides("update", NodeExecutor)
+        ]
+        self._checking = []
+        self._entries, self._vetoes = [], []
+        for leaf in self.leaves:
+            executor = self.executors[leaf.id]
+            assert isinstance(executor, ActionExecutor)
+            if executor.overrides("can_execute", ActionExecutor):
+                self._checking.append((leaf, executor))
+            ancestors = [self.executors[node.id] for node in self._ancestors(leaf)]
+            self._entries.append(
+                [each for each in ancestors if each.overrides("entry", NodeExecutor)]
+            )
+            self._vetoes.append(
+                [each for each in ancestors if each.overrides("veto", NodeExecutor)]
+            )
+        self._spans_of = [[] for _ in self.leaves]
+        self._spans_from = {}
+        for span in self._spans:
+            for index in range(span.first, span.try_end + 1):
+                self._spans_of[index].append(span)
+            self._spans_from.setdefault(span.first, []).append(span)
+        self._leaf_from = {}
+        following = len(self.leaves)
+        for state in reversed(states):
+            following = self._index_of.get(state.id, following)
+            self._leaf_from[state.id] = following
+        self._all_status_due = True
 
     def _first_leaf_at_or_after(self, node: NodeState) -> int:
         """Index of the first leaf at or under ``node``, else of the first leaf after it."""
+        index = self._leaf_from.get(node.id)
+        if index is not None and node.id in self.tree and self.tree.node(node.id) is node:
+            return index
         order = list(self.tree)
         position = next(i for i, state in enumerate(order) if state is node)
         for state in order[position:]:
@@ -207,8 +273,11 @@ class RootExecutor:
         )
         context.automatic_execution = bool(self.control.automatic_execution)
         context.goto_request = None
-        for executor in self.executors.values():
-            self._guarded(executor, lambda executor=executor: executor.update(context))
+        for executor in self._updating:  # the others' update does nothing
+            try:
+                executor.update(context)
+            except Exception as error:  # an executor's bug or bad input fails its node, not us
+                self._fail(executor, error)
         if context.goto_request is not None:
             self._take_goto_request(context.goto_request, context)
             context.goto_request = None
@@ -217,14 +286,40 @@ class RootExecutor:
         for _ in range(len(self.leaves) + 1):
             if not self._start_next(context):
                 break
-        upcoming = set(self._group(self.next_index)) if self.next_index < len(self.leaves) else ()
-        for index, leaf in enumerate(self.leaves):
-            leaf.is_next_for_execution = index in upcoming
-            executor = self.executors[leaf.id]
-            assert isinstance(executor, ActionExecutor)
-            leaf.can_execute = bool(
-                self._guarded(executor, lambda executor=executor: executor.can_execute(context))
-            )
+        self._write_status(context)
+
+    def _write_status(self, context: ExecutionContext) -> None:
+        """Every leaf's next-for-execution and can-execute flags.
+
+        After a change of structure every leaf is written; otherwise only the leaves whose flag
+        can have changed: those entering or leaving the next group, and those whose executor
+        has a ``can_execute`` of its own (the others' is always true).
+        """
+        upcoming = self._group(self.next_index) if self.next_index < len(self.leaves) else []
+        marked = [self.leaves[index] for index in upcoming]
+        if self._all_status_due:
+            self._all_status_due = False
+            for leaf in self.leaves:
+                executor = self.executors[leaf.id]
+                assert isinstance(executor, ActionExecutor)
+                leaf.is_next_for_execution = leaf in marked
+                leaf.can_execute = bool(
+                    self._guarded(executor, lambda executor=executor: executor.can_execute(context))
+                )
+        else:
+            for leaf in self._marked:
+                if leaf not in marked:
+                    leaf.is_next_for_execution = False
+            for leaf in marked:
+                if not leaf.is_next_for_execution:
+                    leaf.is_next_for_execution = True
+            for leaf, executor in self._checking:
+                able = bool(
+                    self._guarded(executor, lambda executor=executor: executor.can_execute(context))
+                )
+                if able != leaf.can_execute:
+                    leaf.can_execute = able
+        self._marked = marked
 
     def _group(self, start: int, limit: int | None = None) -> list[int]:
         """The leaves that start together from ``start`` (one leaf without concurrency)."""
@@ -261,8 +356,7 @@ class RootExecutor:
                 return index
             leaf = self.leaves[index]
             target = None
-            for ancestor in self._ancestors(leaf):
-                executor = self.executors[ancestor.id]
+            for executor in self._entries[index]:
                 found = self._guarded(executor, lambda e=executor: e.entry(leaf, context))
                 if isinstance(found, NodeState):
                     target = found
@@ -275,9 +369,9 @@ class RootExecutor:
             index = redirected
         return index
 
-    def _veto(self, leaf: NodeState, context: ExecutionContext) -> str | None:
-        for ancestor in self._ancestors(leaf):
-            executor = self.executors[ancestor.id]
+    def _veto(self, index: int, context: ExecutionContext) -> str | None:
+        leaf = self.leaves[index]
+        for executor in self._vetoes[index]:
             reason = self._guarded(executor, lambda e=executor: e.veto(leaf, context))
             if isinstance(reason, str):
                 return reason
@@ -312,7 +406,7 @@ class RootExecutor:
             return False
         if index >= len(self.leaves):
             return False
-        reason = self._veto(self.leaves[index], context)
+        reason = self._veto(index, context)
         if reason is not None:
             leaf = self.leaves[index]
             leaf.log("ERROR", reason, context.now_s)
@@ -334,8 +428,8 @@ class RootExecutor:
         if manual:
             self.control.manual_step.take()
         self._set_next_index(group[-1] + 1)
-        for span in self._spans:
-            if span.first in group:
+        for member in group:
+            for span in self._spans_from.get(member, ()):
                 span.state.phase = "TRYING"
                 self._try_failed.discard(span.state.id)
         for member in group:
@@ -463,7 +557,7 @@ class RootExecutor:
         self.executing.discard(leaf.id)
         leaf.is_executing = False
         index = self._index_of[leaf.id]
-        spans = [span for span in self._spans if span.first <= index <= span.try_end]
+        spans = self._spans_of[index]
         if outcome is ActionOutcome.FAILED:
             leaf.has_failed = True
             for span in reversed(spans):  # the innermost fallback catches
@@ -494,11 +588,15 @@ class RootExecutor:
             result = call()  # type: ignore[operator]
             return True if result is None else result
         except Exception as error:  # an executor's bug or bad input fails its node, not us
-            LOG.warning("'%s' failed: %s: %s", executor.state.name, type(error).__name__, error)
-            executor.state.log("ERROR", f"{type(error).__name__}: {error}", self._now_s)
-            if isinstance(executor.state, ActionNodeState):
-                executor.state.has_failed = True
+            self._fail(executor, error)
             return None
+
+    def _fail(self, executor: NodeExecutor[Any], error: Exception) -> None:
+        """An executor method raised: its node fails, with the message in the node's log."""
+        LOG.warning("'%s' failed: %s: %s", executor.state.name, type(error).__name__, error)
+        executor.state.log("ERROR", f"{type(error).__name__}: {error}", self._now_s)
+        if isinstance(executor.state, ActionNodeState):
+            executor.state.has_failed = True
 
 
 def _preview(executor: ActionExecutor[Any], context: ExecutionContext) -> None:
