@@ -115,6 +115,15 @@ class TreeReplica:
         self._last_header: dict[int, NodeHeader] = {}
         self._peer_joined = True
         self._topology_dirty = False
+        # what publish visits when the whole tree need not be: the nodes whose fields changed
+        # (reported by the tree) and those a merge touched, in the order of the last full walk
+        self._walked: BehaviorTree | None = None
+        self._walked_topology = -1
+        self._walk: list[NodeState] = []
+        self._order: dict[int, int] = {}
+        self._keyframe_ids: dict[int, list[int]] = {}
+        self._changed: set[int] = set()
+        self._merged: set[int] = set()
 
     # ----------------------------------------------------------------------------- queries
 
@@ -408,6 +417,7 @@ class TreeReplica:
         self, header: NodeHeader, payload: NodePayload | None, from_robot: bool
     ) -> None:
         node_id = header.node_id
+        self._merged.add(node_id)  # what we publish about it may change
         buried = self._tombstones.get(node_id)
         if buried is not None:
             if buried >= header.location.modified:
@@ -501,6 +511,45 @@ class TreeReplica:
 
     # ----------------------------------------------------------------------------- publishing
 
+    def _nodes_to_visit(
+        self, everything: bool, keyframe_slot: int | None
+    ) -> tuple[list[NodeState], bool]:
+        """The nodes whose header or payload may have changed, depth first, and whether that
+        is every node.
+
+        Every node after a change of topology (and for ``everything``); otherwise only the
+        nodes whose definition or status changed since the last publication (the tree reports
+        them), those a merge touched, those a peer asked for and those in this keyframe slot:
+        any other node's header is the one last made, and it has nothing new to send in full.
+        """
+        tree = self.tree
+        if tree is not self._walked:
+            self._walked = tree
+            self._walked_topology = -1
+            self._changed = tree.changes.watch() if tree is not None else set()
+        if tree is None:
+            self._changed.clear()
+            self._merged.clear()
+            return [], True
+        complete = everything or tree.changes.topology != self._walked_topology
+        if complete:
+            self._walked_topology = tree.changes.topology
+            self._walk = list(tree)
+            self._order = {state.id: index for index, state in enumerate(self._walk)}
+            self._keyframe_ids = {}
+            for state in self._walk:
+                self._keyframe_ids.setdefault(state.id % KEYFRAME_TICKS, []).append(state.id)
+            visit = self._walk
+        else:
+            due = self._changed | self._merged | self._send_full
+            if keyframe_slot is not None:
+                due.update(self._keyframe_ids.get(keyframe_slot, ()))
+            order = self._order
+            visit = [self._walk[index] for index in sorted(order[i] for i in due if i in order)]
+        self._changed.clear()
+        self._merged.clear()
+        return visit, complete
+
     def publish(self, utime: int, everything: bool = False) -> TreeSnapshot:
         """This replica's snapshot for this tick; then the update number advances.
 
@@ -521,7 +570,9 @@ class TreeReplica:
         keyframe_slot = (
             self.update_number % KEYFRAME_TICKS if self.role is ReplicaRole.ROBOT else None
         )
-        for state in self.tree or ():
+        visit, complete = self._nodes_to_visit(everything, keyframe_slot)
+        reuse_headers = all_headers and not complete  # the others' headers are the last ones
+        for state in visit:
             node_id = state.id
             status_changed = False
             if self.role is ReplicaRole.ROBOT:
@@ -555,9 +606,13 @@ class TreeReplica:
                 self._status_version.get(node_id, 0),
                 node_id in self._needs_full,
             )
-            if all_headers or node_id in payloads or self._last_header.get(node_id) != header:
+            if not reuse_headers and (
+                all_headers or node_id in payloads or self._last_header.get(node_id) != header
+            ):
                 headers.append(header)
             self._last_header[node_id] = header
+        if reuse_headers:
+            headers = [self._last_header[state.id] for state in self._walk]
         self._send_full.clear()
         self._peer_joined = False
         self._forget_old_tombstones()
