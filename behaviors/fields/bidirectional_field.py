@@ -9,6 +9,8 @@ from behaviors.fields.modification_stamper import ModificationStamper
 
 T = TypeVar("T")
 
+NEVER_WRITTEN = LastModified()
+
 
 class BidirectionalField(Generic[T]):
     """A value plus the record of its last write.
@@ -22,7 +24,7 @@ class BidirectionalField(Generic[T]):
 
     def __init__(self, value: T, modified: LastModified | None = None) -> None:
         self.value = value
-        self.modified = modified or LastModified()
+        self.modified = modified if modified is not None else NEVER_WRITTEN  # immutable
 
     def write(self, value: T, stamper: ModificationStamper) -> None:
         """A local write: number becomes the highest seen plus one."""

@@ -47,6 +47,7 @@ class FieldHolder:
     """
 
     specs: ClassVar[tuple[FieldSpec, ...]] = ()
+    bidirectional_specs: ClassVar[tuple[FieldSpec, ...]] = ()
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -56,6 +57,7 @@ class FieldHolder:
                 if isinstance(value, FieldSpec):
                     specs.setdefault(value.json_name, value)
         cls.specs = tuple(specs.values())
+        cls.bidirectional_specs = tuple(spec for spec in cls.specs if not spec.owned_by_robot)
 
     def __init__(
         self,
@@ -127,20 +129,21 @@ class FieldHolder:
 
     def write_lcm(self, message: Any) -> None:
         """Store every field into an LCM message, with one record per bidirectional field."""
-        records = []
+        fields = self.fields
         for spec in self.specs:
-            field = self.fields[spec.json_name]
-            spec.value_type.to_lcm(message, spec.lcm_name, field.value)
-            if isinstance(field, BidirectionalField):
-                records.append(record_to_lcm(field.modified))
-        if any(not spec.owned_by_robot for spec in self.specs):
+            spec.value_type.to_lcm(message, spec.lcm_name, fields[spec.json_name].value)
+        if self.bidirectional_specs:
+            records = [
+                record_to_lcm(fields[spec.json_name].modified)  # type: ignore[union-attr]
+                for spec in self.bidirectional_specs
+            ]
             message.modified_length = len(records)
             message.modified = records
 
     @classmethod
     def read_lcm(cls, message: Any) -> tuple[dict[str, Any], dict[str, LastModified]]:
         """Field values and the bidirectional fields' records of a message; all checked."""
-        bidirectional = [spec for spec in cls.specs if not spec.owned_by_robot]
+        bidirectional = cls.bidirectional_specs
         if bidirectional and len(message.modified) != len(bidirectional):
             raise InvalidValueError(
                 f"{cls.__name__}: {len(message.modified)} modification records for "

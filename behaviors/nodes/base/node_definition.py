@@ -102,7 +102,9 @@ class NodeDefinition(FieldHolder):
         values, records = cls.read_lcm(message)
         definition = cls(stamper)
         for name, value in values.items():
-            definition.fields[name] = BidirectionalField(value, records[name])
+            field = definition.fields[name]
+            assert isinstance(field, BidirectionalField)
+            field.value, field.modified = value, records[name]
         return definition
 
     def __repr__(self) -> str:

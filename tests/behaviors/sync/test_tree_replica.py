@@ -790,3 +790,43 @@ def test_tombstones_stay_bounded_over_ten_minutes_of_churn() -> None:
     # one deletion a second, each remembered for the 60 s horizon
     assert most <= 62
     assert_converged(the_robot, a)
+
+
+def test_changes_made_between_idle_ticks_go_out_in_the_next_publication() -> None:
+    the_robot, a = robot(), operator()
+    the_robot.replace_root(door_tree())
+    cluster = Cluster(the_robot, a)
+    cluster.round(ALL_HEADERS_EVERY + 3)  # past a publication of every header: all idle
+    leaf = the_robot.tree.leaves()[7]
+    assert isinstance(leaf, ActionNodeState)
+    edited = a.tree.leaves()[3].id
+
+    leaf.is_executing = True
+    a.set_field(edited, "notes", "between idle ticks")
+    from_robot, from_operator = cluster.tick(the_robot), cluster.tick(a)
+
+    assert leaf.id in from_robot.payloads and leaf.id in {h.node_id for h in from_robot.headers}
+    assert set(from_operator.payloads) == {edited}
+    cluster.round(2)
+    assert a.node(leaf.id).is_executing is True
+    assert the_robot.node(edited).definition.notes == "between idle ticks"
+
+
+def test_a_publication_of_every_header_after_idle_ticks_carries_the_current_headers() -> None:
+    the_robot, a = robot(), operator()
+    the_robot.replace_root(door_tree())
+    cluster = Cluster(the_robot, a)
+    cluster.round(3)
+    leaf_id = a.tree.leaves()[2].id
+    a.set_field(leaf_id, "notes", "edited")
+    cluster.round(3)
+    while a.update_number % ALL_HEADERS_EVERY:
+        cluster.round(1)
+
+    snapshot = cluster.tick(a)
+
+    assert snapshot.all_headers
+    assert [h.node_id for h in snapshot.headers] == [state.id for state in a.tree]
+    by_id = {header.node_id: header for header in snapshot.headers}
+    assert all(by_id[state.id].content_hash == a.hash_of(state.id) for state in a.tree)
+    assert all(by_id[state.id].location == a.location_of(state.id) for state in a.tree)

@@ -497,3 +497,21 @@ def test_an_operator_stop_cancels_what_a_leaf_commanded() -> None:
     runner.control.stop.request()
     runner.tick()
     assert len(cancelled) == 1 and runner.executing() == set()
+
+
+def test_editing_what_a_leaf_waits_for_between_ticks_regroups_the_leaves() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a", 1.0), wait("b", 0.2), wait("c")))
+    assert runner.tick() == {"a"}
+    runner.leaf("b").definition.execute_after_action = "Beginning"
+    assert runner.tick() == {"a", "b"}
+    assert runner.leaf("c").is_next_for_execution and not runner.leaf("b").is_next_for_execution
+
+
+def test_an_update_given_to_a_node_after_it_ran_is_called_every_tick() -> None:
+    runner = Runner(node("ActionSequence", "root", wait("a", 1.0)))
+    runner.tick()
+    group = runner.executor.executors[runner.tree.root.id]
+    updates: list[float] = []
+    group.update = lambda context: updates.append(context.now_s)  # type: ignore[method-assign]
+    runner.tick(3)
+    assert len(updates) == 3
