@@ -20,6 +20,8 @@ def main() -> None:
     parser.add_argument("--json", action="store_true", help="one JSON list of the figures")
     parser.add_argument("--no-stack", action="store_true",
                         help="skip the full-stack runs (lockstep and real time)")
+    parser.add_argument("--rows", action="store_true",
+                        help="print the executor's and replication's rows before the table")
     parser.add_argument("--realtime-duration", type=float, default=realtime.DEFAULT_DURATION_S,
                         help="wall time of the real-time run [s]")
     args = parser.parse_args()
@@ -27,8 +29,15 @@ def main() -> None:
     rows += controller.figures(*controller.run(args.no_stack))
     if not args.no_stack:
         rows += realtime.figures(realtime.run(args.realtime_duration))
-    rows += executor.figures(executor.run())
-    rows += sync.figures(sync.run())
+    executor_rows = executor.run()
+    rows += executor.figures(executor_rows)
+    sync_rows = sync.run()
+    rows += sync.figures(sync_rows)
+    if args.rows and not args.json:
+        executor.print_rows(executor_rows)
+        print()
+        sync.print_rows(sync_rows)
+        print()
     print_table(rows, as_json=args.json)
 
 

@@ -153,6 +153,13 @@ def main() -> None:
         for leaves, row in rows.items():
             print(json.dumps({"leaves": leaves, **{k: round(v, 4) for k, v in row.items()}}))
         return
+    print_rows(rows)
+    print()
+    print_table(figures(rows))
+
+
+def print_rows(rows: dict[int, dict[str, float]]) -> None:
+    """One line per tree size: the tick, the bare loop and py_trees, with the ratios."""
     print(f"{'leaves':>6} {'median ms':>10} {'p99 ms':>8} {'bare loop ms':>13} {'ratio':>6} "
           f"{'py_trees ms':>12} {'ratio':>6}")
     for leaves, row in rows.items():
@@ -161,8 +168,6 @@ def main() -> None:
               f"{row['median_ms'] / row['baseline_median_ms']:>6.1f} "
               f"{row['py_trees_median_ms']:>12.3f} "
               f"{row['median_ms'] / row['py_trees_median_ms']:>6.1f}")
-    print()
-    print_table(figures(rows))
 
 
 if __name__ == "__main__":

@@ -178,6 +178,13 @@ def main() -> None:
         for row in rows:
             print(json.dumps(row))
         return
+    print_rows(rows)
+    print()
+    print_table(figures(rows))
+
+
+def print_rows(rows: list[dict]) -> None:
+    """One line per row: bytes and CPU per tick against the full snapshot's."""
     print(f"{'sender':>8} {'nodes':>6} {'ops':>4} {'edited':>7} {'bytes/tick':>11} "
           f"{'full bytes':>11} {'ratio':>6} {'cpu ms':>7} {'full cpu ms':>11} {'ratio':>6}")
     for row in rows:
@@ -186,9 +193,7 @@ def main() -> None:
               f"{row['full_snapshot_bytes_per_tick']:>11} "
               f"{row['bytes_per_tick'] / row['full_snapshot_bytes_per_tick']:>6.3f} "
               f"{row['cpu_ms_per_tick']:>7.2f} {row['full_snapshot_cpu_ms_per_tick']:>11.2f} "
-              f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.2f}")
-    print()
-    print_table(figures(rows))
+              f"{row['cpu_ms_per_tick'] / row['full_snapshot_cpu_ms_per_tick']:>6.3f}")
 
 
 if __name__ == "__main__":
