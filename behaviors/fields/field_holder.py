@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 from behaviors.errors import BehaviorDefinitionError
@@ -40,9 +41,13 @@ class FieldHolder:
         stamper: writer id and time that stamp local writes of bidirectional fields.
         role: the replica's role, checked on writes of robot-owned fields.
         revision: counts changes to any field, so derived data (hashes) can be cached.
+        on_write: called after a write of a bidirectional field (a local write, a stamp, or a
+            merge that won) and after a robot-owned field takes a new value; the tree sets it
+            (``TreeChanges``) so that work can follow the change. None: nobody listens.
     """
 
     specs: ClassVar[tuple[FieldSpec, ...]] = ()
+    bidirectional_specs: ClassVar[tuple[FieldSpec, ...]] = ()
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -52,6 +57,7 @@ class FieldHolder:
                 if isinstance(value, FieldSpec):
                     specs.setdefault(value.json_name, value)
         cls.specs = tuple(specs.values())
+        cls.bidirectional_specs = tuple(spec for spec in cls.specs if not spec.owned_by_robot)
 
     def __init__(
         self,
@@ -60,6 +66,7 @@ class FieldHolder:
         **values: Any,
     ) -> None:
         self.revision = 0
+        self.on_write: Callable[[], None] | None = None
         self.stamper = stamper
         self.role = role
         self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = {
@@ -100,6 +107,8 @@ class FieldHolder:
             if isinstance(field, BidirectionalField):
                 field.write(field.value, self.stamper)
         self.revision += 1
+        if self.on_write is not None:
+            self.on_write()
 
     def modified(self, json_name: str) -> LastModified:
         """The last-modified record of a bidirectional field."""
@@ -113,25 +122,28 @@ class FieldHolder:
         assert isinstance(field, BidirectionalField)
         if field.merge(value, modified):
             self.revision += 1
+            if self.on_write is not None:
+                self.on_write()
             return True
         return False
 
     def write_lcm(self, message: Any) -> None:
         """Store every field into an LCM message, with one record per bidirectional field."""
-        records = []
+        fields = self.fields
         for spec in self.specs:
-            field = self.fields[spec.json_name]
-            spec.value_type.to_lcm(message, spec.lcm_name, field.value)
-            if isinstance(field, BidirectionalField):
-                records.append(record_to_lcm(field.modified))
-        if any(not spec.owned_by_robot for spec in self.specs):
+            spec.value_type.to_lcm(message, spec.lcm_name, fields[spec.json_name].value)
+        if self.bidirectional_specs:
+            records = [
+                record_to_lcm(fields[spec.json_name].modified)  # type: ignore[union-attr]
+                for spec in self.bidirectional_specs
+            ]
             message.modified_length = len(records)
             message.modified = records
 
     @classmethod
     def read_lcm(cls, message: Any) -> tuple[dict[str, Any], dict[str, LastModified]]:
         """Field values and the bidirectional fields' records of a message; all checked."""
-        bidirectional = [spec for spec in cls.specs if not spec.owned_by_robot]
+        bidirectional = cls.bidirectional_specs
         if bidirectional and len(message.modified) != len(bidirectional):
             raise InvalidValueError(
                 f"{cls.__name__}: {len(message.modified)} modification records for "
