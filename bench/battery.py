@@ -240,7 +240,8 @@ def main() -> int:
         f"  worst ticks to converge  {battery['worst_ticks_to_converge']} "
         f"(seed {battery['worst_seed']})"
     )
-    print(f"  mean ticks to converge   {battery['mean_ticks_to_converge']:.1f}")
+    mean = battery["mean_ticks_to_converge"]  # None when no schedule converged
+    print(f"  mean ticks to converge   {'-' if mean is None else f'{mean:.1f}'}")
     print(
         f"  edits made {battery['edits']}, restarts {battery['restarts']}, late joins "
         f"{battery['late_joins']}, messages sent {battery['messages_sent']}"

@@ -402,13 +402,16 @@ class TreeReplica:
             self.control.manual_step.receive(snapshot.sender_id, snapshot.manual_step_requests)
             self.control.failure_reset.receive(snapshot.sender_id, snapshot.failure_reset_requests)
             self.control.stop.receive(snapshot.sender_id, snapshot.stop_requests)
-        if snapshot.root_modified > self.root_modified:
-            self.root_id, self.root_modified = snapshot.root_id, snapshot.root_modified
-            self._topology_dirty = True
         for node_id, record in snapshot.tombstones.items():
             self._merge_tombstone(node_id, record)
         for header in snapshot.headers:
             self._merge_header(header, snapshot.payloads.get(header.node_id), from_robot)
+        if snapshot.root_modified > self.root_modified and (
+            snapshot.root_id in self._states or snapshot.root_id in self._peer_types
+        ):  # a new root is taken once its header is known: a root of unknown type would leave
+            # this replica no tree, for good if its author restarts before the header arrives
+            self.root_id, self.root_modified = snapshot.root_id, snapshot.root_modified
+            self._topology_dirty = True
 
     def _merge_tombstone(self, node_id: int, record: LastModified) -> None:
         buried = self._tombstones.get(node_id)

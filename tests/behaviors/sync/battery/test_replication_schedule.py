@@ -170,3 +170,14 @@ def test_sync_tick_publishes_once_and_advances_the_update_number() -> None:
     snapshot = SyncTick(replica, sent.append).tick(10.0, 10.0)
     assert sent == [snapshot] and isinstance(codec.encode(snapshot), bytes)
     assert replica.update_number == 1
+
+
+@pytest.mark.parametrize("seed", [5547, 8293])
+def test_a_root_replaced_just_before_its_author_restarts_does_not_leave_the_robot_treeless(
+    seed: int,
+) -> None:
+    # found by bin/bench battery --schedules 10000: an operator replaced the root and restarted
+    # before any peer had the new root's header; the robot took the new root id and had no tree
+    result = ReplicationSchedule(seed, BatterySettings()).run()
+
+    assert result.ok, verdict(result)
