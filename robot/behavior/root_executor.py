@@ -362,6 +362,9 @@ class RootExecutor:
                     target = found
                     break
             if target is None:
+                if self._inactive(leaf):
+                    # an entry hook chose a branch this leaf is not on
+                    continue
                 return index
             redirected = self._first_leaf_at_or_after(target)
             if redirected == index:
@@ -406,13 +409,6 @@ class RootExecutor:
             return False
         if index >= len(self.leaves):
             return False
-        reason = self._veto(index, context)
-        if reason is not None:
-            leaf = self.leaves[index]
-            leaf.log("ERROR", reason, context.now_s)
-            leaf.has_failed = True
-            self.control.automatic_execution = False
-            return False
         manual = not self.control.automatic_execution
         if manual and not self.control.manual_step.pending:
             return False
@@ -424,6 +420,16 @@ class RootExecutor:
             and self.leaves[waited].id in self.executing
             for member in group
         ):
+            return False
+        # vetoed only when it would start now, not while it waits for the leaf before it
+        reason = self._veto(index, context)
+        if reason is not None:
+            leaf = self.leaves[index]
+            leaf.log("ERROR", reason, context.now_s)
+            leaf.has_failed = True
+            # a refused start is the leaf's failure, reported like one that ran
+            self.events.append(("failed", leaf))
+            self.control.automatic_execution = False
             return False
         if manual:
             self.control.manual_step.take()

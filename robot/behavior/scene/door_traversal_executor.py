@@ -34,6 +34,9 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
         return {kind: by_name[name] for kind, name in names.items() if name in by_name}
 
     def update(self, context: ExecutionContext) -> None:
+        self._choose(context)
+
+    def _choose(self, context: ExecutionContext) -> None:
         definition = self.state.definition
         scene = context.scene
         door = scene.objects.get(str(definition.door_frame_object_name)) if scene else None
@@ -60,6 +63,9 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
             branch.is_active = branch is chosen
 
     def entry(self, leaf: NodeState, context: ExecutionContext) -> NodeState | None:
+        # the scene may have changed since this tick's update: a scene action that ran in it
+        # may just have put the door frame there
+        self._choose(context)
         chosen = self._branches().get(str(self.state.door_type))
         checkpoint = ENTRY_CHECKPOINTS.get(str(self.state.door_opening_state))
         if chosen is None or checkpoint is None or leaf is not _first_leaf(chosen):
@@ -67,6 +73,7 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
         return next((node for node in chosen.walk() if node.name == checkpoint), None)
 
     def veto(self, leaf: NodeState, context: ExecutionContext) -> str | None:
+        self._choose(context)
         branches = list(self._branches().values())
         if not branches or self.state.chosen_branch:
             return None

@@ -12,6 +12,7 @@ from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 from behaviors.tree.behavior_tree import BehaviorTree
 from behaviors.tree.execution_control import ExecutionControl
+from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.root_executor import RootExecutor
 
@@ -43,7 +44,9 @@ def branch(name: str) -> NodeDefinition:
     )
 
 
-def run(door_type: str | None, angle_deg: float = 0.0) -> tuple[list[str], RootExecutor]:
+def run(
+    door_type: str | None, angle_deg: float = 0.0, *, seen_when_approached: bool = False
+) -> tuple[list[str], RootExecutor]:
     root = node(
         "DoorTraversal",
         "door/DoorTraversal.json",
@@ -55,7 +58,8 @@ def run(door_type: str | None, angle_deg: float = 0.0) -> tuple[list[str], RootE
     control = ExecutionControl(ModificationStamper(writer_id=1), ReplicaRole.ROBOT)
     control.automatic_execution = True
     scene = SceneReplica(TreeReplica(ReplicaRole.ROBOT))
-    if door_type is not None:
+
+    def perceive() -> None:
         scene.put(
             "DoorFrame",
             object_type="DOOR_FRAME",
@@ -63,8 +67,24 @@ def run(door_type: str | None, angle_deg: float = 0.0) -> tuple[list[str], RootE
             door_type=door_type,
             open_angle_in_degrees=angle_deg,
         )
+
+    if door_type is not None and not seen_when_approached:
+        perceive()
     context = ExecutionContext(scene=scene)
     executor = RootExecutor(tree, control)
+    if seen_when_approached:
+        # as a scene action that sets up the door frame does: the door appears in the scene
+        # while the leaf finishes, after this tick's node updates
+        approach = executor.executors[executor.leaves[0].id]
+        finish = approach.update_while_executing
+
+        def finish_and_perceive(context: ExecutionContext) -> ActionOutcome:
+            outcome = finish(context)
+            if outcome is ActionOutcome.SUCCEEDED:
+                perceive()
+            return outcome
+
+        approach.update_while_executing = finish_and_perceive  # type: ignore[method-assign]
     for _ in range(100):
         executor.tick(context)
         context.now_s += 0.1
@@ -90,6 +110,21 @@ def test_a_closed_right_pull_door_runs_only_its_branch_from_the_start() -> None:
     assert traversal.door_opening_state == "CLOSED"
 
 
+def test_a_door_perceived_as_the_leaf_before_the_branches_ends_starts_its_own_branch() -> None:
+    started, executor = run("RIGHT_PUSH", seen_when_approached=True)
+    assert started == [
+        "approach",
+        "Closed",
+        "unlatch RightPush",
+        "Ajar",
+        "open RightPush",
+        "Open",
+        "through RightPush",
+        "Through the door",
+    ]
+    assert not any(event == "failed" for event, _ in executor.events)
+
+
 @pytest.mark.parametrize("angle_deg, first", [(20.0, "Ajar"), (80.0, "Open")])
 def test_an_ajar_or_open_door_enters_the_branch_at_its_checkpoint(
     angle_deg: float, first: str
@@ -106,3 +141,5 @@ def test_without_a_door_type_the_first_branch_leaf_fails_saying_why() -> None:
     failed = executor.leaves[executor.next_index]
     assert failed.has_failed
     assert "the door type is not known" in failed.recent_log_messages[-1]["message"]
+    # reported as a failure, as the event logs of bin/behavior and the door scenario show it
+    assert executor.events[-1] == ("failed", failed)
