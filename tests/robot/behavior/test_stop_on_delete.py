@@ -17,6 +17,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -89,6 +90,15 @@ class Stack:
         self.lc.subscribe(channels.ROBOT_STATE, self._on_state)
         self.lc.subscribe(channels.GROUND_TRUTH, self._on_truth)
         self.lc.subscribe(channels.FOOTSTEP_STATUS, self._on_footstep)
+        # heard all the time, not only inside wait_for: what the test reads right after a client
+        # call is what the robot had said by then, not a backlog handled later
+        self._listening = True
+        self._listener = threading.Thread(target=self._listen, daemon=True)
+        self._listener.start()
+
+    def _listen(self) -> None:
+        while self._listening:
+            self.lc.handle_timeout(50)
 
     def _on_status(self, _: str, data: bytes) -> None:
         self.status = controller_status_t.decode(data)
@@ -131,7 +141,7 @@ class Stack:
             if time.monotonic() > deadline:
                 detail = self.output(log)[-3000:] if log else ""
                 raise AssertionError(f"not seen within {WAIT_S:g} s: {what}\n{detail}")
-            self.lc.handle_timeout(50)
+            time.sleep(0.05)
 
     def robot_time_s(self) -> float:
         return 0.0 if self.status is None else self.status.utime * 1e-6
@@ -147,6 +157,8 @@ class Stack:
         )
 
     def stop(self) -> None:
+        self._listening = False
+        self._listener.join()
         for popen, _ in self.children.values():
             if popen.poll() is None:
                 popen.send_signal(signal.SIGTERM)
