@@ -35,7 +35,6 @@ from robot.scene.yaw_capsule_sweep import count_in_yaw_swept_capsules
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.simulation import Simulation
 
-
 # the calling thread's CPU time of each timed step, by the same key as its wall time [ms]
 CPU_MS: dict[str, float] = {}
 
@@ -71,11 +70,13 @@ def main() -> None:
     results: dict[str, float] = {}
     sim_detector = SimSegmentationDetector()
     results["sim_segmentation_detect_ms"] = median_ms(
-        lambda: sim_detector.detect(inputs), args.repeats
+        lambda: sim_detector.detect(inputs), args.repeats, "sim_segmentation_detect_ms"
     )
     try:
         learned = make_detector(LEARNED_MODEL_NAME)
-        results["learned_detect_ms"] = median_ms(lambda: learned.detect(inputs), args.repeats)
+        results["learned_detect_ms"] = median_ms(
+            lambda: learned.detect(inputs), args.repeats, "learned_detect_ms"
+        )
     except DetectorError as error:
         print(f"learned detector skipped: {error}")
     pipeline = PerceptionPipeline(sim_detector)
@@ -121,7 +122,10 @@ def main() -> None:
         cpu = {f"{key.removesuffix('_ms')}_cpu_ms": value for key, value in CPU_MS.items()}
         print(json.dumps({**results, **cpu, "torch_device": torch_device()}))
         return
-    print(f"detectors and point cloud on a 320x240 door render (median of {args.repeats}):")
+    print(
+        f"detectors and point cloud on a 320x240 door render (median of {args.repeats}; wall "
+        "time, and for the detectors this thread's CPU time; the learned one runs on 1 thread):"
+    )
     for key in (
         "sim_segmentation_detect_ms",
         "learned_detect_ms",
@@ -130,7 +134,8 @@ def main() -> None:
         "voxel_downsample_1cm_ms",
     ):
         if key in results:
-            print(f"  {key:32} {results[key]:8.2f} ms")
+            cpu = f"   CPU {CPU_MS[key]:8.2f} ms" if key in CPU_MS else ""
+            print(f"  {key:32} {results[key]:8.2f} ms{cpu}")
     loop = results["sweep_numpy_loop_ms"]
     print(
         f"latch-post sweep: {int(results['sweep_capsules'])} capsules over "

@@ -80,9 +80,6 @@ class LearnedSegmentationDetector(Detector):
         inputs = inputs.to(self.device).contiguous(memory_format=torch.channels_last)
         with torch.inference_mode():
             logits = self._module(*inputs.shape[-2:])(inputs)
-            logits = nn.functional.interpolate(
-                logits, size=inputs.shape[-2:], mode="bilinear", align_corners=False
-            )
             return torch.softmax(logits[0, :, :height, :width], dim=0).cpu()
 
     def detect(self, inputs: DetectorInput) -> list[InstanceMask]:

@@ -1,4 +1,4 @@
-"""A small encoder-decoder segmentation net: RGB + depth in, class logits at half resolution."""
+"""A small encoder-decoder segmentation net: RGB + depth in, class logits at full resolution."""
 
 from __future__ import annotations
 
@@ -20,12 +20,15 @@ def _conv(inputs: int, outputs: int, stride: int = 1) -> nn.Sequential:
 
 
 class SegmentationNet(nn.Module):
-    """Four stride-2 stages down to 1/16, three upsampling stages with skips back to 1/2.
+    """Four stride-2 stages down to 1/16, four upsampling stages with skips back to full size.
 
     The skips keep thin objects (a lever is 2 to 6 pixels wide at 320 x 240) that a plain
-    encoder loses; the decoder's wide stages are 1x1 convolutions so the cost stays near the
+    encoder loses; the last stage, at full resolution, sees the input itself beside the
+    upsampled features, so a lever's edges are placed to the pixel rather than to the pixel
+    pair (at half resolution its mask had no interior left). The decoder's wide stages are 1x1
+    convolutions and the full-resolution one is 8 channels wide, so the cost stays near the
     encoder's. Input: N x 4 x H x W (RGB in 0..1, depth / ``DEPTH_SCALE_M``), H and W multiples
-    of 16. Output: N x classes x H/2 x W/2 logits.
+    of 16. Output: N x classes x H x W logits.
 
     Args:
         classes: number of classes, background included.
@@ -40,7 +43,8 @@ class SegmentationNet(nn.Module):
         self.up3 = nn.Sequential(nn.Conv2d(64 + 48, 48, 1, bias=False), _conv(48, 48))
         self.up2 = nn.Sequential(nn.Conv2d(48 + 32, 32, 1, bias=False), _conv(32, 32))
         self.up1 = nn.Sequential(nn.Conv2d(32 + 16, 16, 1, bias=False), _conv(16, 16))
-        self.head = nn.Conv2d(16, classes, 1)
+        self.up0 = nn.Sequential(nn.Conv2d(16 + 4, 8, 1, bias=False), _conv(8, 8))
+        self.head = nn.Conv2d(8, classes, 1)
 
     @staticmethod
     def _up(x: torch.Tensor, skip: torch.Tensor) -> torch.Tensor:
@@ -55,7 +59,7 @@ class SegmentationNet(nn.Module):
         u3 = self.up3(self._up(d4, d3))
         u2 = self.up2(self._up(u3, d2))
         u1 = self.up1(self._up(u2, d1))
-        return self.head(u1)
+        return self.head(self.up0(self._up(u1, x)))
 
 
 def network_input(color: "torch.Tensor", depth_m: "torch.Tensor") -> torch.Tensor:

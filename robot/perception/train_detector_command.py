@@ -13,17 +13,23 @@ def main(argv: list[str] | None = None) -> int:
     """Run bin/train-detector."""
     parser = argparse.ArgumentParser(prog="train-detector", description=__doc__.split(": ", 1)[1])
     parser.add_argument("--seed", type=int, default=12, help="seeds renders and training")
-    parser.add_argument("--images", type=int, default=1200, help="training renders")
+    parser.add_argument("--images", type=int, default=640, help="training renders")
     parser.add_argument("--held-out", type=int, default=160, help="held-out renders")
     parser.add_argument(
-        "--budget", type=float, default=300.0, help="training CPU time (wall time on CUDA) [s]"
+        "--budget", type=float, default=420.0, help="training CPU time (wall time on CUDA) [s]"
     )
-    parser.add_argument("--threads", type=int, default=2, help="CPU threads")
+    parser.add_argument("--threads", type=int, default=1, help="CPU threads")
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: CUDA when present")
     args = parser.parse_args(argv)
     start = time.monotonic()
     report = train_detector(
-        args.seed, args.images, args.held_out, args.budget, args.threads, args.device
+        args.seed,
+        args.images,
+        args.held_out,
+        args.budget,
+        args.threads,
+        args.device,
+        log=lambda line: print(line, flush=True),
     )
     print(
         f"train-detector: mean object IoU {report['mean_object_iou']:.3f} on "

@@ -1,7 +1,8 @@
-"""The learned backend: the net's shapes, the shipped weights, and missing weights refused."""
+"""The learned backend: the net's shapes, the shipped weights and their IoU, missing weights."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -14,11 +15,14 @@ from robot.perception.detector_training import REPORT_PATH, WEIGHTS_PATH
 from robot.perception.learned_segmentation_detector import LearnedSegmentationDetector
 from robot.perception.perception_errors import DetectorError
 from robot.perception.segmentation_net import LEARNED_CLASSES, SegmentationNet
+from robot.perception.training_renders import LABEL_MAP
+from robot.sim.camera_renderer import CameraRenderer
+from robot.sim.simulation import Simulation
 
 
-def test_the_net_gives_class_logits_at_half_resolution() -> None:
+def test_the_net_gives_class_logits_at_full_resolution() -> None:
     logits = SegmentationNet()(torch.zeros(2, 4, 240, 320))
-    assert logits.shape == (2, len(LEARNED_CLASSES), 120, 160)
+    assert logits.shape == (2, len(LEARNED_CLASSES), 240, 320)
 
 
 def test_missing_weights_say_how_to_make_them(tmp_path: Path) -> None:
@@ -40,3 +44,22 @@ def test_the_shipped_weights_load_by_model_name_and_report_their_training() -> N
     for instance in detector.detect(inputs):
         assert instance.class_name in LEARNED_CLASSES[1:]
         assert 0.0 <= instance.confidence <= 1.0 and instance.mask.shape == (240, 320)
+
+
+@pytest.mark.skipif(not WEIGHTS_PATH.is_file(), reason="no trained weights shipped")
+def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_in_a_door_render() -> None:
+    report = json.loads(REPORT_PATH.read_text())
+    assert report["mean_object_iou"] >= 0.8 and report["held_out_iou"]["door_lever"] > 0.5
+    sim = Simulation("door", 3)
+    renderer = CameraRenderer(sim.model)
+    try:
+        frame = renderer.render(sim.data)
+    finally:
+        renderer.close()
+    assert frame.segmentation is not None
+    truth = LABEL_MAP[frame.segmentation] == LEARNED_CLASSES.index("door_lever")
+    found = make_detector(LEARNED_MODEL_NAME).detect(DetectorInput(frame.color, frame.depth_m))
+    levers = [d.mask for d in found if d.class_name == "door_lever"]
+    assert truth.any() and levers
+    best = max(float((mask & truth).sum() / (mask | truth).sum()) for mask in levers)
+    assert best > 0.4
