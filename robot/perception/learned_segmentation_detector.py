@@ -71,9 +71,10 @@ class LearnedSegmentationDetector(Detector):
         """Class probabilities at full resolution, classes x H x W."""
         height, width = depth_m.shape
         pad_h, pad_w = (-height) % 16, (-width) % 16
+        # images decoded from LCM are read-only views of the message; torch wants writable ones
         inputs = network_input(
-            torch.from_numpy(np.ascontiguousarray(color))[None],
-            torch.from_numpy(np.ascontiguousarray(depth_m, dtype=np.float32))[None],
+            torch.from_numpy(np.require(color, requirements=("C", "W")))[None],
+            torch.from_numpy(np.require(depth_m, np.float32, ("C", "W")))[None],
         )
         if pad_h or pad_w:
             inputs = nn.functional.pad(inputs, (0, pad_w, 0, pad_h))
