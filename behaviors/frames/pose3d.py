@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -51,6 +52,23 @@ class Pose3D:
     def identity(cls) -> Pose3D:
         """The pose that coincides with its parent frame."""
         return cls()
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, float]) -> Pose3D:
+        """The pose of a definition's POSE record (``x`` ... ``rollInDegrees``).
+
+        Raises:
+            KeyError: the record lacks one of the six keys.
+            FrameError: a value is not a finite number.
+        """
+        return cls(
+            x=record["x"],
+            y=record["y"],
+            z=record["z"],
+            yaw_deg=record["yawInDegrees"],
+            pitch_deg=record["pitchInDegrees"],
+            roll_deg=record["rollInDegrees"],
+        )
 
     @property
     def position_m(self) -> np.ndarray:

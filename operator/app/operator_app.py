@@ -35,7 +35,7 @@ from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.errors import StackError
 from behaviors.io.behavior_library import BehaviorLibrary
-from robot.process.heartbeat_publisher import HeartbeatPublisher
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 
 PROCESS_NAME = "operator"
 """The app's name in its HEARTBEAT."""

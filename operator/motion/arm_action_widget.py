@@ -6,11 +6,11 @@ import dearpygui.dearpygui as dpg
 from operator_ui.twin.twin_overlay import EXECUTING_ALPHA, PREVIEW_ALPHA, TwinOverlay, palm_markers
 from operator_ui.widgets.action_node_widget import ActionNodeWidget
 
+from behaviors.frames.pose3d import Pose3D
 from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
-from robot.behavior.motion.trajectory_tracking import authored_pose
 
 
 class ArmActionWidget(ActionNodeWidget):
@@ -29,7 +29,7 @@ class ArmActionWidget(ActionNodeWidget):
         if definition.mode != "HAND_POSE":
             return None
         palm = frames.resolve(
-            authored_pose(definition.palm_pose), str(definition.palm_parent_frame_name)
+            Pose3D.from_record(definition.palm_pose), str(definition.palm_parent_frame_name)
         )
         side = str(definition.side)
         alpha = EXECUTING_ALPHA if state.is_executing else PREVIEW_ALPHA

@@ -18,7 +18,7 @@ from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.motion.walk_action_state import WalkActionState
-from robot.behavior.motion.walk_plan import plan_walk
+from robot.command_api.walk_plan import plan_walk
 
 
 class WalkActionWidget(ActionNodeWidget):

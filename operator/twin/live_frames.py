@@ -8,10 +8,10 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from behaviors.frames.pose3d import Pose3D
 from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME, ReferenceFrameTree
-from robot.behavior.motion.trajectory_tracking import authored_pose
 from robot.model.robot_description import RobotDescription
-from robot.state.robot_frames import ROBOT_FRAME_NAMES, RobotFrames, from_state_message
+from robot.model.robot_frames import ROBOT_FRAME_NAMES, RobotFrames, from_state_message
 
 
 class LiveFrames:
@@ -76,7 +76,7 @@ class LiveFrames:
                 break
             for name in placed:
                 item = waiting.pop(name)
-                pose = authored_pose(item.pose).to_se3()
+                pose = Pose3D.from_record(item.pose).to_se3()
                 self.frames.add(name, str(item.parent_frame_name), pose)
                 self._scene_names.append(name)
         for name, item in sorted(waiting.items()):

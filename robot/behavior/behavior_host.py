@@ -14,6 +14,7 @@ from behaviors.sync.replica_loop import SYNC_RATE_HZ, ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from robot.behavior.ai2r_command_inbox import AI2RCommandInbox
 from robot.behavior.controller_feedback import ControllerFeedback
 from robot.behavior.execution_context import ExecutionContext
@@ -21,9 +22,8 @@ from robot.behavior.perception_feed import PerceptionFeed
 from robot.behavior.root_executor import RootExecutor
 from robot.bridge.operator_bridge import OperatorBridge
 from robot.model.robot_description import load_robot_description
-from robot.process.heartbeat_publisher import HeartbeatPublisher
+from robot.model.robot_frames import RobotFrames, from_state_message
 from robot.process.robot_clock import RobotClock
-from robot.state.robot_frames import RobotFrames, from_state_message
 
 LOG = logging.getLogger(__name__)
 

@@ -65,7 +65,7 @@ from robot.command_api.trajectories import (
     TrajectoryQueue,
 )
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import mid_feet_z_up
+from robot.model.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 

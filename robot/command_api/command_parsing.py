@@ -26,7 +26,7 @@ from robot.command_api.command_errors import CommandRejectedError, OutOfReachErr
 from robot.command_api.command_limits import CommandLimits
 from robot.command_api.lcm_conversions import check_finite, se3_from_pose
 from robot.model.robot_description import RobotDescription
-from robot.state.robot_frames import ROBOT_FRAME_NAMES
+from robot.model.robot_frames import ROBOT_FRAME_NAMES
 
 FloatArray = npt.NDArray[np.float64]
 

@@ -17,10 +17,10 @@ from robot.control.wholebody.controller_session import ControllerSession
 from robot.demo.robot_session import OperatorLink, RobotSession
 from robot.estimation.estimator_process import EstimatorProcess
 from robot.model.robot_description import load_robot_description
+from robot.model.robot_frames import RobotFrames, from_state_message
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.sim_process import SimProcess
 from robot.sim.simulation import Simulation
-from robot.state.robot_frames import RobotFrames, from_state_message
 
 # sim time the controller balances alone before the behavior host starts [s]
 DEFAULT_SETTLE_S = 1.0

@@ -9,7 +9,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from robot.state.robot_frames import RobotFrames
+from robot.model.robot_frames import RobotFrames
 
 FloatArray = npt.NDArray[np.float64]
 

@@ -26,7 +26,7 @@ from robot.command_api.task_status_report import task_status, task_tracking
 from robot.kinematic.frame_ik import ORIENTATION, POSE, POSITION, solve_frame_ik
 from robot.kinematic.kinematic_walking import KinematicWalking
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import RobotFrames, mid_feet_z_up
+from robot.model.robot_frames import RobotFrames, mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 

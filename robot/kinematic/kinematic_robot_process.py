@@ -13,9 +13,9 @@ from typing import Any
 from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from robot.kinematic.kinematic_robot import KinematicRobot
 from robot.model.robot_description import RobotDescription, load_robot_description
-from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
 

@@ -35,7 +35,7 @@ from foxglove.messages import (
 
 from behaviors.frames.pose3d import Pose3D
 from behaviors.frames.reference_frame_tree import WORLD_FRAME_NAME
-from robot.state.robot_frames import RobotFrames, from_state_message
+from robot.model.robot_frames import RobotFrames, from_state_message
 
 SOLE_SIZE_M = (0.22, 0.12, 0.01)
 LEFT_COLOR = Color(r=0.2, g=0.4, b=1.0, a=0.8)

@@ -14,9 +14,9 @@ from behaviors.fields.replica_role import ReplicaRole
 from behaviors.sync.tree_message_sender import peek_sender
 from lcmtypes import channels
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from robot.logs.log_sidecar import LogSidecar, SeenProcess
 from robot.process.child_process import die_with_parent
-from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
 SIDECAR_EVERY_S = 1.0

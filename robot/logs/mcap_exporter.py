@@ -26,7 +26,7 @@ from lcmtypes import lcm_json
 from robot.logs import foxglove_conversions as convert
 from robot.logs.log_replayer import open_log
 from robot.model.robot_description import load_robot_description
-from robot.state.robot_frames import RobotFrames
+from robot.model.robot_frames import RobotFrames
 
 US_TO_NS = 1000
 UNKNOWN_SCHEMA = {

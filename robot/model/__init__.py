@@ -1,4 +1,8 @@
-"""The humanoid model: its MJCF, the description naming its parts, and the worlds around it."""
+"""The humanoid model: its MJCF, the description naming its parts, and the worlds around it.
+
+``robot_frames`` is the description's forward kinematics into the named robot frames; the
+robot's processes and the operator's twin both use it.
+"""
 
 from __future__ import annotations
 

@@ -15,15 +15,15 @@ from behaviors.errors import StackError
 from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from robot.model.robot_description import load_robot_description
+from robot.model.robot_frames import RobotFrames, from_state_message
 from robot.perception.depth_point_cloud import optical_in_world
 from robot.perception.detector_registry import make_detector
 from robot.perception.perception_config import PerceptionConfig
 from robot.perception.perception_pipeline import PerceptionPipeline
 from robot.perception.sim_segmentation_detector import SIM_SEGMENTATION, SegmentationNoise
 from robot.process.edge_loop import EdgeLoop
-from robot.process.heartbeat_publisher import HeartbeatPublisher
-from robot.state.robot_frames import RobotFrames, from_state_message
 
 LOG = logging.getLogger(__name__)
 

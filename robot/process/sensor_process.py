@@ -14,9 +14,9 @@ from behaviors.errors import StackError
 from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from lcmtypes.message_checks import MessageRefused
 from robot.process.edge_loop import EdgeLoop
-from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 
 def serve(

@@ -29,7 +29,7 @@ from lcmtypes import (
 from robot.behavior.motion.trajectory_tracking import hand_pose_message, pose_waypoint
 from robot.command_api.lcm_conversions import pose_message
 from robot.model.robot_description import SIDES, load_robot_description
-from robot.state.robot_frames import RobotFrames, from_state_message, mid_feet_z_up, yaw_of
+from robot.model.robot_frames import RobotFrames, from_state_message, mid_feet_z_up, yaw_of
 
 FloatArray = npt.NDArray[np.float64]
 

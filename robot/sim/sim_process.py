@@ -15,7 +15,7 @@ from behaviors.errors import StackError
 from lcmtypes import channels, sim_control_t
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
-from robot.process.heartbeat_publisher import HeartbeatPublisher
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from robot.sim.camera_renderer import CameraRenderer, DepthNoise
 from robot.sim.deadline_monitor import DeadlineMonitor, DeadlineReport
 from robot.sim.sim_errors import SimulationError

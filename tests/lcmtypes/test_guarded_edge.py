@@ -10,9 +10,9 @@ import pytest
 
 from lcmtypes import channels, heartbeat_t, robot_state_estimate_t, sim_control_t, vector3d_t
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from lcmtypes.message_checks import MessageRefused, check_message
 from lcmtypes.utime_order import UtimeOrder
-from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 
 def _state(utime: int = 1000, joints: int = 3) -> Any:

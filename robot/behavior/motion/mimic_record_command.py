@@ -14,7 +14,7 @@ from lcmtypes.connection import LcmUnavailableError, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.motion.mimic_recording import MimicRecorder
 from robot.model.robot_description import load_robot_description
-from robot.state.robot_frames import RobotFrames, from_state_message
+from robot.model.robot_frames import RobotFrames, from_state_message
 
 
 def main(argv: list[str] | None = None) -> int:

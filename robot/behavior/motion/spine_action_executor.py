@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
+from behaviors.frames.pose3d import Pose3D
 from behaviors.nodes.motion.spine_action_state import SpineActionState
 from lcmtypes import channels, chest_trajectory_t, so3_waypoint_t
 from robot.behavior.execution_context import ExecutionContext
 from robot.behavior.motion.hold_commands import Command, hold_spine
 from robot.behavior.motion.tracked_command_executor import TrackedCommandExecutor
 from robot.behavior.motion.trajectory_tracking import (
-    authored_pose,
     joint_targets_rad,
     pose_message,
 )
@@ -46,7 +46,7 @@ class SpineActionExecutor(TrackedCommandExecutor[SpineActionState]):
             waypoint = so3_waypoint_t()
             waypoint.time_s = duration_s
             waypoint.orientation = pose_message(
-                authored_pose(definition.chest_pose).to_se3()
+                Pose3D.from_record(definition.chest_pose).to_se3()
             ).orientation
             message.mode = chest_trajectory_t.MODE_ORIENTATION
             message.frame_name = frame_name

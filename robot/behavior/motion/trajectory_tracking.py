@@ -92,18 +92,6 @@ def check_joint_targets(group: str, targets_rad: FloatArray, what: str) -> Float
     return targets
 
 
-def authored_pose(record: Mapping[str, Any]) -> Pose3D:
-    """The Pose3D of a definition's POSE record (metres and degrees)."""
-    return Pose3D(
-        x=record["x"],
-        y=record["y"],
-        z=record["z"],
-        yaw_deg=record["yawInDegrees"],
-        pitch_deg=record["pitchInDegrees"],
-        roll_deg=record["rollInDegrees"],
-    )
-
-
 def resolve_in_world(
     context: ExecutionContext, record: Mapping[str, Any], parent_frame_name: str
 ) -> pin.SE3:
@@ -112,7 +100,7 @@ def resolve_in_world(
     Raises:
         UnknownFrameError: ``parent_frame_name`` is not in the tree (the message names it).
     """
-    return context.frames.resolve(authored_pose(record), str(parent_frame_name))
+    return context.frames.resolve(Pose3D.from_record(record), str(parent_frame_name))
 
 
 def pose_message(pose: pin.SE3) -> Any:

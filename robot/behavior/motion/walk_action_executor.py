@@ -12,12 +12,12 @@ from lcmtypes import channels, footstep_list_t, footstep_status_t, footstep_t
 from robot.behavior.action_executor import ActionExecutor
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
-from robot.behavior.motion.footstep_planner import PlannedStep
 from robot.behavior.motion.hold_commands import stop_walking
 from robot.behavior.motion.trajectory_tracking import MotionCommandError, pose_message
-from robot.behavior.motion.walk_plan import plan_walk
 from robot.command_api.command_limits import COMMAND_LIMITS
 from robot.command_api.footstep_plan import first_positive
+from robot.command_api.footstep_planner import PlannedStep
+from robot.command_api.walk_plan import plan_walk
 
 POSITION_TOLERANCE_M = 0.05
 """How close the mid-feet frame must end to the goal [m]."""

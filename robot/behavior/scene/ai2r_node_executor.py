@@ -11,13 +11,14 @@ import pinocchio as pin
 
 from behaviors.errors import StackError
 from behaviors.frames.frame_errors import FrameError
+from behaviors.frames.pose3d import Pose3D
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.control.checkpoint_node_state import CheckpointNodeState
 from behaviors.nodes.scene.ai2r_node_state import AI2RNodeState
 from lcmtypes import ai2r_status_t, channels
 from robot.behavior.execution_context import ExecutionContext
-from robot.behavior.motion.trajectory_tracking import authored_pose, pose_message
+from robot.behavior.motion.trajectory_tracking import pose_message
 from robot.behavior.node_executor import NodeExecutor
 
 LOG = logging.getLogger(__name__)
@@ -315,7 +316,7 @@ class AI2RNodeExecutor(NodeExecutor[AI2RNodeState]):
         message.object_in_world_known = []
         message.object_poses_in_world = []
         for item in objects.values():
-            pose = authored_pose(item.pose)
+            pose = Pose3D.from_record(item.pose)
             message.object_poses.append(pose_message(pose.to_se3()))
             try:
                 in_world = context.frames.resolve(pose, str(item.parent_frame_name))

@@ -14,12 +14,12 @@ from behaviors.errors import StackError
 from lcmtypes import channels
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm
 from lcmtypes.guarded_edge import GuardedEdge
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 from lcmtypes.message_checks import MessageRefused
 from robot.control.wholebody.controller_session import COMMAND_CHANNELS, ControllerSession
 from robot.control.wholebody.qp_solvers import SOLVERS
 from robot.model.robot_description import RobotDescription, load_robot_description
 from robot.process.edge_loop import EdgeLoop
-from robot.process.heartbeat_publisher import HeartbeatPublisher
 
 LOG = logging.getLogger(__name__)
 

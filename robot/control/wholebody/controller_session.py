@@ -32,7 +32,7 @@ from robot.control.wholebody.safety_monitor import SafetyMonitor
 from robot.control.wholebody.walking_state_machine import WalkingStateMachine
 from robot.control.wholebody.whole_body_controller import TickResult, WholeBodyController
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import RobotFrames, mid_feet_z_up
+from robot.model.robot_frames import RobotFrames, mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 

@@ -37,7 +37,7 @@ from robot.control.wholebody.support_polygon import convex_hull, project_into, s
 from robot.control.wholebody.walking_state_machine import WalkingStateMachine, WalkingTargets
 from robot.control.wholebody.whole_body_model import GRAVITY_M_PER_S2, WholeBodyModel
 from robot.model.robot_description import SIDES, RobotDescription
-from robot.state.robot_frames import mid_feet_z_up
+from robot.model.robot_frames import mid_feet_z_up
 
 FloatArray = npt.NDArray[np.float64]
 

@@ -8,14 +8,14 @@ from operator_ui.twin.leaf_overlays import leaf_overlays
 from operator_ui.twin.live_frames import LiveFrames
 from operator_ui.twin.twin_overlay import DONE_RGBA, SOLE_HALF_SIZE_M
 
+from behaviors.frames.pose3d import Pose3D
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
 from behaviors.nodes.motion.arm_action_state import ArmActionState
 from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.nodes.motion.wait_action_state import WaitActionState
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.motion.walk_action_state import WalkActionState
-from robot.behavior.motion.trajectory_tracking import authored_pose
-from robot.behavior.motion.walk_plan import plan_walk
+from robot.command_api.walk_plan import plan_walk
 from robot.model.robot_description import load_robot_description
 
 
@@ -74,7 +74,7 @@ def test_a_palm_goal_resolves_in_its_parent_frame(live: LiveFrames) -> None:
         name="Reach", side="RIGHT", mode="HAND_POSE", palm_parent_frame_name="Chest", palm_pose=palm
     )
     (overlay,) = leaf_overlays([ArmActionState(definition, 2)], live.frames)
-    expected = live.frames.resolve(authored_pose(palm), "Chest")
+    expected = live.frames.resolve(Pose3D.from_record(palm), "Chest")
     assert [marker.kind for marker in overlay.markers] == ["box", "sphere"]
     np.testing.assert_allclose(overlay.markers[0].position, expected.translation)
     assert overlay.note.startswith("Reach: right palm goal at (")

@@ -12,7 +12,7 @@ from robot.command_api.body_part_intake import BodyPartIntake
 from robot.command_api.command_errors import CommandRejectedError, OutOfReachError
 from robot.command_api.command_limits import COMMAND_LIMITS
 from robot.model import load_robot_description
-from robot.state.robot_frames import RobotFrames
+from robot.model.robot_frames import RobotFrames
 
 DESCRIPTION = load_robot_description()
 FRAMES = RobotFrames(DESCRIPTION)

@@ -8,7 +8,7 @@ import pytest
 
 from behaviors.registry.node_registry import by_json_type
 from robot.demo.dynamic_session import DynamicSession
-from robot.state.robot_frames import from_state_message
+from robot.model.robot_frames import from_state_message
 
 
 def _idle_tree() -> object:

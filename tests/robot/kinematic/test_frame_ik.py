@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from robot.kinematic.frame_ik import ORIENTATION, POSE, POSITION, solve_frame_ik
 from robot.model import load_robot_description
-from robot.state.robot_frames import RobotFrames
+from robot.model.robot_frames import RobotFrames
 
 DESCRIPTION = load_robot_description()
 FRAMES = RobotFrames(DESCRIPTION)

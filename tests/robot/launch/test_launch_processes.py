@@ -112,7 +112,7 @@ def test_launch_sim_restarts_a_killed_process_and_ctrl_c_leaves_nothing(tmp_path
 BEATER = """
 import sys, time
 import lcm
-from robot.process.heartbeat_publisher import HeartbeatPublisher
+from lcmtypes.heartbeat_publisher import HeartbeatPublisher
 publisher = HeartbeatPublisher(lcm.LCM(sys.argv[1]), "beater", 50.0)
 while True:
     publisher.iteration(time.monotonic(), int(time.time() * 1e6))

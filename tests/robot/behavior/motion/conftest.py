@@ -17,7 +17,7 @@ from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
 from robot.command_api.body_part_intake import BodyPartIntake
 from robot.model import load_robot_description
-from robot.state.robot_frames import RobotFrames
+from robot.model.robot_frames import RobotFrames
 
 TICK_S = 0.1
 

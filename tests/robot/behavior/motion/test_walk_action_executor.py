@@ -13,15 +13,15 @@ from behaviors.nodes.motion.walk_action_state import WalkActionState
 from lcmtypes import channels, footstep_list_t, footstep_status_t
 from robot.behavior.action_outcome import ActionOutcome
 from robot.behavior.execution_context import ExecutionContext
-from robot.behavior.motion.footstep_planner import plan_footsteps
 from robot.behavior.motion.trajectory_tracking import MotionCommandError
 from robot.behavior.motion.walk_action_executor import (
     FINAL_TRANSFER_S,
     FOOTSTEP_ID_STRIDE,
     WalkActionExecutor,
 )
-from robot.behavior.motion.walk_plan import plan_walk
 from robot.command_api.command_limits import COMMAND_LIMITS
+from robot.command_api.footstep_planner import plan_footsteps
+from robot.command_api.walk_plan import plan_walk
 
 
 def planar(x: float, y: float, yaw_deg: float = 0.0) -> pin.SE3:

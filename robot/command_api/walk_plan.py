@@ -7,10 +7,10 @@ from typing import NamedTuple
 
 import pinocchio as pin
 
+from behaviors.frames.pose3d import Pose3D
 from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
-from robot.behavior.motion.footstep_planner import PlannedStep, plan_footsteps
-from robot.behavior.motion.trajectory_tracking import authored_pose
+from robot.command_api.footstep_planner import PlannedStep, plan_footsteps
 
 
 class WalkPlan(NamedTuple):
@@ -41,7 +41,7 @@ def plan_walk(definition: WalkActionDefinition, frames: ReferenceFrameTree) -> W
             PlannedStep(
                 str(step["side"]),
                 frames.resolve(
-                    authored_pose({**step, "pitchInDegrees": 0.0, "rollInDegrees": 0.0}), frame
+                    Pose3D.from_record({**step, "pitchInDegrees": 0.0, "rollInDegrees": 0.0}), frame
                 ),
             )
             for step in definition.footsteps
@@ -54,8 +54,8 @@ def plan_walk(definition: WalkActionDefinition, frames: ReferenceFrameTree) -> W
             middle = (ends["LEFT"].translation + ends["RIGHT"].translation) / 2
             goal = pin.SE3(ends["LEFT"].rotation, middle)
         return WalkPlan(steps, goal)
-    goals = [frames.resolve(authored_pose(point), frame) for point in definition.waypoints]
-    goals.append(frames.resolve(authored_pose(definition.goal_pose), frame))
+    goals = [frames.resolve(Pose3D.from_record(point), frame) for point in definition.waypoints]
+    goals.append(frames.resolve(Pose3D.from_record(definition.goal_pose), frame))
     steps = plan_footsteps(
         frames.pose_in_world("LeftSole"),
         frames.pose_in_world("RightSole"),

@@ -12,7 +12,7 @@ from robot.control.wholebody.whole_body_model import WholeBodyModel
 from robot.model import load_robot_description
 from robot.model.model_errors import UnknownNameError
 from robot.model.robot_description import RobotDescription
-from robot.state import ROBOT_FRAME_NAMES, RobotFrames, from_state_message
+from robot.model.robot_frames import ROBOT_FRAME_NAMES, RobotFrames, from_state_message
 
 
 @pytest.fixture(scope="module")

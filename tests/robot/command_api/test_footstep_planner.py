@@ -8,7 +8,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from robot.behavior.motion.footstep_planner import plan_footsteps
+from robot.command_api.footstep_planner import plan_footsteps
 
 
 def _sole(x_m: float, y_m: float, yaw_deg: float) -> pin.SE3:
