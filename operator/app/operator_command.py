@@ -113,7 +113,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.snapshot is not None:
             app.run(args.after, stop=lambda: bool(stopping))
             if args.select:  # the snapshot is of the selected node in the robot's whole tree
-                app.run(SELECT_TIMEOUT_S, stop=lambda: bool(stopping) or not app.selection_pending())
+                app.run(
+                    SELECT_TIMEOUT_S, stop=lambda: bool(stopping) or not app.selection_pending()
+                )
             app.snapshot(args.snapshot)
         else:
             app.run(stop=lambda: bool(stopping))

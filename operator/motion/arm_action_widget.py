@@ -3,10 +3,16 @@
 from __future__ import annotations
 
 import dearpygui.dearpygui as dpg
-from operator_ui.twin.twin_overlay import EXECUTING_ALPHA, PREVIEW_ALPHA, TwinOverlay, palm_markers
+from operator_ui.twin.frame_references import FrameReference
+from operator_ui.twin.twin_overlay import (
+    TwinOverlay,
+    goal_in_world,
+    leaf_alpha,
+    palm_markers,
+    where,
+)
 from operator_ui.widgets.action_node_widget import ActionNodeWidget
 
-from behaviors.frames.pose3d import Pose3D
 from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
@@ -28,14 +34,20 @@ class ArmActionWidget(ActionNodeWidget):
         definition = state.definition
         if definition.mode != "HAND_POSE":
             return None
-        palm = frames.resolve(
-            Pose3D.from_record(definition.palm_pose), str(definition.palm_parent_frame_name)
-        )
+        palm = goal_in_world(frames, definition.palm_pose, definition.palm_parent_frame_name)
         side = str(definition.side)
-        alpha = EXECUTING_ALPHA if state.is_executing else PREVIEW_ALPHA
-        x, y, z = (float(value) for value in palm.translation)
-        note = f"{state.name}: {side.lower()} palm goal at ({x:.2f}, {y:.2f}, {z:.2f}) m in World"
+        alpha = leaf_alpha(state.is_executing)
+        note = f"{state.name}: {side.lower()} palm goal at {where(palm)}"
         return TwinOverlay(palm_markers(palm, side, alpha, f"{state.name} palm"), note)
+
+    @classmethod
+    def referenced_frames(
+        cls, state: NodeState, frames: ReferenceFrameTree
+    ) -> tuple[FrameReference, ...]:
+        definition = state.definition
+        if definition.mode != "HAND_POSE":
+            return ()  # joint targets name no frame
+        return (FrameReference("palmParentFrameName", str(definition.palm_parent_frame_name)),)
 
     def build_leaf_extras(self, parent: int | str, state: NodeState) -> None:
         dpg.add_text("", parent=parent, tag=self._tag("target"), wrap=420)

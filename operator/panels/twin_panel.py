@@ -1,4 +1,4 @@
-"""The 3D twin panel: the robot, scene objects, leaves' footsteps and hand goals, point cloud."""
+"""The 3D twin panel: the robot, scene objects, leaves' goals, the selection's frames, cloud."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import dearpygui.dearpygui as dpg
 import numpy as np
 from operator_ui.app import window_tags
 from operator_ui.panels.panel import Panel
-from operator_ui.twin.leaf_overlays import leaf_overlays
+from operator_ui.twin.frame_references import ResolvedFrame, reference_markers, references_line
+from operator_ui.twin.leaf_overlays import leaf_overlays, node_frames
 from operator_ui.twin.live_frames import LiveFrames
 from operator_ui.twin.twin_pose import Marker, OrbitCamera, RobotPose, TwinCloud, standing_pose
 from operator_ui.twin.twin_renderer import TwinRenderer
@@ -48,10 +49,13 @@ class TwinPanel(Panel):
     scene replica), as the robot's executor resolves them: scene objects are drawn as yellow
     spheres; the selected leaf and every executing leaf draw their footsteps (an executing
     walk the steps the robot sent, done ones grey; any other walk a preview planned from the
-    stance now) or their palm goal (``leaf_overlays``); the latest ``POINT_CLOUD`` is drawn
-    as small cubes, at most ``MAX_DRAWN_POINTS``. What cannot be drawn (a frame that does not
-    resolve, a cloud in another frame than World) is said under the image. The overlays are
-    the live tree's, also while the timeline shows a log.
+    stance now), their hand, foot, pelvis or chest goal, or their screw axis and palm path
+    (``leaf_overlays``); the frames the selected node's parameters name (of any node type:
+    a hand goal's frame, a door object's frames) are drawn as axes, and one that does not
+    resolve is said under the image; the latest ``POINT_CLOUD`` is drawn as small cubes, at
+    most ``MAX_DRAWN_POINTS``. What cannot be drawn (a frame that does not resolve, a cloud in
+    another frame than World) is said under the image. The overlays are the live tree's, also
+    while the timeline shows a log.
     """
 
     tag = window_tags.TWIN
@@ -70,6 +74,8 @@ class TwinPanel(Panel):
         self._notes: list[str] = []
         self._problems: list[str] = []
         self._markers: tuple[Marker, ...] = ()
+        self._selected_frames: list[ResolvedFrame] = []
+        self._frames_line = ""
 
     def build_content(self) -> None:
         width, height = self.renderer.width_px, self.renderer.height_px
@@ -118,6 +124,12 @@ class TwinPanel(Panel):
         overlays = leaf_overlays(self._leaves(), frames)
         for overlay in overlays:
             markers.extend(overlay.markers)
+        selected = self.ui.selected()
+        self._selected_frames = [] if selected is None else node_frames(selected, frames)
+        markers.extend(reference_markers(self._selected_frames))
+        self._frames_line = (
+            "" if selected is None else references_line(selected.name, self._selected_frames)
+        )
         self._markers = tuple(markers)
         self._notes = [overlay.note for overlay in overlays if overlay.note]
         self._cloud = self._latest_cloud(messages.latest(channels.POINT_CLOUD))
@@ -145,7 +157,8 @@ class TwinPanel(Panel):
             )
         dpg.set_value("twin-status", status)
         cloud = "" if self._cloud is None else f"point cloud: {len(self._cloud)} points drawn"
-        dpg.set_value("twin-overlays", "\n".join([*self._notes, *self._problems, cloud]).strip())
+        lines = [*self._notes, self._frames_line, *self._problems, cloud]
+        dpg.set_value("twin-overlays", "\n".join(line for line in lines if line))
 
     def _leaves(self) -> list[NodeState]:
         """The selected leaf, then every executing one."""
@@ -220,6 +233,8 @@ class TwinPanel(Panel):
                 {"label": marker.label, "kind": marker.kind, "position": list(marker.position)}
                 for marker in self._markers
             ],
+            "selected_frames": [item.state() for item in self._selected_frames],
+            "frames_line": self._frames_line,
             "cloud_points": 0 if self._cloud is None else len(self._cloud),
             "cloud_points_rendered": self.renderer.points_rendered,
         }

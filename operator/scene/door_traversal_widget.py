@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import dearpygui.dearpygui as dpg
+from operator_ui.twin.frame_references import FrameReference, with_frames_under
 from operator_ui.widgets.node_widget import NodeWidget
 from operator_ui.widgets.scene_object_summary import scene_object_summary
 
+from behaviors.frames.reference_frame_tree import ReferenceFrameTree
 from behaviors.nodes.base.node_state import NodeState
 from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinition
 from behaviors.nodes.scene.door_traversal_state import DoorTraversalState
@@ -15,6 +17,16 @@ class DoorTraversalWidget(NodeWidget):
     """Chooses a branch from the door frame object: shows what perception sees and the choice."""
 
     json_type = DoorTraversalDefinition.json_type
+
+    @classmethod
+    def referenced_frames(
+        cls, state: NodeState, frames: ReferenceFrameTree
+    ) -> tuple[FrameReference, ...]:
+        """The door frame object and every frame under it in the live frames."""
+        name = str(state.definition.values()["doorFrameObjectName"])
+        if not name:
+            return ()
+        return with_frames_under(FrameReference("doorFrameObjectName", name), frames)
 
     def build_extras(self, parent: int | str, state: NodeState) -> None:
         dpg.add_text("", parent=parent, tag=self._tag("door"), wrap=420)

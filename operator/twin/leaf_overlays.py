@@ -1,9 +1,10 @@
-"""The twin's overlays of a set of leaves, from each type's widget (``twin_overlay``)."""
+"""The twin's overlays of nodes from each type's widget: ``twin_overlay``, ``referenced_frames``."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 
+from operator_ui.twin.frame_references import ResolvedFrame, resolve_references
 from operator_ui.twin.twin_overlay import TwinOverlay
 from operator_ui.widgets.widget_table import widget_for
 
@@ -29,3 +30,12 @@ def leaf_overlays(leaves: Iterable[NodeState], frames: ReferenceFrameTree) -> li
         if overlay is not None:
             overlays.append(overlay)
     return overlays
+
+
+def node_frames(state: NodeState, frames: ReferenceFrameTree) -> list[ResolvedFrame]:
+    """The frames a node refers to (its type's ``referenced_frames``), resolved in ``frames``.
+
+    One that does not resolve comes back without a pose and with the reason; nothing raises.
+    """
+    references = widget_for(state.definition.json_type).referenced_frames(state, frames)
+    return resolve_references(references, frames)

@@ -6,6 +6,7 @@ from typing import Any, ClassVar
 
 import dearpygui.dearpygui as dpg
 from operator_ui.app.app_context import AppContext
+from operator_ui.twin.frame_references import FrameReference, frame_name_fields
 from operator_ui.twin.twin_overlay import TwinOverlay
 from operator_ui.widgets.field_editor import FieldEditor
 
@@ -25,7 +26,7 @@ class NodeWidget:
     leaves), the type's own additions (``build_extras`` / ``refresh_extras``), the robot-owned
     status, the node's log, then the notes. Subclasses set ``json_type`` and add only what
     their type needs, in the inspector and, where the node has geometry, in the 3D twin
-    (``twin_overlay``).
+    (``twin_overlay``, and ``referenced_frames``: the frames drawn while it is selected).
 
     Args:
         ui: the app context.
@@ -81,6 +82,18 @@ class NodeWidget:
             ValueError: the definition cannot be drawn (the message says why).
         """
         return None
+
+    @classmethod
+    def referenced_frames(
+        cls, state: NodeState, frames: ReferenceFrameTree
+    ) -> tuple[FrameReference, ...]:
+        """The frames the node's parameters name, which the twin draws while it is selected.
+
+        By default every frame-name parameter that names one; a type whose mode leaves a
+        frame unused, or that names frames otherwise, says so. ``frames`` is the live tree
+        (for frames under a named object); a name it lacks is returned all the same.
+        """
+        return frame_name_fields(state.definition)
 
     def build_extras(self, parent: int | str, state: NodeState) -> None:
         """Add the type's own items (nothing by default)."""

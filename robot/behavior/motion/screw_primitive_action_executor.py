@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from behaviors.frames.screw_motion import screw_motion
 from behaviors.nodes.motion.screw_primitive_action_state import ScrewPrimitiveActionState
 from lcmtypes import channels
 from robot.behavior.execution_context import ExecutionContext
@@ -21,17 +22,6 @@ from robot.behavior.motion.trajectory_tracking import (
 WAYPOINT_PERIOD_S = 0.1
 MINIMUM_DURATION_S = 0.5
 PALM_FRAMES = {"LEFT": "LeftPalm", "RIGHT": "RightPalm"}
-
-
-def screw_motion(
-    axis_in_world: pin.SE3, translation_m: float, rotation_rad: float, fraction: float
-) -> pin.SE3:
-    """The rigid motion ``fraction`` of the way along a screw about the axis frame's x axis."""
-    along = pin.SE3(
-        pin.rpy.rpyToMatrix(fraction * rotation_rad, 0.0, 0.0),
-        np.array([fraction * translation_m, 0.0, 0.0]),
-    )
-    return axis_in_world * along * axis_in_world.inverse()
 
 
 class ScrewPrimitiveActionExecutor(TrackedCommandExecutor[ScrewPrimitiveActionState]):

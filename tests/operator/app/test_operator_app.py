@@ -27,7 +27,14 @@ from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.nodes.base.node_definition import NodeDefinition
 from behaviors.nodes.control.action_sequence_definition import ActionSequenceDefinition
 from behaviors.nodes.motion.arm_action_definition import ArmActionDefinition
+from behaviors.nodes.motion.leg_action_definition import LegActionDefinition
+from behaviors.nodes.motion.pelvis_action_definition import PelvisActionDefinition
+from behaviors.nodes.motion.screw_primitive_action_definition import (
+    ScrewPrimitiveActionDefinition,
+)
+from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
+from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinition
 from behaviors.sync.replica_link import ReplicaLink
 from behaviors.sync.replica_loop import ReplicaLoop
 from behaviors.sync.scene_replica import SceneReplica
@@ -618,3 +625,95 @@ def twin_overlays(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     lc.publish(channels.POINT_CLOUD, cloud.encode())
     run_until(app, lambda: twin(app)["cloud_points"] == 0, robot)
     assert any("frame 'Camera' is not drawn" in p for p in twin(app)["problems"])
+
+
+def test_the_twin_draws_the_selection_frames_and_the_goals_of_other_leaves(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "twin_frames_and_goals", tmp_path)
+
+
+def goals_tree() -> NodeDefinition:
+    root = ActionSequenceDefinition(name="goals")
+    root.children = [
+        ScrewPrimitiveActionDefinition(
+            name="Turn lever", side="RIGHT", object_frame_name="Lever", rotation_in_degrees=-45.0
+        ),
+        LegActionDefinition(name="Lift foot", side="LEFT", foot_pose=dict(FOOT_POSE)),
+        PelvisActionDefinition(name="Crouch"),
+        SpineActionDefinition(name="Lean", mode="CHEST_POSE", chest_parent_frame_name="Levr"),
+        DoorTraversalDefinition(name="Door"),
+    ]
+    return root
+
+
+FOOT_POSE = {
+    "x": 0.1,
+    "y": 0.1,
+    "z": 0.15,
+    "yawInDegrees": 0.0,
+    "pitchInDegrees": 0.0,
+    "rollInDegrees": 0.0,
+}
+
+
+def twin_frames_and_goals(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    robot = Robot(lc, goals_tree())
+    at = dict(FOOT_POSE, x=1.5, y=0.0, z=0.0, yawInDegrees=180.0)
+    robot.scene.put("DoorFrame", object_type="DOOR_FRAME", parent_frame_name="World", pose=at)
+    lever = dict(FOOT_POSE, x=0.2, y=0.4, z=1.0)
+    robot.scene.put("Lever", object_type="YOLO_ONLY", parent_frame_name="DoorFrame", pose=lever)
+    run_until(app, lambda: app.client.synced() and "Lever" in app.client.scene.objects, robot)
+    tree = robot.replica.tree
+    assert tree is not None
+
+    def select(path: str, done: Callable[[dict[str, Any]], bool]) -> dict[str, Any]:
+        app.ui.view.selected_id = tree.find(path).id
+        run_until(app, lambda: done(twin(app)), robot)
+        app.snapshot(tmp_path / "snap")
+        return json.loads((tmp_path / "snap" / STATE).read_text())["TwinPanel"]  # type: ignore[no-any-return]
+
+    shown = select("/Turn lever", lambda t: any("Turn lever:" in n for n in t["overlays"]))
+    assert shown["selected_frames"] == [
+        {
+            "field": "objectFrameName",
+            "frame": "Lever",
+            "resolved": True,
+            "position": [pytest.approx(1.3), pytest.approx(-0.4), pytest.approx(1.0)],
+            "problem": "",
+        }
+    ]
+    labels = {marker["label"]: marker for marker in shown["markers"]}
+    assert {"frame Lever x", "frame Lever y", "frame Lever z", "Turn lever screw axis"} <= set(
+        labels
+    )
+    assert labels["Turn lever screw axis"]["kind"] == "arrow"
+    assert "Turn lever path 11" in labels and "Turn lever palm goal" in labels
+    assert shown["frames_line"] == "Turn lever refers to: Lever (objectFrameName)"
+    assert "Turn lever: right palm -45 deg about" in dpg.get_value("twin-overlays")
+
+    shown = select("/Lift foot", lambda t: any("Lift foot:" in n for n in t["overlays"]))
+    (sole,) = [m for m in shown["markers"] if m["label"] == "Lift foot sole goal"]
+    assert sole["position"][2] == pytest.approx(0.15 + 0.006, abs=0.02)  # above the ground
+    assert [item["frame"] for item in shown["selected_frames"]] == ["MidFeetZUp"]
+
+    shown = select("/Crouch", lambda t: any("Crouch: pelvis goal" in n for n in t["overlays"]))
+    assert {"Crouch pelvis goal", "Crouch pelvis goal x"} <= {m["label"] for m in shown["markers"]}
+
+    # a frame that does not resolve: said under the image and in state.json, nothing raised
+    shown = select("/Lean", lambda t: bool(t["problems"]))
+    (frame,) = shown["selected_frames"]
+    assert frame["frame"] == "Levr" and frame["resolved"] is False
+    assert "did you mean 'Lever'?" in frame["problem"]
+    assert shown["frames_line"] == "Lean refers to: Levr (chestParentFrameName) does not resolve"
+    assert shown["frames_line"] in dpg.get_value("twin-overlays")
+    assert shown["problems"][0].startswith("Lean: unknown frame 'Levr'")
+
+    # a door object's frames: the door frame and the frames under it, on a control node
+    shown = select("/Door", lambda t: len(t["selected_frames"]) == 2)
+    assert [(f["frame"], f["resolved"]) for f in shown["selected_frames"]] == [
+        ("DoorFrame", True),
+        ("Lever", True),
+    ]
+    assert {"frame DoorFrame x", "frame Lever z"} <= {m["label"] for m in shown["markers"]}
+    assert shown["problems"] == [] and shown["error"] == ""
