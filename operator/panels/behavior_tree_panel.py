@@ -60,6 +60,7 @@ class BehaviorTreePanel(Panel):
         super().__init__(ui)
         self._structure: list[Row] = []
         self._drawn: dict[int, tuple[str, str, bool]] = {}
+        self._bars: dict[int, float | None] = {}  # each leaf's progress as drawn
         self._saved_revisions: dict[int, int] | None = None
         self._themes: dict[tuple[int, int, int], int] = {}
         self._lines_key: tuple[Any, ...] = ()
@@ -70,7 +71,7 @@ class BehaviorTreePanel(Panel):
     # ------------------------------------------------------------------ build
 
     def build_content(self) -> None:
-        self._structure, self._drawn, self._themes = [], {}, {}
+        self._structure, self._drawn, self._bars, self._themes = [], {}, {}, {}
         self._lines_key, self._lines, self._lines_drawn = (), [], set()
         with dpg.group(horizontal=True, tag="tree-toolbar"):
             dpg.add_button(label="Insert...", callback=self._open_library)
@@ -105,7 +106,10 @@ class BehaviorTreePanel(Panel):
         dpg.add_text("waiting for robot", tag="tree-placeholder")
         with dpg.tooltip("tree-placeholder"):
             dpg.add_text(tree_keys.HELP, wrap=400)
-        dpg.add_child_window(tag="tree-rows", border=False)
+        with dpg.child_window(tag="tree-rows", border=False):
+            # only the rows scrolled into view are laid out and drawn: at 2000 rows the rest
+            # cost the frame more than everything shown
+            dpg.add_clipper(tag="tree-clip")
         dpg.add_draw_layer(tag="tree-margin")  # window coordinates: 0, 0 is the toolbar's corner
         with dpg.handler_registry():
             dpg.add_key_press_handler(callback=self._key)
@@ -121,12 +125,12 @@ class BehaviorTreePanel(Panel):
         return theme
 
     def _build_rows(self, rows: list[Row]) -> None:
-        dpg.delete_item("tree-rows", children_only=True)
-        self._drawn = {}
+        dpg.delete_item("tree-clip", children_only=True)
+        self._drawn, self._bars = {}, {}
         tree = self.ui.client.replica.tree
         for row in rows:
             state = tree.node(row.node_id)
-            with dpg.group(horizontal=True, parent="tree-rows", tag=f"rowgroup-{row.node_id}"):
+            with dpg.group(horizontal=True, parent="tree-clip", tag=f"rowgroup-{row.node_id}"):
                 dpg.add_spacer(width=row.depth * INDENT_PX)
                 if row.has_children:
                     dpg.add_button(
@@ -174,7 +178,7 @@ class BehaviorTreePanel(Panel):
         dpg.configure_item("tree-placeholder", show=tree is None)
         if tree is None:
             if self._structure:
-                dpg.delete_item("tree-rows", children_only=True)
+                dpg.delete_item("tree-clip", children_only=True)
                 self._structure = []
             self._draw_lines([])
             return
@@ -206,10 +210,14 @@ class BehaviorTreePanel(Panel):
                 self._drawn[row.node_id] = drawn
             if row.is_leaf:
                 fraction = progress(state)
-                bar = f"progress-{row.node_id}"
-                dpg.configure_item(bar, show=fraction is not None)
-                if fraction is not None:
-                    dpg.set_value(bar, fraction)
+                # only a bar that changed is touched: at 2000 rows a call per leaf per frame
+                # was most of this panel's time
+                if row.node_id not in self._bars or self._bars[row.node_id] != fraction:
+                    bar = f"progress-{row.node_id}"
+                    dpg.configure_item(bar, show=fraction is not None)
+                    if fraction is not None:
+                        dpg.set_value(bar, fraction)
+                    self._bars[row.node_id] = fraction
         key = tuple(
             (row.node_id, getattr(tree.node(row.node_id).definition, "execute_after_action", ""))
             for row in rows
