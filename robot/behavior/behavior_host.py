@@ -49,7 +49,9 @@ class BehaviorHost:
         event_log: where each leaf event also goes as one JSON line (robot time, event, the
             leaf's path, and a failed leaf's last log message), for harnesses and logs; also
             ``finished`` (every leaf ran) and ``stopped`` (a failure ended automatic execution);
-            each leaf event names the leaf's type (``GotoNodeDefinition``, ...).
+            each leaf event names the leaf's type (``GotoNodeDefinition``, ...); and ``log``,
+            each message any node logs (its level and text), such as what a door traversal
+            perceived and which branch it takes.
         automatic_after_s: turn automatic execution on once robot time (from ROBOT_STATE)
             reaches this [s]; None leaves it to operators.
     """
@@ -90,6 +92,7 @@ class BehaviorHost:
         self.automatic_after_s = automatic_after_s
         self._was_automatic = False
         self._finished_logged = False
+        self._logged: dict[int, tuple[Any, ...]] = {}
         self.stopped = False
 
     def _update_frames(self, state: Any) -> None:
@@ -138,6 +141,8 @@ class BehaviorHost:
                 record["message"] = message
             self._log_event(record)
         self.executor.events.clear()
+        if self.event_log is not None:
+            self._log_node_messages(tree)
         automatic = bool(replica.control.automatic_execution)
         if self.executor.finished and not self._finished_logged:
             self._finished_logged = True
@@ -162,6 +167,27 @@ class BehaviorHost:
                 self.context.frames.remove(name, recursive=True)
             LOG.info("scene object %s deleted at the request of operator %016x", name, writer_id)
         self.scene.deleted_on_request.clear()
+
+    def _log_node_messages(self, tree: Any) -> None:
+        """The messages nodes logged since the last tick, as ``log`` events."""
+        for node in tree:
+            messages = node.recent_log_messages
+            seen = self._logged.get(node.id, ())
+            if messages is seen:
+                continue
+            self._logged[node.id] = messages
+            for entry in messages:
+                if entry not in seen:
+                    self._log_event(
+                        {
+                            "time_s": entry["timeS"],
+                            "event": "log",
+                            "path": tree.path_of(node),
+                            "name": node.name,
+                            "level": entry["level"],
+                            "message": entry["message"],
+                        }
+                    )
 
     def _log_event(self, record: dict[str, Any]) -> None:
         if self.event_log is not None:

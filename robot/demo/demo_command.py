@@ -1,7 +1,13 @@
-"""``bin/demo``: check the behavior library, then run behaviors on the simulated robot.
+"""``bin/demo``: check the behavior library, then run the door traversal or other behaviors.
 
-The robot is the dynamic stack (MuJoCo sim, state estimator, whole-body controller) in one
-process and in lockstep, or with ``--kinematic`` the kinematic robot; every line says which.
+Its main job is the flagship: the simulated humanoid finds a door with its own perception,
+works out the door type, opens it and walks through, on the full multi-process stack
+(``robot.demo.door_demo``; ``--door`` picks the variant, else ``--seed`` draws it). That stack
+runs inside a private network namespace, so its loopback multicast stays in this run.
+
+With ``--tree`` it runs those behaviors instead. The robot is then the dynamic stack (MuJoCo
+sim, state estimator, whole-body controller) in one process and in lockstep, or with
+``--kinematic`` the kinematic robot; every line says which.
 With ``--ui`` the operator app (``bin/operator``) is attached: the robot gets the operator link
 bridge, as ``bin/behavior`` has it, and runs in real time; the first behavior waits (a few
 seconds at most) for the app to connect, and the behaviors then run one after another on that
@@ -12,6 +18,7 @@ robot, unlike without ``--ui``).
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 from pathlib import Path
@@ -26,14 +33,30 @@ from behaviors.registry.node_registry import NODE_TYPES
 from lcmtypes.connection import LcmUnavailableError, open_lcm, operator_link_url
 from robot.behavior.executor_table import missing_executors
 from robot.demo.behavior_demo import SessionFactory, run_behavior
+from robot.demo.door_demo import (
+    DEFAULT_DETECTOR,
+    DoorVariantError,
+    parse_variant,
+    run_door,
+    variant_for_seed,
+)
 from robot.demo.dynamic_session import DynamicSession
 from robot.demo.kinematic_session import KinematicSession
 from robot.demo.operator_attachment import OperatorAttachment, OperatorAttachmentError
 from robot.demo.robot_session import OperatorLink, RobotSession
+from robot.process.private_network import (
+    in_private_network,
+    private_network_command,
+    why_no_private_network,
+)
 from robot.process.virtual_display import NoVirtualDisplayError
+from robot.scenario.door_scenario import DETECTORS
+from robot.scenario.scenario_errors import ScenarioError
 
-# the behaviors bin/demo runs by default, on either robot
+# the behaviors bin/demo runs with --tree and no name, on either robot
 DEFAULT_TREES = ("look/LookAround.json", "gestures/Wave.json", "walk/WalkSquare.json")
+TREE_LIMIT_S = 120.0
+"""Robot seconds each --tree behavior may take, unless --limit says."""
 APP_START_TIMEOUT_S = 120.0
 """How long the operator app may take to start (imports, GL, first frames) [s]."""
 APP_CONNECT_TIMEOUT_S = 10.0
@@ -42,12 +65,30 @@ APP_CONNECT_TIMEOUT_S = 10.0
 
 def main(argv: list[str] | None = None) -> int:
     """Run bin/demo."""
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = argparse.ArgumentParser(prog="demo", description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--door",
+        metavar="HINGE,OPENING",
+        help="the door variant, e.g. LEFT,PUSH or RIGHT,PULL (default: drawn from --seed)",
+    )
+    parser.add_argument(
+        "--seed", type=int, default=0, help="seed of the door variant and its draws (default 0)"
+    )
+    parser.add_argument(
+        "--detector",
+        choices=DETECTORS,
+        default=DEFAULT_DETECTOR,
+        help=f"where the door traversal's door objects come from (default {DEFAULT_DETECTOR})",
+    )
     parser.add_argument(
         "--tree",
         action="append",
+        nargs="?",
+        const="",
         metavar="NAME",
-        help=f"a behavior to run (repeatable; default: {', '.join(DEFAULT_TREES)})",
+        help="run behaviors instead of the door traversal (repeatable; --tree alone runs "
+        f"{', '.join(DEFAULT_TREES)})",
     )
     parser.add_argument(
         "--kinematic",
@@ -76,12 +117,35 @@ def main(argv: list[str] | None = None) -> int:
         help="with --ui: at the end, the app writes DIR/screenshot.png and DIR/state.json",
     )
     parser.add_argument(
-        "--limit", type=float, default=120.0, help="robot seconds each behavior may take"
+        "--limit",
+        type=float,
+        help=f"robot seconds each behavior may take (default {TREE_LIMIT_S:g}; the door "
+        "traversal's 180)",
     )
     args = parser.parse_args(argv)
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends us quietly
     if args.ui_snapshot is not None and not args.ui:
         parser.error("--ui-snapshot is for --ui")
+    door = args.tree is None and not args.explain
+    if door and (args.ui or args.kinematic):
+        parser.error(
+            f"{'--ui' if args.ui else '--kinematic'} is for the --tree behaviors: the door "
+            "traversal needs the dynamic stack, and attaching the operator app to it is not "
+            "built yet"
+        )
+    try:
+        variant = parse_variant(args.door) if args.door else variant_for_seed(args.seed)
+    except DoorVariantError as error:
+        parser.error(str(error))
+    if door and not in_private_network():
+        reason = why_no_private_network()
+        if reason is None:
+            command = [sys.executable, "-m", "robot.demo.demo_command", *argv]
+            os.execvp("unshare", private_network_command(command))
+        print(
+            f"demo: {reason}; the stack's multicast (ttl=0) stays on this host, where other "
+            "LCM programs on the same group could hear it"
+        )
     if args.explain:
         extra = ["--library", args.library] if args.library else []
         return library_demo.main(extra + (["--plans"] if args.plans else []))
@@ -106,11 +170,32 @@ def main(argv: list[str] | None = None) -> int:
     )
     for problem in invalid:
         print(problem)
+    if door:
+        return run_door_demo(args, variant, invalid)
     session: type[RobotSession] = KinematicSession if args.kinematic else DynamicSession
     print(f"robot: {session.description}")
     if not args.ui:
         return run_trees(args, loader, session, session, invalid)
     return run_with_app(args, loader, session, invalid)
+
+
+def run_door_demo(args: argparse.Namespace, variant: tuple[str, str], invalid: list[str]) -> int:
+    """The door traversal: the variant, each event as it comes, and what it came to."""
+    hinge, opening = variant
+    picked = "--door" if args.door else "drawn from --seed"
+    print(f"\n== door/DoorTraversal.json through a {hinge} {opening} door ({picked})", flush=True)
+    echo = (lambda line: None) if args.quiet else (lambda line: print(line, flush=True))
+    try:
+        result = run_door(
+            hinge, opening, args.seed, detector=args.detector, limit_s=args.limit, echo=echo
+        )
+    except ScenarioError as error:
+        print(f"demo: {error}", file=sys.stderr)
+        return 1
+    if args.quiet:
+        verdict = "through the door" if result.success else "NOT through the door"
+        print(f"   {verdict} after {result.robot_time_s:.1f} s of robot time")
+    return 0 if result.success and not invalid else 1
 
 
 def run_with_app(
@@ -185,7 +270,8 @@ def run_trees(
 ) -> int:
     """Run each behavior asked for on a fresh session from ``factory``; print the summary."""
     robot = session.description.split(" (")[0]
-    trees = args.tree or DEFAULT_TREES
+    trees = [name for name in args.tree if name] or DEFAULT_TREES
+    limit_s = TREE_LIMIT_S if args.limit is None else args.limit
     results = []
     for name in trees:
         try:
@@ -194,7 +280,7 @@ def run_trees(
             print(error)
             return 1
         print(f"\n== {name} on {robot}")
-        run = run_behavior(root, limit_s=args.limit, echo=not args.quiet, session_factory=factory)
+        run = run_behavior(root, limit_s=limit_s, echo=not args.quiet, session_factory=factory)
         results.append(run)
         verdict = "succeeded" if run.succeeded else "FAILED"
         print(
@@ -205,7 +291,7 @@ def run_trees(
         for failure in run.failures:
             print(f"   failure: {failure}")
         if run.timed_out:
-            print(f"   failure: not finished after {args.limit:g} s of robot time (--limit)")
+            print(f"   failure: not finished after {limit_s:g} s of robot time (--limit)")
         for line in run.diagnostics:
             print(f"   {run.robot} robot: {line}")
     succeeded = sum(run.succeeded for run in results)

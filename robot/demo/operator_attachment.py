@@ -151,4 +151,3 @@ class OperatorAttachment:
         if self.snapshot is None:
             return True
         return (self.snapshot / "state.json").is_file()
-

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +69,8 @@ class DoorScenarioRunner(ScenarioRunner):
         params: its checked numeric parameters.
         strings: hinge, opening, detector.
         seed: the seed of the door's draws.
+        on_event: called with each event of the behavior (a leaf started, succeeded or failed,
+            a node's log message, the end) as the run goes, within half a second of wall time.
     """
 
     def __init__(
@@ -78,8 +80,12 @@ class DoorScenarioRunner(ScenarioRunner):
         strings: Mapping[str, str],
         *,
         seed: int = 0,
+        on_event: Callable[[dict[str, Any]], None] | None = None,
     ) -> None:
         super().__init__(definition, params, seed=seed)
+        self.on_event = on_event
+        self.events: list[dict[str, Any]] = []
+        self._events_read = 0
         self.strings = dict(strings)
         self.drawn = draw_door(seed, params)
         self.world = door_world_parameters(self.drawn, strings, params["start_open_deg"])
@@ -119,19 +125,29 @@ class DoorScenarioRunner(ScenarioRunner):
                 continue
             self.max_hand_force_n = max(self.max_hand_force_n, force_n - float(np.mean(baseline)))
 
-    def _events(self) -> list[dict[str, Any]]:
+    def _read_events(self) -> list[dict[str, Any]]:
+        """The events written since the last read (whole lines only), also kept in ``events``."""
         if not self.events_path.exists():
             return []
-        lines = self.events_path.read_text().splitlines()
-        return [json.loads(line) for line in lines if line.strip()]
+        with self.events_path.open("rb") as handle:
+            handle.seek(self._events_read)
+            chunk = handle.read()
+        complete = chunk[: chunk.rfind(b"\n") + 1]
+        self._events_read += len(complete)
+        new = [json.loads(line) for line in complete.splitlines() if line.strip()]
+        self.events += new
+        if self.on_event is not None:
+            for event in new:
+                self.on_event(event)
+        return new
 
     def run(self) -> ScenarioResult:
         """Runs the traversal to success, a stop, a fall or ``duration_s``, then stops all."""
         start_s = time.monotonic()
         error = self._run_then_stop()
-        events = self._events()
+        self._read_events()
         self._logs.cleanup()
-        return self._result(events, error, time.monotonic() - start_s)
+        return self._result(self.events, error, time.monotonic() - start_s)
 
     def _result(self, events: list[dict[str, Any]], error: str, wall_s: float) -> ScenarioResult:
         judge = self.judge
@@ -255,19 +271,11 @@ class DoorScenarioRunner(ScenarioRunner):
             lc.handle_timeout(HANDLE_TIMEOUT_MS)
             if judge.succeeded or judge.fell or self.damping_reason:
                 break
-            if ended_at_s is None and time.monotonic() - events_checked_s > EVENTS_PERIOD_S:
+            if time.monotonic() - events_checked_s > EVENTS_PERIOD_S:
                 events_checked_s = time.monotonic()
-                if any(e["event"] in ("stopped", "finished") for e in self._tail_events()):
+                new = self._read_events()
+                if ended_at_s is None and any(e["event"] in ("stopped", "finished") for e in new):
                     ended_at_s = judge.robot_time_s
             if ended_at_s is not None and judge.robot_time_s - ended_at_s > STOPPED_GRACE_S:
                 break
             progress = self._check_progress(progress)
-
-    def _tail_events(self) -> list[dict[str, Any]]:
-        # reading the whole file each loop would cost more as it grows; the end events are last
-        if not self.events_path.exists():
-            return []
-        with self.events_path.open() as handle:
-            handle.seek(max(0, self.events_path.stat().st_size - 2000))
-            tail = handle.read().splitlines()[1:]
-        return [json.loads(line) for line in tail if line.startswith("{") and line.endswith("}")]

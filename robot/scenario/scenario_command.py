@@ -9,9 +9,13 @@ import argparse
 import json
 import math
 import os
-import shutil
 import sys
 
+from robot.process.private_network import (
+    in_private_network,
+    private_network_command,
+    why_no_private_network,
+)
 from robot.scenario.behavior_scenario import BEHAVIOR_STACK, BehaviorScenario
 from robot.scenario.door_perception_scenario import DOOR_PERCEPTION_STACK, DoorPerceptionScenario
 from robot.scenario.door_scenario import DOOR_STACK
@@ -22,8 +26,6 @@ from robot.scenario.scenario_registry import SCENARIOS, scenario
 from robot.scenario.scenario_runner import ScenarioResult, ScenarioRunner
 
 PROG = "scenario"
-# set inside the namespace so the re-executed harness does not unshare again
-NETNS_MARKER = "HUMANOID_IN_NETNS"
 
 
 def parse_params(pairs: list[str]) -> dict[str, str]:
@@ -40,22 +42,9 @@ def parse_params(pairs: list[str]) -> dict[str, str]:
 def isolated_command(argv: list[str]) -> list[str]:
     """The command that re-runs this harness inside a private network namespace."""
     inner = [arg for arg in argv if arg != "--isolated"]
-    script = 'ip link set lo up && ip route add 239.0.0.0/8 dev lo && exec "$@"'
-    return [
-        "unshare",
-        "--net",
-        "--map-root-user",
-        "env",
-        f"{NETNS_MARKER}=1",
-        "bash",
-        "-c",
-        script,
-        "bash",
-        sys.executable,
-        "-m",
-        "robot.scenario.scenario_command",
-        *inner,
-    ]
+    return private_network_command(
+        [sys.executable, "-m", "robot.scenario.scenario_command", *inner]
+    )
 
 
 def format_result(result: ScenarioResult) -> str:
@@ -129,9 +118,10 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as error:
         print(f"{PROG}: {error}", file=sys.stderr)
         return 2
-    if args.isolated and not os.environ.get(NETNS_MARKER):
-        if shutil.which("unshare") is None:
-            print(f"{PROG}: --isolated needs unshare (util-linux)", file=sys.stderr)
+    if args.isolated and not in_private_network():
+        missing = why_no_private_network()
+        if missing is not None:
+            print(f"{PROG}: --isolated: {missing}", file=sys.stderr)
             return 2
         os.execvp("unshare", isolated_command(argv))
     try:

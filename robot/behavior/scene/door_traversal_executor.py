@@ -19,8 +19,14 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
     state follows from its angle: closed below ``ajarAngleInDegrees``, open from
     ``openAngleInDegrees``, ajar between. Entering the branch, an ajar or open door starts at the
     branch's checkpoint named Ajar or Open. Until the door type is known, no leaf in or after
-    the branches may start: the first to try fails, saying why.
+    the branches may start: the first to try fails, saying why. Each change of what the
+    traversal makes of the door (type, opening state, branch) goes into its node log, so an
+    operator sees what the robot perceived and what it chose.
     """
+
+    def __init__(self, state: DoorTraversalState) -> None:
+        super().__init__(state)
+        self._logged_reading = ("UNKNOWN", "UNKNOWN", "")
 
     def _branches(self) -> dict[str, NodeState]:
         definition = self.state.definition
@@ -35,6 +41,24 @@ class DoorTraversalExecutor(NodeExecutor[DoorTraversalState]):
 
     def update(self, context: ExecutionContext) -> None:
         self._choose(context)
+        # what a tick ends with is logged, not what a leaf's scene edit left for a moment
+        reading = self._reading()
+        if reading != self._logged_reading:
+            self._logged_reading = reading
+            self.state.log("INFO", self._describe(), context.now_s)
+
+    def _reading(self) -> tuple[str, str, str]:
+        state = self.state
+        return (str(state.door_type), str(state.door_opening_state), str(state.chosen_branch))
+
+    def _describe(self) -> str:
+        door_type, opening, branch = self._reading()
+        name = self.state.definition.door_frame_object_name
+        if door_type == "UNKNOWN":
+            return f"door type not known: no established '{name}' with a door type in the scene"
+        hinge, _, way = door_type.partition("_")
+        taking = f"taking branch '{branch}'" if branch else "no branch of the traversal is for it"
+        return f"perceived '{name}': {hinge} hinge, {way}, {opening.lower()}; {taking}"
 
     def _choose(self, context: ExecutionContext) -> None:
         definition = self.state.definition

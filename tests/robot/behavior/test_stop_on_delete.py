@@ -37,6 +37,7 @@ from lcmtypes import (
     robot_state_estimate_t,
 )
 from robot.model import load_robot_description
+from tests.lcm_multicast import multicast_url
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
@@ -172,15 +173,7 @@ class Stack:
 
 @pytest.fixture
 def url() -> str:
-    candidate = f"udpm://239.255.76.67:{7500 + os.getpid() % 200}?ttl=0"
-    try:
-        lcm.LCM(candidate)
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-            "network namespace with a route for 239.0.0.0/8"
-        )
-    return candidate
+    return multicast_url(7500 + os.getpid() % 200)
 
 
 @pytest.fixture

@@ -56,13 +56,24 @@ STACKS = {
     "dynamic": [
         (
             "controller",
-            ["robot.control.wholebody.controller_process", "--state-timeout", f"{LOCKSTEP_WAIT_S:g}"],
+            [
+                "robot.control.wholebody.controller_process",
+                "--state-timeout",
+                f"{LOCKSTEP_WAIT_S:g}",
+            ],
         ),
         ("estimator", ["robot.estimation.estimator_process"]),
         (
             "sim",
-            ["robot.sim.sim_process", "--world", "flat", "--camera-rate", "0",
-             "--command-timeout", f"{LOCKSTEP_WAIT_S:g}"],
+            [
+                "robot.sim.sim_process",
+                "--world",
+                "flat",
+                "--camera-rate",
+                "0",
+                "--command-timeout",
+                f"{LOCKSTEP_WAIT_S:g}",
+            ],
         ),  # fmt: skip
     ],
 }
@@ -166,11 +177,12 @@ class Watcher:
 
 
 def leaf_events(path: Path) -> list[tuple[str, str]]:
-    """(event, node path) of every leaf event the behavior wrote, in order, and its end."""
+    """(event, node path) of every leaf event the behavior wrote, in order, and its end (not
+    the nodes' log messages)."""
     if not path.exists():
         return []
     lines = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
-    return [(line["event"], line["path"]) for line in lines]
+    return [(line["event"], line["path"]) for line in lines if line["event"] != "log"]
 
 
 def test_fuzzing_both_networks_kills_nothing_and_every_process_counts(

@@ -143,3 +143,32 @@ def test_without_a_door_type_the_first_branch_leaf_fails_saying_why() -> None:
     assert "the door type is not known" in failed.recent_log_messages[-1]["message"]
     # reported as a failure, as the event logs of bin/behavior and the door scenario show it
     assert executor.events[-1] == ("failed", failed)
+
+
+def test_what_the_traversal_perceived_and_chose_goes_into_its_log_once() -> None:
+    _, executor = run("LEFT_PULL", 20.0)
+    messages = [entry["message"] for entry in executor.tree.root.recent_log_messages]
+    assert messages[0] == (
+        "perceived 'DoorFrame': LEFT hinge, PULL, ajar; taking branch 'door/LeftPullDoor.json'"
+    )
+    # the reading stayed the same for the whole run: said once, not every tick
+    assert len(messages) == 1
+
+
+def test_a_door_type_no_branch_is_for_is_said() -> None:
+    root = node(
+        "DoorTraversal",
+        "door/DoorTraversal.json",
+        node("WaitAction", "approach", wait_duration=0.1),
+        branch("door/LeftPushDoor.json"),
+    )
+    tree = BehaviorTree(root, ReplicaRole.ROBOT)
+    control = ExecutionControl(ModificationStamper(writer_id=1), ReplicaRole.ROBOT)
+    scene = SceneReplica(TreeReplica(ReplicaRole.ROBOT))
+    scene.put("DoorFrame", object_type="DOOR_FRAME", is_established=True, door_type="RIGHT_PULL")
+    executor = RootExecutor(tree, control)
+    executor.tick(ExecutionContext(scene=scene))
+    last = tree.root.recent_log_messages[-1]["message"]
+    assert last == (
+        "perceived 'DoorFrame': RIGHT hinge, PULL, closed; no branch of the traversal is for it"
+    )
