@@ -44,7 +44,9 @@ pytestmark = pytest.mark.slow
 
 WALK_NAME, ARM_NAME = "Walk far", "Tuck slowly"
 GOAL_X_M = 3.0
-ARM_DURATION_S = 8.0
+ARM_DURATION_S = 20.0
+"""Long enough that the arm is still far from its target when the second delete lands, seconds
+after the first on a loaded host (each client call starts a process and joins the tree) [s]."""
 WATCHED_JOINT = "left_elbow"
 WAIT_S = 120.0
 """The longest a condition is waited for, wall time; the dynamic stack runs near real time."""
