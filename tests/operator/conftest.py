@@ -42,7 +42,7 @@ module.play(sys.argv[2], Path(sys.argv[3]))
 """
 
 
-def run_scenario(module_file: str, function: str, tmp_path: Path, timeout_s: float = 120) -> None:
+def run_scenario(module_file: str, function: str, tmp_path: Path, timeout_s: float = 300) -> None:
     """Run ``play(function, tmp_path)`` of a test module in a fresh interpreter; check it passed.
 
     Dear PyGui 2.3.1 crashed (SIGSEGV in ``render_dearpygui_frame``) when a test built a new

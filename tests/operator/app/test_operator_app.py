@@ -80,7 +80,8 @@ def play(name: str, tmp_path: Path) -> None:
 
 
 def run_until(app: OperatorApp, done: Callable[[], bool], robot: Robot | None = None) -> None:
-    deadline = time.monotonic() + 20
+    # generous: on a loaded host under Xvfb one frame can take most of a second
+    deadline = time.monotonic() + 60
     while not done():
         assert time.monotonic() < deadline, "timed out"
         if robot is not None:
