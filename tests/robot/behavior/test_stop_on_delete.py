@@ -37,13 +37,16 @@ from lcmtypes import (
     robot_state_estimate_t,
 )
 from robot.model import load_robot_description
+from tests.lcm_multicast import multicast_url
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
 
 WALK_NAME, ARM_NAME = "Walk far", "Tuck slowly"
 GOAL_X_M = 3.0
-ARM_DURATION_S = 8.0
+ARM_DURATION_S = 20.0
+"""Long enough that the arm is still far from its target when the second delete lands, seconds
+after the first on a loaded host (each client call starts a process and joins the tree) [s]."""
 WATCHED_JOINT = "left_elbow"
 WAIT_S = 120.0
 """The longest a condition is waited for, wall time; the dynamic stack runs near real time."""
@@ -172,15 +175,7 @@ class Stack:
 
 @pytest.fixture
 def url() -> str:
-    candidate = f"udpm://239.255.76.67:{7500 + os.getpid() % 200}?ttl=0"
-    try:
-        lcm.LCM(candidate)
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-            "network namespace with a route for 239.0.0.0/8"
-        )
-    return candidate
+    return multicast_url(7500 + os.getpid() % 200)
 
 
 @pytest.fixture
