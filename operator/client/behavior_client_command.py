@@ -83,14 +83,26 @@ def run(args: argparse.Namespace, client: BehaviorClient) -> int:
         stopped: list[bool] = []
         signal.signal(signal.SIGINT, lambda *_: stopped.append(True))
         signal.signal(signal.SIGTERM, lambda *_: stopped.append(True))
-        before = view(client.replica)
+        shown = [view(client.replica)]
         print("\n".join(tree_lines(client.replica)), flush=True)
+
+        def print_changes() -> None:
+            after = view(client.replica)
+            for line in changes(shown[0], after):
+                print(line, flush=True)
+            shown[0] = after
+
+        def merge_now(_: object) -> None:
+            # each snapshot merged and shown as it comes: a watcher behind by a few robot ticks
+            # would otherwise merge them into one view, and a flag set for one tick only (the
+            # next leaf as it starts) would never show
+            client.replica.apply_received(client.loop.monotonic())
+            print_changes()
+
+        client.link.snapshot_listeners.append(merge_now)
         while not stopped and (end_s is None or time.monotonic() < end_s):
             client.loop.step()
-            after = view(client.replica)
-            for line in changes(before, after):
-                print(line, flush=True)
-            before = after
+            print_changes()
         return 0
     if args.command == "set":
         check = client.set_field(args.node_path, args.field, _json_value(args.value))

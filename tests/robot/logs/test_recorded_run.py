@@ -18,20 +18,21 @@ from typing import NamedTuple
 
 import lcm
 import pytest
+from operator_ui.client.tree_printer import changes, view
 from operator_ui.timeline.log_index import LogIndex
 from operator_ui.timeline.timeline import Timeline
 from operator_ui.timeline.timeline_event import EventKind
 
+from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io import BehaviorFileLoader
 from behaviors.sync import tree_message_codec as codec
-from behaviors.sync.tree_replica import KEYFRAME_TICKS
+from behaviors.sync.tree_replica import KEYFRAME_TICKS, TreeReplica
 from lcmtypes.build import find_lcm_tools
 from robot.logs.log_sidecar import LogSidecar
+from tests.lcm_multicast import multicast_url
 
 from ...operator.timeline.test_timeline import picture, reference_pictures
 from ..conftest import wait_for
-from tests.lcm_multicast import multicast_url
-
 from .conftest import REPO, Processes
 
 pytestmark = pytest.mark.slow
@@ -54,6 +55,46 @@ def transitions(watch_output: str) -> dict[str, list[tuple[str, str]]]:
         if match:
             per_node.setdefault(match[1], []).append((match[2], match[4]))
     return per_node
+
+
+def logged_transitions(log: Path) -> dict[str, list[tuple[str, str]]]:
+    """What a watcher would print from the robot's tree messages the log holds, each merged
+    as it comes (as ``behavior-client watch`` does)."""
+    replica = TreeReplica(ReplicaRole.OPERATOR)
+    lines: list[str] = []
+    before = None
+    for event in lcm.EventLog(str(log), "r"):
+        if event.channel != "BEHAVIOR_TREE":
+            continue
+        snapshot = codec.decode(event.data)
+        if snapshot.sender_role is not ReplicaRole.ROBOT:
+            continue
+        replica.receive(snapshot)
+        replica.apply_received(event.timestamp * 1e-6)
+        if replica.tree is None:
+            continue
+        after = view(replica)
+        if before is not None:
+            lines += changes(before, after)
+        before = after
+    return transitions("\n".join(lines))
+
+
+def robot_messages_lost(log: Path) -> int:
+    """How many of the robot's tree messages the recorder missed (gaps in update numbers)."""
+    numbers = [
+        snapshot.update_number
+        for event in lcm.EventLog(str(log), "r")
+        if event.channel == "BEHAVIOR_TREE"
+        and (snapshot := codec.decode(event.data)).sender_role is ReplicaRole.ROBOT
+    ]
+    return numbers[-1] - numbers[0] + 1 - len(set(numbers))
+
+
+def in_order_within(part: list[tuple[str, str]], whole: list[tuple[str, str]]) -> bool:
+    """Whether ``part`` is ``whole`` with some items left out."""
+    remaining = iter(whole)
+    return all(item in remaining for item in part)
 
 
 def last_leaf_done(output: str) -> bool:
@@ -126,15 +167,23 @@ def test_replay_shows_the_same_status_transitions_as_live(
     wait_for(watcher_publishes, 120, "the watcher to start")
 
     replayed = processes.run("robot.logs.replay_command", str(recorded_run.log), timeout_s=300)
+    # what the replay can show is what the log holds: on a loaded host lcm-logger misses some
+    # of the robot's messages (its queue fills while it waits for a core), and a flag that was
+    # set for one robot tick only is then not in the log at all
+    logged = logged_transitions(recorded_run.log)
     try:  # the watcher may still be working through the last messages
-        wait_for(lambda: transitions(processes.output("watch")) == live, 30, "the same output")
+        wait_for(lambda: transitions(processes.output("watch")) == logged, 30, "the same output")
     except AssertionError:
         pass  # the assertion below shows the difference
     processes.stop(watcher)
 
     assert replayed.returncode == 0, replayed.stderr
     assert len(live) == 9 and all(live.values())
-    assert transitions(processes.output("watch")) == live
+    assert transitions(processes.output("watch")) == logged
+    assert logged.keys() == live.keys()
+    assert all(in_order_within(logged[path], live[path]) for path in live), (logged, live)
+    if robot_messages_lost(recorded_run.log) == 0:
+        assert logged == live
 
 
 def test_a_client_started_mid_logplayer_replay_has_every_name_within_a_keyframe(
@@ -167,9 +216,9 @@ def test_a_client_started_mid_logplayer_replay_has_every_name_within_a_keyframe(
     lines = shown.stdout.splitlines()
     for name, line in zip(names, lines):
         assert re.search(rf"(^|── ){re.escape(name)}  \[", line), (name, shown.stdout)
-    assert any(
-        line.startswith("execution: automaticExecution true") for line in lines
-    ), shown.stdout
+    assert any(line.startswith("execution: automaticExecution true") for line in lines), (
+        shown.stdout
+    )
 
 
 def test_the_logplayer_reads_the_whole_file(recorded_run: RecordedRun) -> None:
@@ -195,7 +244,9 @@ def test_bin_log_player_opens_lcms_player_gui_and_plays_the_log(
     os.environ["DISPLAY"] = f":{display}"
     try:
         processes.start(
-            "log-player", str(REPO / "bin" / "log-player"), str(recorded_run.log),
+            "log-player",
+            str(REPO / "bin" / "log-player"),
+            str(recorded_run.log),
             f"--lcm-url={processes.url}",
         )
     finally:
