@@ -71,18 +71,16 @@ class LearnedSegmentationDetector(Detector):
         """Class probabilities at full resolution, classes x H x W."""
         height, width = depth_m.shape
         pad_h, pad_w = (-height) % 16, (-width) % 16
+        # images decoded from LCM are read-only views of the message; torch wants writable ones
         inputs = network_input(
-            torch.from_numpy(np.ascontiguousarray(color))[None],
-            torch.from_numpy(np.ascontiguousarray(depth_m, dtype=np.float32))[None],
+            torch.from_numpy(np.require(color, requirements=("C", "W")))[None],
+            torch.from_numpy(np.require(depth_m, np.float32, ("C", "W")))[None],
         )
         if pad_h or pad_w:
             inputs = nn.functional.pad(inputs, (0, pad_w, 0, pad_h))
         inputs = inputs.to(self.device).contiguous(memory_format=torch.channels_last)
         with torch.inference_mode():
             logits = self._module(*inputs.shape[-2:])(inputs)
-            logits = nn.functional.interpolate(
-                logits, size=inputs.shape[-2:], mode="bilinear", align_corners=False
-            )
             return torch.softmax(logits[0, :, :height, :width], dim=0).cpu()
 
     def detect(self, inputs: DetectorInput) -> list[InstanceMask]:
