@@ -16,21 +16,24 @@ from behaviors.fields.robot_owned_field import RobotOwnedField
 from behaviors.values.record import lcm_class
 from behaviors.values.value_error import InvalidValueError
 
+_LAST_MODIFIED = lcm_class("last_modified_t")
+
 
 def record_to_lcm(record: LastModified) -> Any:
     """The ``last_modified_t`` of a record."""
-    message = lcm_class("last_modified_t")()
+    message = _LAST_MODIFIED()
     message.number, message.timestamp_s, message.writer_id = record
     return message
 
 
 def record_from_lcm(message: Any) -> LastModified:
     """A record from its ``last_modified_t``; refuses negative numbers and bad timestamps."""
-    if message.number < 0 or not math.isfinite(message.timestamp_s):
+    number, timestamp_s = message.number, message.timestamp_s
+    if number < 0 or not math.isfinite(timestamp_s):
         raise InvalidValueError(
-            f"bad last-modified record: number {message.number}, timestamp {message.timestamp_s}"
+            f"bad last-modified record: number {number}, timestamp {timestamp_s}"
         )
-    return LastModified(message.number, message.timestamp_s, message.writer_id)
+    return LastModified(number, timestamp_s, message.writer_id)
 
 
 class FieldHolder:
@@ -48,6 +51,12 @@ class FieldHolder:
 
     specs: ClassVar[tuple[FieldSpec, ...]] = ()
     bidirectional_specs: ClassVar[tuple[FieldSpec, ...]] = ()
+    # per class, for the codec's loops (a payload is encoded and decoded field by field every
+    # time a node changes): (JSON name, LCM name, the value type's to_lcm / from_lcm)
+    _lcm_writers: ClassVar[tuple[tuple[str, str, Callable[[Any, str, Any], None]], ...]] = ()
+    _lcm_readers: ClassVar[tuple[tuple[str, str, Callable[[Any, str], Any]], ...]] = ()
+    bidirectional_names: ClassVar[tuple[str, ...]] = ()
+    _field_kinds: ClassVar[tuple[tuple[str, type, Any], ...]] = ()
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -58,25 +67,45 @@ class FieldHolder:
                     specs.setdefault(value.json_name, value)
         cls.specs = tuple(specs.values())
         cls.bidirectional_specs = tuple(spec for spec in cls.specs if not spec.owned_by_robot)
+        cls._lcm_writers = tuple(
+            (spec.json_name, spec.lcm_name, spec.value_type.to_lcm) for spec in cls.specs
+        )
+        cls._lcm_readers = tuple(
+            (spec.json_name, spec.lcm_name, spec.value_type.from_lcm) for spec in cls.specs
+        )
+        cls.bidirectional_names = tuple(spec.json_name for spec in cls.bidirectional_specs)
+        cls._field_kinds = tuple(
+            (
+                spec.json_name,
+                RobotOwnedField if spec.owned_by_robot else BidirectionalField,
+                spec.default,
+            )
+            for spec in cls.specs
+        )
 
     def __init__(
         self,
         stamper: ModificationStamper = UNREPLICATED,
         role: ReplicaRole = ReplicaRole.ROBOT,
+        *,
+        decoded_fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] | None = None,
         **values: Any,
     ) -> None:
+        """Every field at its default, then ``values`` (by LCM name) checked and set.
+
+        ``decoded_fields`` (JSON name -> field, one per spec in order) is taken as the fields
+        instead: a decoder that has built them from a message passes them, not building the
+        defaults only to replace them.
+        """
         self.revision = 0
         self.on_write: Callable[[], None] | None = None
         self.stamper = stamper
         self.role = role
-        self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = {
-            spec.json_name: (
-                RobotOwnedField(spec.default)
-                if spec.owned_by_robot
-                else BidirectionalField(spec.default)
-            )
-            for spec in self.specs
-        }
+        self.fields: dict[str, BidirectionalField[Any] | RobotOwnedField[Any]] = (
+            decoded_fields
+            if decoded_fields is not None
+            else {name: kind(default) for name, kind, default in self._field_kinds}
+        )
         by_name = {spec.lcm_name: spec for spec in self.specs} if values else {}
         for name, value in values.items():
             spec = by_name.get(name)
@@ -130,12 +159,13 @@ class FieldHolder:
     def write_lcm(self, message: Any) -> None:
         """Store every field into an LCM message, with one record per bidirectional field."""
         fields = self.fields
-        for spec in self.specs:
-            spec.value_type.to_lcm(message, spec.lcm_name, fields[spec.json_name].value)
-        if self.bidirectional_specs:
+        for json_name, lcm_name, to_lcm in self._lcm_writers:
+            to_lcm(message, lcm_name, fields[json_name].value)
+        names = self.bidirectional_names
+        if names:
             records = [
-                record_to_lcm(fields[spec.json_name].modified)  # type: ignore[union-attr]
-                for spec in self.bidirectional_specs
+                record_to_lcm(fields[name].modified)  # type: ignore[union-attr]
+                for name in names
             ]
             message.modified_length = len(records)
             message.modified = records
@@ -143,21 +173,21 @@ class FieldHolder:
     @classmethod
     def read_lcm(cls, message: Any) -> tuple[dict[str, Any], dict[str, LastModified]]:
         """Field values and the bidirectional fields' records of a message; all checked."""
-        bidirectional = cls.bidirectional_specs
-        if bidirectional and len(message.modified) != len(bidirectional):
+        names = cls.bidirectional_names
+        if names and len(message.modified) != len(names):
             raise InvalidValueError(
                 f"{cls.__name__}: {len(message.modified)} modification records for "
-                f"{len(bidirectional)} fields"
+                f"{len(names)} fields"
             )
         values = {}
-        for spec in cls.specs:
+        for json_name, lcm_name, from_lcm in cls._lcm_readers:
             try:
-                values[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
+                values[json_name] = from_lcm(message, lcm_name)
             except InvalidValueError as error:
-                raise error.under(spec.json_name) from None
+                raise error.under(json_name) from None
         records = {
-            spec.json_name: record_from_lcm(record)
-            for spec, record in zip(bidirectional, message.modified if bidirectional else ())
+            json_name: record_from_lcm(record)
+            for json_name, record in zip(names, message.modified if names else ())
         }
         return values, records
 

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+from itertools import repeat
 from typing import Any
 
+from behaviors.fields.field_holder import record_to_lcm
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
@@ -23,18 +25,7 @@ NEEDS_FULL_DATA = 2
 
 _TREE = lcm_class("behavior_tree_t")
 _CONTROL = lcm_class("execution_control_t")
-_LAST_MODIFIED = lcm_class("last_modified_t")
 TYPE_BYTES = frozenset(row.type_byte for row in NODE_TYPES)
-
-
-def _record_message(record: LastModified) -> Any:
-    message = _LAST_MODIFIED()
-    message.number, message.timestamp_s, message.writer_id = (
-        record.number,
-        record.timestamp_s,
-        record.writer_id,
-    )
-    return message
 
 
 def _record(number: int, timestamp_s: float, writer_id: int, what: str) -> LastModified:
@@ -52,13 +43,13 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     message.update_number = snapshot.update_number
     message.robot_id = snapshot.robot_id
     message.root_id = snapshot.root_id
-    message.root_modified = _record_message(snapshot.root_modified)
+    message.root_modified = record_to_lcm(snapshot.root_modified)
     control = _CONTROL()
     records = []
     for spec in ExecutionControl.specs:
         value, record = snapshot.execution[spec.json_name]
         spec.value_type.to_lcm(control, spec.lcm_name, value)
-        records.append(_record_message(record))
+        records.append(record_to_lcm(record))
     control.modified_length, control.modified = len(records), records
     control.manual_step_requests = snapshot.manual_step_requests
     control.failure_reset_requests = snapshot.failure_reset_requests
@@ -67,24 +58,31 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     headers = snapshot.headers
     message.all_headers = snapshot.all_headers
     message.number_of_nodes = len(headers)
-    message.node_ids = [header.node_id for header in headers]
-    message.type_bytes = [header.type_byte for header in headers]
-    locations = [header.location for header in headers]
-    message.parent_ids = [location.parent_id for location in locations]
-    message.positions = [location.position for location in locations]
-    message.location_modified_numbers = [location.modified.number for location in locations]
-    message.location_modified_timestamps_s = [
-        location.modified.timestamp_s for location in locations
-    ]
-    message.location_modified_writers = [location.modified.writer_id for location in locations]
-    message.previous_parent_ids = [location.previous_parent_id for location in locations]
-    message.previous_positions = [location.previous_position for location in locations]
-    message.content_hashes = [header.content_hash for header in headers]
-    message.status_versions = [header.status_version for header in headers]
+    # column by column: a complete set of headers (every second) has every node of the tree
+    (
+        message.node_ids,
+        message.type_bytes,
+        locations,
+        message.content_hashes,
+        message.status_versions,
+        needs_full_data,
+    ) = zip(*headers) if headers else ((),) * 6
+    (
+        message.parent_ids,
+        message.positions,
+        location_records,
+        message.previous_parent_ids,
+        message.previous_positions,
+    ) = zip(*locations) if headers else ((),) * 5
+    (
+        message.location_modified_numbers,
+        message.location_modified_timestamps_s,
+        message.location_modified_writers,
+    ) = zip(*location_records) if headers else ((),) * 3
+    payloads = snapshot.payloads
     message.flags = [
-        (FULL_PAYLOAD if header.node_id in snapshot.payloads else 0)
-        | (NEEDS_FULL_DATA if header.needs_full_data else 0)
-        for header in headers
+        (FULL_PAYLOAD if node_id in payloads else 0) | (NEEDS_FULL_DATA if needs else 0)
+        for node_id, needs in zip(message.node_ids, needs_full_data)
     ]
     tombstones = sorted(snapshot.tombstones.items())
     message.number_of_tombstones = len(tombstones)
@@ -132,49 +130,43 @@ def decode(data: bytes) -> TreeSnapshot:
         map(math.isfinite, message.previous_positions)
     ):
         raise SyncMessageError("bad-position", "a node position is not finite")
-    headers = [
-        NodeHeader(
-            node_id,
-            type_byte,
-            NodeLocation(
-                parent,
-                position,
-                LastModified(number, timestamp_s, writer),
-                previous_parent,
-                previous_position,
-            ),
-            content,
-            status,
-            bool(flags & NEEDS_FULL_DATA),
-        )
-        for (
-            node_id,
-            type_byte,
-            parent,
-            position,
-            number,
-            timestamp_s,
-            writer,
-            previous_parent,
-            previous_position,
-            content,
-            status,
-            flags,
-        ) in zip(
-            ids,
-            message.type_bytes,
-            message.parent_ids,
-            message.positions,
+    # column by column, each tuple made as the NamedTuple's own constructor makes it (a
+    # complete set of headers has every node of the tree, and this runs every second)
+    new = tuple.__new__
+    records = map(
+        new,
+        repeat(LastModified),
+        zip(
             message.location_modified_numbers,
             message.location_modified_timestamps_s,
             message.location_modified_writers,
+        ),
+    )
+    locations = map(
+        new,
+        repeat(NodeLocation),
+        zip(
+            message.parent_ids,
+            message.positions,
+            records,
             message.previous_parent_ids,
             message.previous_positions,
-            message.content_hashes,
-            message.status_versions,
-            message.flags,
+        ),
+    )
+    headers: list[NodeHeader] = list(
+        map(
+            new,
+            repeat(NodeHeader),
+            zip(
+                ids,
+                message.type_bytes,
+                locations,
+                message.content_hashes,
+                message.status_versions,
+                [bool(flags & NEEDS_FULL_DATA) for flags in message.flags],
+            ),
         )
-    ]
+    )
     tombstones = {
         node_id: LastModified(number, timestamp_s, writer)
         for node_id, number, timestamp_s, writer in zip(

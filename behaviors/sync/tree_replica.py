@@ -426,8 +426,13 @@ class TreeReplica:
     def _merge_header(
         self, header: NodeHeader, payload: NodePayload | None, from_robot: bool
     ) -> None:
+        """Merge one received header (and its payload, if sent in full).
+
+        A node whose header, payload or requests this changes is marked merged, so that the
+        next publication visits it; a header that tells nothing new (most of a complete set)
+        marks nothing.
+        """
         node_id = header.node_id
-        self._merged.add(node_id)  # what we publish about it may change
         buried = self._tombstones.get(node_id)
         if buried is not None:
             if buried >= header.location.modified:
@@ -435,6 +440,7 @@ class TreeReplica:
                 return
             del self._tombstones[node_id]  # moved after the deletion: alive again
             self._tombstone_since.pop(node_id, None)
+            self._merged.add(node_id)
         location = self._locations.get(node_id)
         if location is None and header.location.modified.timestamp_s <= self._forgotten_until_s:
             # a copy of a node deleted before the horizon, from a replica long away: deleted
@@ -445,20 +451,22 @@ class TreeReplica:
         if location is None or header.location.modified > location.modified:
             self._locations[node_id] = header.location
             self._topology_dirty = True
+            self._merged.add(node_id)
         if header.needs_full_data:
             self._send_full.add(node_id)
         state = self._states.get(node_id)
         if state is not None and state.definition.type_byte() != header.type_byte:
             return  # an id reused with another type cannot happen unless ids collide; keep ours
         if payload is not None:
+            self._merged.add(node_id)
             if state is None:
                 self._peer_types[node_id] = header.type_byte
                 self._states[node_id] = state = self._build(node_id, payload.definition.copy())
                 self._topology_dirty = True
             else:
-                received = payload.definition
-                for name, value in received.values().items():
-                    state.definition.merge_field(name, value, received.modified(name))
+                merge_field = state.definition.merge_field
+                for name, field in payload.definition.fields.items():
+                    merge_field(name, field.value, field.modified)  # type: ignore[union-attr]
             if (
                 from_robot
                 and self.role is ReplicaRole.OPERATOR
@@ -473,16 +481,19 @@ class TreeReplica:
             if node_id not in self._peer_types:
                 self._peer_types[node_id] = header.type_byte
                 self._topology_dirty = True
+            self._ask_for(node_id)
+        elif header.content_hash != self.hash_of(node_id) or (
+            from_robot
+            and self.role is ReplicaRole.OPERATOR
+            and header.status_version != self._status_version.get(node_id, -1)
+        ):
+            self._ask_for(node_id)
+
+    def _ask_for(self, node_id: int) -> None:
+        """Ask the peers for a node's full payload (its next header says so)."""
+        if node_id not in self._needs_full:
             self._needs_full.add(node_id)
-        else:
-            if header.content_hash != self.hash_of(node_id):
-                self._needs_full.add(node_id)
-            if (
-                from_robot
-                and self.role is ReplicaRole.OPERATOR
-                and header.status_version != self._status_version.get(node_id, -1)
-            ):
-                self._needs_full.add(node_id)
+            self._merged.add(node_id)
 
     def _build(self, node_id: int, definition: NodeDefinition) -> NodeState:
         definition.stamper = self.stamper

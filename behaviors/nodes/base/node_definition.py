@@ -71,10 +71,11 @@ class NodeDefinition(FieldHolder):
 
     def copy(self, stamper: ModificationStamper = UNREPLICATED) -> NodeDefinition:
         """The same fields and records in a new definition without children."""
-        duplicate = type(self)(stamper)
-        for name, value in self.values().items():
-            duplicate.fields[name] = BidirectionalField(value, self.modified(name))
-        return duplicate
+        fields: dict[str, Any] = {
+            name: BidirectionalField(field.value, field.modified)  # type: ignore[union-attr]
+            for name, field in self.fields.items()
+        }
+        return type(self)(stamper, decoded_fields=fields)
 
     def walk(self) -> Iterator[NodeDefinition]:
         """This node and every node below it, depth first."""
@@ -100,12 +101,10 @@ class NodeDefinition(FieldHolder):
         """A definition from its LCM message; raises InvalidValueError naming the field."""
         cls.check_type_byte(message)
         values, records = cls.read_lcm(message)
-        definition = cls(stamper)
-        for name, value in values.items():
-            field = definition.fields[name]
-            assert isinstance(field, BidirectionalField)
-            field.value, field.modified = value, records[name]
-        return definition
+        fields: dict[str, Any] = {
+            name: BidirectionalField(value, records[name]) for name, value in values.items()
+        }
+        return cls(stamper, decoded_fields=fields)
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(name={self.name!r}, children={len(self.children)})"
