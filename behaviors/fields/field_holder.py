@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from itertools import repeat
 from typing import Any, ClassVar
 
 from behaviors.errors import BehaviorDefinitionError
@@ -26,14 +27,20 @@ def record_to_lcm(record: LastModified) -> Any:
     return message
 
 
-def record_from_lcm(message: Any) -> LastModified:
-    """A record from its ``last_modified_t``; refuses negative numbers and bad timestamps."""
-    number, timestamp_s = message.number, message.timestamp_s
-    if number < 0 or not math.isfinite(timestamp_s):
+def records_from_columns(
+    numbers: Sequence[int], timestamps_s: Sequence[float], writer_ids: Sequence[int]
+) -> list[LastModified]:
+    """Records from their parts, one array per part (as messages carry them).
+
+    Raises:
+        InvalidValueError: when a number is negative or a timestamp is not finite.
+    """
+    if any(number < 0 for number in numbers) or not all(map(math.isfinite, timestamps_s)):
         raise InvalidValueError(
-            f"bad last-modified record: number {number}, timestamp {timestamp_s}"
+            "bad last-modified record: a negative number or a non-finite timestamp"
         )
-    return LastModified(number, timestamp_s, message.writer_id)
+    # made as the NamedTuple's own constructor makes them, without a Python call per record
+    return list(map(tuple.__new__, repeat(LastModified), zip(numbers, timestamps_s, writer_ids)))
 
 
 class FieldHolder:
@@ -163,20 +170,26 @@ class FieldHolder:
             to_lcm(message, lcm_name, fields[json_name].value)
         names = self.bidirectional_names
         if names:
-            records = [
-                record_to_lcm(fields[name].modified)  # type: ignore[union-attr]
-                for name in names
-            ]
-            message.modified_length = len(records)
-            message.modified = records
+            message.modified_length = len(names)
+            (
+                message.modified_numbers,
+                message.modified_timestamps_s,
+                message.modified_writers,
+            ) = zip(*[fields[name].modified for name in names])  # type: ignore[union-attr]
 
     @classmethod
     def read_lcm(cls, message: Any) -> tuple[dict[str, Any], dict[str, LastModified]]:
         """Field values and the bidirectional fields' records of a message; all checked."""
         names = cls.bidirectional_names
-        if names and len(message.modified) != len(names):
+        if names and not (
+            message.modified_length
+            == len(message.modified_numbers)
+            == len(message.modified_timestamps_s)
+            == len(message.modified_writers)
+            == len(names)
+        ):
             raise InvalidValueError(
-                f"{cls.__name__}: {len(message.modified)} modification records for "
+                f"{cls.__name__}: {message.modified_length} modification records for "
                 f"{len(names)} fields"
             )
         values = {}
@@ -185,11 +198,12 @@ class FieldHolder:
                 values[json_name] = from_lcm(message, lcm_name)
             except InvalidValueError as error:
                 raise error.under(json_name) from None
-        records = {
-            json_name: record_from_lcm(record)
-            for json_name, record in zip(names, message.modified if names else ())
-        }
-        return values, records
+        if not names:
+            return values, {}
+        records = records_from_columns(
+            message.modified_numbers, message.modified_timestamps_s, message.modified_writers
+        )
+        return values, dict(zip(names, records))
 
     def values(self) -> dict[str, Any]:
         """JSON name -> current value of every field."""

@@ -26,6 +26,18 @@ LAST_MODIFIED = [
 ]
 
 
+def _records(which: str) -> list[str]:
+    """The last-modified records of a struct's bidirectional fields, ``which`` ones in order,
+    as one array per part of ``last_modified_t``: the same bytes as an array of records, in
+    three C-speed array reads and writes instead of one nested struct per record."""
+    return [
+        f"int16_t modified_length;  // the last-modified records, {which}:",
+        "int64_t modified_numbers[modified_length];",
+        "double modified_timestamps_s[modified_length];",
+        "int64_t modified_writers[modified_length];",
+    ]
+
+
 def _struct(name: str, lines: list[str], doc: str) -> str:
     body = "".join(f"  {line}\n" for line in lines)
     return f"{HEADER}// {doc}\npackage lcmtypes;\n\nstruct {name}\n{{\n{body}}}\n"
@@ -55,8 +67,7 @@ def lcm_sources() -> dict[str, str]:
             "int8_t type_byte;  // the node type's registry byte",
             *_field_lines(definition, nested),
         ] + [
-            "int16_t modified_length;",
-            "last_modified_t modified[modified_length];  // one per field, in field order",
+            *_records("one per field, in field order"),
         ]
         sources[definition.lcm_type_name() + ".lcm"] = _struct(
             definition.lcm_type_name(), lines, f"Definition of a {row.json_type}."
@@ -73,8 +84,7 @@ def lcm_sources() -> dict[str, str]:
         "execution_control_t",
         _field_lines(ExecutionControl, nested)
         + [
-            "int16_t modified_length;",
-            "last_modified_t modified[modified_length];",
+            *_records("one per field, in field order"),
             "int64_t manual_step_requests;    // how many manual steps this sender has requested",
             "int64_t failure_reset_requests;  // how many failure resets this sender has requested",
             "int64_t stop_requests;           // how many stops this sender has requested",
@@ -86,8 +96,7 @@ def lcm_sources() -> dict[str, str]:
         [
             "string name;  // the object's name, its frame name in the scene",
             *_field_lines(SceneObject, nested),
-            "int16_t modified_length;",
-            "last_modified_t modified[modified_length];  // one per bidirectional field",
+            *_records("one per bidirectional field, in field order"),
         ],
         "One object of the behavior scene.",
     )

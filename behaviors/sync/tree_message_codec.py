@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from itertools import repeat
 from typing import Any
 
-from behaviors.fields.field_holder import record_to_lcm
+from behaviors.fields.field_holder import record_to_lcm, records_from_columns
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
@@ -49,8 +50,11 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     for spec in ExecutionControl.specs:
         value, record = snapshot.execution[spec.json_name]
         spec.value_type.to_lcm(control, spec.lcm_name, value)
-        records.append(record_to_lcm(record))
-    control.modified_length, control.modified = len(records), records
+        records.append(record)
+    control.modified_length = len(records)
+    control.modified_numbers, control.modified_timestamps_s, control.modified_writers = zip(
+        *records
+    )
     control.manual_step_requests = snapshot.manual_step_requests
     control.failure_reset_requests = snapshot.failure_reset_requests
     control.stop_requests = snapshot.stop_requests
@@ -120,11 +124,17 @@ def decode(data: bytes) -> TreeSnapshot:
     unknown = set(message.type_bytes) - TYPE_BYTES
     if unknown:
         raise SyncMessageError("unknown-type", f"node type bytes {sorted(unknown)} (a newer peer?)")
-    _check_records(
-        message.location_modified_numbers, message.location_modified_timestamps_s, "node location"
+    records = _records(
+        message.location_modified_numbers,
+        message.location_modified_timestamps_s,
+        message.location_modified_writers,
+        "node location",
     )
-    _check_records(
-        message.tombstone_modified_numbers, message.tombstone_modified_timestamps_s, "tombstone"
+    tombstone_records = _records(
+        message.tombstone_modified_numbers,
+        message.tombstone_modified_timestamps_s,
+        message.tombstone_modified_writers,
+        "tombstone",
     )
     if not all(map(math.isfinite, message.positions)) or not all(
         map(math.isfinite, message.previous_positions)
@@ -133,15 +143,6 @@ def decode(data: bytes) -> TreeSnapshot:
     # column by column, each tuple made as the NamedTuple's own constructor makes it (a
     # complete set of headers has every node of the tree, and this runs every second)
     new = tuple.__new__
-    records = map(
-        new,
-        repeat(LastModified),
-        zip(
-            message.location_modified_numbers,
-            message.location_modified_timestamps_s,
-            message.location_modified_writers,
-        ),
-    )
     locations = map(
         new,
         repeat(NodeLocation),
@@ -167,15 +168,7 @@ def decode(data: bytes) -> TreeSnapshot:
             ),
         )
     )
-    tombstones = {
-        node_id: LastModified(number, timestamp_s, writer)
-        for node_id, number, timestamp_s, writer in zip(
-            message.tombstone_ids,
-            message.tombstone_modified_numbers,
-            message.tombstone_modified_timestamps_s,
-            message.tombstone_modified_writers,
-        )
-    }
+    tombstones = dict(zip(message.tombstone_ids, tombstone_records))
     return TreeSnapshot(
         sender_id=message.sender_id,
         sender_role=ReplicaRole(message.sender_role),
@@ -200,27 +193,40 @@ def decode(data: bytes) -> TreeSnapshot:
     )
 
 
-def _check_records(numbers: list[int], timestamps_s: list[float], what: str) -> None:
-    if any(number < 0 for number in numbers) or not all(map(math.isfinite, timestamps_s)):
-        raise SyncMessageError(
-            "bad-record", f"a {what} record has a negative number or a non-finite timestamp"
-        )
+def _records(
+    numbers: Sequence[int], timestamps_s: Sequence[float], writer_ids: Sequence[int], what: str
+) -> list[LastModified]:
+    try:
+        return records_from_columns(numbers, timestamps_s, writer_ids)
+    except InvalidValueError as error:
+        raise SyncMessageError("bad-record", f"{what}: {error}") from None
 
 
 def _decode_control(control: Any) -> dict[str, tuple[Any, LastModified]]:
     specs = ExecutionControl.specs
-    if len(control.modified) != len(specs):
-        raise SyncMessageError("bad-control", f"{len(control.modified)} records for {len(specs)}")
+    counts = {
+        control.modified_length,
+        len(control.modified_numbers),
+        len(control.modified_timestamps_s),
+        len(control.modified_writers),
+    }
+    if counts != {len(specs)}:
+        raise SyncMessageError(
+            "bad-control", f"{control.modified_length} records for {len(specs)} fields"
+        )
+    records = _records(
+        control.modified_numbers,
+        control.modified_timestamps_s,
+        control.modified_writers,
+        "execution control",
+    )
     values = {}
-    for spec, record in zip(specs, control.modified):
+    for spec, record in zip(specs, records):
         try:
             value = spec.value_type.from_lcm(control, spec.lcm_name)
         except InvalidValueError as error:
             raise SyncMessageError("bad-value", f"{spec.json_name}: {error}") from None
-        values[spec.json_name] = (
-            value,
-            _record(record.number, record.timestamp_s, record.writer_id, spec.json_name),
-        )
+        values[spec.json_name] = (value, record)
     return values
 
 

@@ -31,11 +31,15 @@ def test_the_payload_has_one_record_per_field_and_no_children() -> None:
     wait = WaitActionDefinition(stamper)
     wait.wait_duration = 4.0
     message = wait.to_lcm()
-    assert message.modified_length == len(wait.specs) == len(message.modified)
+    assert message.modified_length == len(wait.specs) == len(message.modified_numbers)
+    assert len(message.modified_timestamps_s) == len(message.modified_writers) == len(wait.specs)
     index = [spec.json_name for spec in wait.specs].index("waitDuration")
-    record = message.modified[index]
-    assert LastModified(record.number, record.timestamp_s, record.writer_id) == \
-        LastModified(1, 2.0, 3)
+    record = LastModified(
+        message.modified_numbers[index],
+        message.modified_timestamps_s[index],
+        message.modified_writers[index],
+    )
+    assert record == LastModified(1, 2.0, 3)
     assert not hasattr(message, "children")
 
 

@@ -35,8 +35,13 @@ def test_the_tree_message_has_one_array_per_node_type() -> None:
 def test_every_definition_struct_ends_with_its_modification_records() -> None:
     for row in NODE_TYPES:
         text = lcm_sources()[f"{row.definition_class.lcm_type_name()}.lcm"]
-        assert text.rstrip().endswith("last_modified_t modified[modified_length];  "
-                                      "// one per field, in field order\n}")
+        assert text.rstrip().endswith(
+            "  int16_t modified_length;  // the last-modified records, one per field, in field "
+            "order:\n"
+            "  int64_t modified_numbers[modified_length];\n"
+            "  double modified_timestamps_s[modified_length];\n"
+            "  int64_t modified_writers[modified_length];\n}"
+        )
 
 
 def test_generated_sources_say_they_are_generated() -> None:

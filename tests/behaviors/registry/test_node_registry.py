@@ -228,7 +228,9 @@ def test_a_definition_with_the_same_fields_as_another_type_is_refused_by_its_typ
 @rows
 def test_a_definition_message_with_the_wrong_number_of_records_is_rejected(row: NodeType) -> None:
     message = row.definition_class().to_lcm()
-    message.modified = message.modified[:-1]
+    message.modified_numbers = message.modified_numbers[:-1]
+    message.modified_timestamps_s = message.modified_timestamps_s[:-1]
+    message.modified_writers = message.modified_writers[:-1]
     message.modified_length -= 1
     with pytest.raises(InvalidValueError, match="modification records"):
         row.definition_class.from_lcm(message)

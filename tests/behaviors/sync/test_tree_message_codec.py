@@ -91,6 +91,20 @@ def altered(data: bytes, change: Callable[[Any], None]) -> bytes:
     return message.encode()
 
 
+def set_item(struct: Any, name: str, index: int, value: Any) -> None:
+    """One item of an array of a nested struct (decoded arrays are tuples)."""
+    values = list(getattr(struct, name))
+    values[index] = value
+    setattr(struct, name, values)
+
+
+def drop_last_record(struct: Any) -> None:
+    """A struct's last last-modified record gone, its count one lower."""
+    for name in ("modified_numbers", "modified_timestamps_s", "modified_writers"):
+        setattr(struct, name, list(getattr(struct, name))[:-1])
+    struct.modified_length -= 1
+
+
 def reason_of(data: bytes) -> str:
     with pytest.raises(SyncMessageError) as caught:
         codec.decode(data)
@@ -150,7 +164,6 @@ def test_decoded_snapshot_applies_on_an_operator(good) -> None:
 
 def test_another_lcm_types_bytes_are_refused(good) -> None:
     control = execution_control_t()
-    control.modified = []
     assert reason_of(heartbeat_t().encode()) == "decode"
     assert reason_of(control.encode()) == "decode"
     assert reason_of(last_modified_t().encode()) == "decode"
@@ -315,12 +328,12 @@ def set_infinity_in_a_status(message: Any) -> None:
 
 def set_nan_in_a_field_record(message: Any) -> None:
     _, payload = first_payload(message)
-    payload.definition.modified[0].timestamp_s = math.nan
+    set_item(payload.definition, "modified_timestamps_s", 0, math.nan)
 
 
 def set_negative_field_record_number(message: Any) -> None:
     _, payload = first_payload(message)
-    payload.definition.modified[1].number = -1
+    set_item(payload.definition, "modified_numbers", 1, -1)
 
 
 def set_nan_in_a_location_record(message: Any) -> None:
@@ -348,7 +361,7 @@ def set_negative_root_number(message: Any) -> None:
 
 
 def set_infinity_in_an_execution_record(message: Any) -> None:
-    message.execution_control.modified[2].timestamp_s = math.inf
+    set_item(message.execution_control, "modified_timestamps_s", 2, math.inf)
 
 
 def set_nan_in_a_tombstone(message: Any) -> None:
@@ -390,8 +403,7 @@ def set_zero_sender(message: Any) -> None:
 
 
 def set_missing_execution_record(message: Any) -> None:
-    message.execution_control.modified.pop()
-    message.execution_control.modified_length -= 1
+    drop_last_record(message.execution_control)
 
 
 def set_negative_execution_index(message: Any) -> None:
@@ -400,8 +412,7 @@ def set_negative_execution_index(message: Any) -> None:
 
 def set_missing_field_record(message: Any) -> None:
     _, payload = first_payload(message)
-    payload.definition.modified.pop()
-    payload.definition.modified_length -= 1
+    drop_last_record(payload.definition)
 
 
 def set_bad_choice(message: Any) -> None:
