@@ -35,7 +35,7 @@ def records_from_columns(
     Raises:
         InvalidValueError: when a number is negative or a timestamp is not finite.
     """
-    if any(number < 0 for number in numbers) or not all(map(math.isfinite, timestamps_s)):
+    if (numbers and min(numbers) < 0) or not all(map(math.isfinite, timestamps_s)):
         raise InvalidValueError(
             "bad last-modified record: a negative number or a non-finite timestamp"
         )
