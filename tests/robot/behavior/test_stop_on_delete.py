@@ -17,6 +17,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -36,13 +37,16 @@ from lcmtypes import (
     robot_state_estimate_t,
 )
 from robot.model import load_robot_description
+from tests.lcm_multicast import multicast_url
 
 REPO = Path(__file__).resolve().parents[3]
 pytestmark = pytest.mark.slow
 
 WALK_NAME, ARM_NAME = "Walk far", "Tuck slowly"
 GOAL_X_M = 3.0
-ARM_DURATION_S = 8.0
+ARM_DURATION_S = 20.0
+"""Long enough that the arm is still far from its target when the second delete lands, seconds
+after the first on a loaded host (each client call starts a process and joins the tree) [s]."""
 WATCHED_JOINT = "left_elbow"
 WAIT_S = 120.0
 """The longest a condition is waited for, wall time; the dynamic stack runs near real time."""
@@ -89,6 +93,15 @@ class Stack:
         self.lc.subscribe(channels.ROBOT_STATE, self._on_state)
         self.lc.subscribe(channels.GROUND_TRUTH, self._on_truth)
         self.lc.subscribe(channels.FOOTSTEP_STATUS, self._on_footstep)
+        # heard all the time, not only inside wait_for: what the test reads right after a client
+        # call is what the robot had said by then, not a backlog handled later
+        self._listening = True
+        self._listener = threading.Thread(target=self._listen, daemon=True)
+        self._listener.start()
+
+    def _listen(self) -> None:
+        while self._listening:
+            self.lc.handle_timeout(50)
 
     def _on_status(self, _: str, data: bytes) -> None:
         self.status = controller_status_t.decode(data)
@@ -131,7 +144,7 @@ class Stack:
             if time.monotonic() > deadline:
                 detail = self.output(log)[-3000:] if log else ""
                 raise AssertionError(f"not seen within {WAIT_S:g} s: {what}\n{detail}")
-            self.lc.handle_timeout(50)
+            time.sleep(0.05)
 
     def robot_time_s(self) -> float:
         return 0.0 if self.status is None else self.status.utime * 1e-6
@@ -147,6 +160,8 @@ class Stack:
         )
 
     def stop(self) -> None:
+        self._listening = False
+        self._listener.join()
         for popen, _ in self.children.values():
             if popen.poll() is None:
                 popen.send_signal(signal.SIGTERM)
@@ -160,15 +175,7 @@ class Stack:
 
 @pytest.fixture
 def url() -> str:
-    candidate = f"udpm://239.255.76.67:{7500 + os.getpid() % 200}?ttl=0"
-    try:
-        lcm.LCM(candidate)
-    except RuntimeError as error:
-        pytest.skip(
-            f"no LCM multicast here ({error}); bin/test runs the suite in a private "
-            "network namespace with a route for 239.0.0.0/8"
-        )
-    return candidate
+    return multicast_url(7500 + os.getpid() % 200)
 
 
 @pytest.fixture
