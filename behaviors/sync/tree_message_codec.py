@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from itertools import repeat
 from typing import Any
 
+from behaviors.fields.field_holder import record_to_lcm, records_from_columns
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.registry.node_registry import NODE_TYPES, by_type_byte
@@ -23,18 +26,7 @@ NEEDS_FULL_DATA = 2
 
 _TREE = lcm_class("behavior_tree_t")
 _CONTROL = lcm_class("execution_control_t")
-_LAST_MODIFIED = lcm_class("last_modified_t")
 TYPE_BYTES = frozenset(row.type_byte for row in NODE_TYPES)
-
-
-def _record_message(record: LastModified) -> Any:
-    message = _LAST_MODIFIED()
-    message.number, message.timestamp_s, message.writer_id = (
-        record.number,
-        record.timestamp_s,
-        record.writer_id,
-    )
-    return message
 
 
 def _record(number: int, timestamp_s: float, writer_id: int, what: str) -> LastModified:
@@ -52,14 +44,17 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     message.update_number = snapshot.update_number
     message.robot_id = snapshot.robot_id
     message.root_id = snapshot.root_id
-    message.root_modified = _record_message(snapshot.root_modified)
+    message.root_modified = record_to_lcm(snapshot.root_modified)
     control = _CONTROL()
     records = []
     for spec in ExecutionControl.specs:
         value, record = snapshot.execution[spec.json_name]
         spec.value_type.to_lcm(control, spec.lcm_name, value)
-        records.append(_record_message(record))
-    control.modified_length, control.modified = len(records), records
+        records.append(record)
+    control.modified_length = len(records)
+    control.modified_numbers, control.modified_timestamps_s, control.modified_writers = zip(
+        *records
+    )
     control.manual_step_requests = snapshot.manual_step_requests
     control.failure_reset_requests = snapshot.failure_reset_requests
     control.stop_requests = snapshot.stop_requests
@@ -67,24 +62,31 @@ def encode(snapshot: TreeSnapshot) -> bytes:
     headers = snapshot.headers
     message.all_headers = snapshot.all_headers
     message.number_of_nodes = len(headers)
-    message.node_ids = [header.node_id for header in headers]
-    message.type_bytes = [header.type_byte for header in headers]
-    locations = [header.location for header in headers]
-    message.parent_ids = [location.parent_id for location in locations]
-    message.positions = [location.position for location in locations]
-    message.location_modified_numbers = [location.modified.number for location in locations]
-    message.location_modified_timestamps_s = [
-        location.modified.timestamp_s for location in locations
-    ]
-    message.location_modified_writers = [location.modified.writer_id for location in locations]
-    message.previous_parent_ids = [location.previous_parent_id for location in locations]
-    message.previous_positions = [location.previous_position for location in locations]
-    message.content_hashes = [header.content_hash for header in headers]
-    message.status_versions = [header.status_version for header in headers]
+    # column by column: a complete set of headers (every second) has every node of the tree
+    (
+        message.node_ids,
+        message.type_bytes,
+        locations,
+        message.content_hashes,
+        message.status_versions,
+        needs_full_data,
+    ) = zip(*headers) if headers else ((),) * 6
+    (
+        message.parent_ids,
+        message.positions,
+        location_records,
+        message.previous_parent_ids,
+        message.previous_positions,
+    ) = zip(*locations) if headers else ((),) * 5
+    (
+        message.location_modified_numbers,
+        message.location_modified_timestamps_s,
+        message.location_modified_writers,
+    ) = zip(*location_records) if headers else ((),) * 3
+    payloads = snapshot.payloads
     message.flags = [
-        (FULL_PAYLOAD if header.node_id in snapshot.payloads else 0)
-        | (NEEDS_FULL_DATA if header.needs_full_data else 0)
-        for header in headers
+        (FULL_PAYLOAD if node_id in payloads else 0) | (NEEDS_FULL_DATA if needs else 0)
+        for node_id, needs in zip(message.node_ids, needs_full_data)
     ]
     tombstones = sorted(snapshot.tombstones.items())
     message.number_of_tombstones = len(tombstones)
@@ -122,68 +124,51 @@ def decode(data: bytes) -> TreeSnapshot:
     unknown = set(message.type_bytes) - TYPE_BYTES
     if unknown:
         raise SyncMessageError("unknown-type", f"node type bytes {sorted(unknown)} (a newer peer?)")
-    _check_records(
-        message.location_modified_numbers, message.location_modified_timestamps_s, "node location"
+    records = _records(
+        message.location_modified_numbers,
+        message.location_modified_timestamps_s,
+        message.location_modified_writers,
+        "node location",
     )
-    _check_records(
-        message.tombstone_modified_numbers, message.tombstone_modified_timestamps_s, "tombstone"
+    tombstone_records = _records(
+        message.tombstone_modified_numbers,
+        message.tombstone_modified_timestamps_s,
+        message.tombstone_modified_writers,
+        "tombstone",
     )
     if not all(map(math.isfinite, message.positions)) or not all(
         map(math.isfinite, message.previous_positions)
     ):
         raise SyncMessageError("bad-position", "a node position is not finite")
-    headers = [
-        NodeHeader(
-            node_id,
-            type_byte,
-            NodeLocation(
-                parent,
-                position,
-                LastModified(number, timestamp_s, writer),
-                previous_parent,
-                previous_position,
-            ),
-            content,
-            status,
-            bool(flags & NEEDS_FULL_DATA),
-        )
-        for (
-            node_id,
-            type_byte,
-            parent,
-            position,
-            number,
-            timestamp_s,
-            writer,
-            previous_parent,
-            previous_position,
-            content,
-            status,
-            flags,
-        ) in zip(
-            ids,
-            message.type_bytes,
+    # column by column, each tuple made as the NamedTuple's own constructor makes it (a
+    # complete set of headers has every node of the tree, and this runs every second)
+    new = tuple.__new__
+    locations = map(
+        new,
+        repeat(NodeLocation),
+        zip(
             message.parent_ids,
             message.positions,
-            message.location_modified_numbers,
-            message.location_modified_timestamps_s,
-            message.location_modified_writers,
+            records,
             message.previous_parent_ids,
             message.previous_positions,
-            message.content_hashes,
-            message.status_versions,
-            message.flags,
+        ),
+    )
+    headers: list[NodeHeader] = list(
+        map(
+            new,
+            repeat(NodeHeader),
+            zip(
+                ids,
+                message.type_bytes,
+                locations,
+                message.content_hashes,
+                message.status_versions,
+                [bool(flags & NEEDS_FULL_DATA) for flags in message.flags],
+            ),
         )
-    ]
-    tombstones = {
-        node_id: LastModified(number, timestamp_s, writer)
-        for node_id, number, timestamp_s, writer in zip(
-            message.tombstone_ids,
-            message.tombstone_modified_numbers,
-            message.tombstone_modified_timestamps_s,
-            message.tombstone_modified_writers,
-        )
-    }
+    )
+    tombstones = dict(zip(message.tombstone_ids, tombstone_records))
     return TreeSnapshot(
         sender_id=message.sender_id,
         sender_role=ReplicaRole(message.sender_role),
@@ -208,27 +193,40 @@ def decode(data: bytes) -> TreeSnapshot:
     )
 
 
-def _check_records(numbers: list[int], timestamps_s: list[float], what: str) -> None:
-    if any(number < 0 for number in numbers) or not all(map(math.isfinite, timestamps_s)):
-        raise SyncMessageError(
-            "bad-record", f"a {what} record has a negative number or a non-finite timestamp"
-        )
+def _records(
+    numbers: Sequence[int], timestamps_s: Sequence[float], writer_ids: Sequence[int], what: str
+) -> list[LastModified]:
+    try:
+        return records_from_columns(numbers, timestamps_s, writer_ids)
+    except InvalidValueError as error:
+        raise SyncMessageError("bad-record", f"{what}: {error}") from None
 
 
 def _decode_control(control: Any) -> dict[str, tuple[Any, LastModified]]:
     specs = ExecutionControl.specs
-    if len(control.modified) != len(specs):
-        raise SyncMessageError("bad-control", f"{len(control.modified)} records for {len(specs)}")
+    counts = {
+        control.modified_length,
+        len(control.modified_numbers),
+        len(control.modified_timestamps_s),
+        len(control.modified_writers),
+    }
+    if counts != {len(specs)}:
+        raise SyncMessageError(
+            "bad-control", f"{control.modified_length} records for {len(specs)} fields"
+        )
+    records = _records(
+        control.modified_numbers,
+        control.modified_timestamps_s,
+        control.modified_writers,
+        "execution control",
+    )
     values = {}
-    for spec, record in zip(specs, control.modified):
+    for spec, record in zip(specs, records):
         try:
             value = spec.value_type.from_lcm(control, spec.lcm_name)
         except InvalidValueError as error:
             raise SyncMessageError("bad-value", f"{spec.json_name}: {error}") from None
-        values[spec.json_name] = (
-            value,
-            _record(record.number, record.timestamp_s, record.writer_id, spec.json_name),
-        )
+        values[spec.json_name] = (value, record)
     return values
 
 
