@@ -8,9 +8,10 @@ scenario reports it; nothing the robot decides may depend on it otherwise.
 The objects, all in ``World`` (the sim's world, which the estimator's world starts on):
 
 - ``door_panel`` and ``door_lever`` (YOLO_ONLY): the panel's centroid and the robot-side lever
-  handle, oriented like the panel.
-- ``DoorPanel`` (DOOR_PANEL): origin at the robot-side lever handle (at rest), +x along the
-  panel toward its centroid (the hinge side), z up.
+  handle's centre, oriented like the panel.
+- ``DoorPanel`` (DOOR_PANEL): origin at the centre of the robot-side lever handle's axis (at
+  rest), where perception puts it (``robot.scene.door_panel_estimate``), +x along the panel
+  toward its centroid (the hinge side), z up.
 - ``DoorFrame`` (DOOR_FRAME): origin on the floor on the hinge axis, +x the closed door's normal
   pointing away from the robot's side of the doorway, z up; its door type and open angle are
   the world's (the angle counter-clockwise positive seen from above, as perception's).
@@ -26,7 +27,7 @@ import numpy as np
 import pinocchio as pin
 
 from behaviors.frames.pose3d import Pose3D
-from robot.model.door_geometry import door_layout, hinge_sign, opening_sign
+from robot.model.door_geometry import LEVER_LENGTH_M, door_layout, hinge_sign, opening_sign
 from robot.model.door_latch import DOOR_HINGE_JOINT
 from robot.scene.detection_scene_writer import pose_record
 
@@ -75,7 +76,11 @@ def door_objects_in_world(
     turn = hinge_sign(hinge) * opening_sign(opening)
     angle_deg = turn * math.degrees(float(joints[DOOR_HINGE_JOINT]))
     layout = door_layout(hinge, opening, width_m, lever_height_m)
-    handle_in_world = panel_in_world.act(layout.lever_pivot_in_panel + layout.handle_in_lever)
+    # the handle's centre: half its length from the pivot toward the hinge, as perceived
+    handle_center_in_lever = np.array(
+        [layout.handle_in_lever[0], hinge_sign(hinge) * LEVER_LENGTH_M / 2, 0.0]
+    )
+    handle_in_world = panel_in_world.act(layout.lever_pivot_in_panel + handle_center_in_lever)
     centroid_in_world = panel_in_world.act(layout.panel_center_in_panel)
     # along the panel toward the hinge: the panel body's y axis points from the free edge to it
     sign = 1.0 if hinge == "LEFT" else -1.0

@@ -44,6 +44,9 @@ _MIN_HANDLE_POINTS = 20
 _MIN_HANDLE_EXTENT_M = 0.11
 # the handle's centre from the surface of its pivot end's cap [m]
 _HANDLE_HALF_M = 0.07
+# the handle's radius: the camera sees the near half of its surface, whose points' mean lies
+# pi/4 of the radius in front of its axis, toward the camera [m]
+_HANDLE_RADIUS_M = 0.012
 
 
 class DoorPanelEstimate(NamedTuple):
@@ -137,7 +140,7 @@ def refine_door_panel(
             normal = refined if float(np.dot(refined, normal)) >= 0.0 else -refined
             face_offset = float(np.median(flat @ normal[:2]))
             face_points = len(flat)
-            lever_m = _handle_center(relative, x_axis, normal, face_offset, lever_m)
+            lever_m = _handle_center(relative, x_axis, normal, face_offset, lever_m, viewpoint_m)
     # seen from the viewer (looking along +normal), the robot's left is z × forward
     left = np.array([-normal[1], normal[0], 0.0])
     hinge_side = "LEFT" if float(np.dot(x_axis, left)) > 0.0 else "RIGHT"
@@ -213,11 +216,17 @@ def _face_direction(
 
 
 def _handle_center(
-    relative: FloatArray, x_axis: FloatArray, normal: FloatArray, face_m: float, lever_m: FloatArray
+    relative: FloatArray,
+    x_axis: FloatArray,
+    normal: FloatArray,
+    face_m: float,
+    lever_m: FloatArray,
+    viewpoint_m: FloatArray,
 ) -> FloatArray:
-    """The centre of the handle on the visible face, or ``lever_m`` where too little of it shows.
+    """The centre of the handle's axis on the visible face, or ``lever_m`` where too little shows.
 
-    Its depth and height are its points' mean; its place along the panel the middle of their
+    Its depth and height are its points' mean, moved away from the camera onto the axis (the
+    points lie on the near half of its surface); its place along the panel the middle of their
     extent when the whole handle is in view, else a half length from its pivot end (the end
     toward the free edge, which the camera sees whenever it sees the handle). The points are
     looked for about the detection's centroid, then again about that place: a centroid pulled
@@ -229,6 +238,7 @@ def _handle_center(
         normal: the panel's away normal.
         face_m: the visible face behind the lever along ``normal`` [m].
         lever_m: the lever detection's centroid [m].
+        viewpoint_m: where the camera is, in world [m].
     """
     along = relative @ x_axis
     across = relative @ normal - face_m
@@ -246,9 +256,12 @@ def _handle_center(
         low, high = float(along[handle].min()), float(along[handle].max())
         middle = 0.5 * (low + high) if high - low >= _MIN_HANDLE_EXTENT_M else low + _HANDLE_HALF_M
     points = relative[handle]
-    offset = (
+    surface_m = lever_m + (
         middle * x_axis
         + float(np.mean(across[handle]) + face_m) * normal
         + np.array([0.0, 0.0, float(np.mean(points[:, 2]))])
     )
-    return lever_m + offset
+    # the axis is across the handle from the camera: along the view ray less its part along x
+    ray = surface_m - np.asarray(viewpoint_m, dtype=float)
+    ray -= float(np.dot(ray, x_axis)) * x_axis
+    return surface_m + (math.pi / 4.0) * _HANDLE_RADIUS_M * ray / float(np.linalg.norm(ray))

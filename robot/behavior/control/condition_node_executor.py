@@ -18,7 +18,8 @@ class ConditionNodeExecutor(ActionExecutor[ConditionNodeState]):
     PROXIMITY succeeds when frame A's origin is within ``maxDistance`` of frame B's;
     CONTAINMENT when frame A's origin is inside the shape centred on frame B (box of sizes x, y,
     z; sphere of radius; cylinder of radius and height along B's z); SUCCEED and FAIL are
-    explicit. An unknown frame name fails the condition with the error in its log.
+    explicit. An unknown frame name fails the condition with the error in its log; a failed
+    PROXIMITY or CONTAINMENT logs where frame A was in frame B, for an operator to judge.
     """
 
     def __init__(self, state: ConditionNodeState) -> None:
@@ -43,7 +44,21 @@ class ConditionNodeExecutor(ActionExecutor[ConditionNodeState]):
             str(definition.frame_name_a), str(definition.frame_name_b)
         )
         position_in_b = np.asarray(transform_a_to_b.translation, dtype=float)
-        if kind == "PROXIMITY":
+        inside = self._inside(definition, position_in_b)
+        if not inside:
+            x, y, z = (float(value) for value in position_in_b)
+            self.state.log(
+                "INFO",
+                f"'{definition.frame_name_a}' at ({x:.3f}, {y:.3f}, {z:.3f}) m in "
+                f"'{definition.frame_name_b}': not within the condition's "
+                + ("distance" if kind == "PROXIMITY" else str(definition.shape_type).lower()),
+                context.now_s,
+            )
+        return inside
+
+    @staticmethod
+    def _inside(definition: ConditionNodeDefinition, position_in_b: np.ndarray) -> bool:
+        if definition.condition_type == "PROXIMITY":
             return bool(np.linalg.norm(position_in_b) <= definition.max_distance)
         size = definition.shape_dimensions
         if definition.shape_type == "BOX":

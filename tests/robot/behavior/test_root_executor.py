@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import numpy as np
+import pinocchio as pin
+
 from behaviors.fields.modification_stamper import ModificationStamper
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
@@ -352,6 +355,27 @@ def test_an_unknown_frame_fails_the_condition_with_the_name_in_its_log() -> None
     message = runner.leaf("near").recent_log_messages[-1]["message"]
     assert "unknown frame 'Chest'" in message
     assert runner.leaf("near").has_failed
+
+
+def test_a_frame_outside_the_box_fails_the_containment_saying_where_it_was() -> None:
+    box = {"shape_type": "BOX", "shape_dimensions": [0.1, 0.1, 0.34]}
+    runner = Runner(
+        node(
+            "ActionSequence",
+            "root",
+            condition("held", "CONTAINMENT", frame_name_a="lever", frame_name_b="palm", **box),
+            condition("far", "CONTAINMENT", frame_name_a="handle", frame_name_b="palm", **box),
+        )
+    )
+    frames = runner.context.frames
+    frames.add("palm", "World", pin.SE3(np.eye(3), np.array([1.0, 0.0, 1.0])))
+    frames.add("lever", "World", pin.SE3(np.eye(3), np.array([1.02, 0.0, 1.15])))
+    frames.add("handle", "World", pin.SE3(np.eye(3), np.array([1.08, 0.0, 1.0])))
+    runner.run()
+    assert runner.leaf("held").last_result == "SUCCESS" and not runner.leaf("held").has_failed
+    assert runner.leaf("far").has_failed
+    message = runner.leaf("far").recent_log_messages[-1]["message"]
+    assert "'handle' at (0.080, 0.000, 0.000) m in 'palm'" in message and "box" in message
 
 
 def test_a_waiting_leaf_times_out_only_past_its_limit() -> None:

@@ -23,13 +23,14 @@ def _sim(hinge: str, opening: str, **params: float) -> Simulation:
 
 
 @pytest.mark.parametrize(("hinge", "opening"), VARIANTS)
-def test_door_panel_sits_on_the_lever_handle_and_points_to_the_hinge(
+def test_door_panel_sits_on_the_lever_handle_centre_and_points_to_the_hinge(
     hinge: str, opening: str
 ) -> None:
     sim = _sim(hinge, opening)
     objects = door_objects_in_world(sim.ground_truth_message(), hinge, opening, 0.85, 1.05)
     _, panel, _ = objects["DoorPanel"]
-    handle = sim.data.site_xpos[sim.model.site("door_handle").id]
+    # the centre of the robot-side handle's axis, where perception puts the door panel frame
+    handle = sim.data.geom_xpos[sim.model.geom("door_lever").id]
     assert np.allclose(panel.translation, handle, atol=1e-6)
     kind, frame, extra = objects["DoorFrame"]
     assert kind == "DOOR_FRAME" and extra["door_type"] == f"{hinge}_{opening}"
