@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import numpy as np
 import pytest
 
 from robot.scenario.door_perception_metrics import DoorTruth, door_metrics
@@ -115,3 +116,18 @@ def test_a_latch_post_hidden_by_the_door_gives_way_to_the_hinge_side_post(
     assert metrics["open_angle_error_deg"] < 5.0
     assert metrics["door_frame_position_error_m"] < 0.03
     assert metrics["door_frame_yaw_error_deg"] < 3.0
+
+
+@pytest.mark.parametrize(
+    ("hinge", "opening"), [("LEFT", "PUSH"), ("RIGHT", "PUSH"), ("LEFT", "PULL"), ("RIGHT", "PULL")]
+)
+def test_the_panel_frame_sits_on_the_handle_axis_not_on_its_visible_surface(
+    door_view: Callable[..., View], hinge: str, opening: str
+) -> None:
+    # from where the door traversal sets the panel up (1.6 m): the handle's near surface is
+    # 9 mm in front of its axis, which is where the door branches turn it about
+    view = door_view(1, hinge=hinge, opening=opening, distance_m=1.6, lateral_m=0.1)
+    lever = view.centroids["door_lever"]
+    panel = estimate_door_panel(lever, view.centroids["door_panel"], view.camera_m, view.points_m)
+    handle_m = DoorTruth(view.sim).lever_seen_from(view.camera_m)
+    assert np.linalg.norm(panel.pose_in_world.translation - handle_m) < 0.005
