@@ -1,15 +1,17 @@
 """The door panel frame from the lever and panel detections, refined on the panel's points.
 
 Frame convention (shared with the door behaviors, see ``behaviors/library/door``): origin at the
-opening mechanism (the lever's centroid); x horizontal, along the panel's face from the lever
-toward the panel's centroid, i.e. toward the hinge (vertical hinge assumption); z up; y = z × x.
+opening mechanism (the centre of the lever handle's axis); x horizontal, along the panel's face
+from the lever toward the panel's centroid, i.e. toward the hinge (vertical hinge assumption);
+z up; y = z × x.
 The hinge side is the side of the panel the hinge is on as seen from where the robot looks
 (``LEFT``: the panel extends from the lever to the robot's left); the lever is on the other side.
 
 The lever detection's centroid is biased along the panel: its mask takes in the spindle and,
 on a door swung toward the robot, part of the far face's handle seen past the free edge. With
 the face fitted, the handle on the visible face is picked out of the cloud (it stands off the
-face by a known depth): its points give the lever's depth, height and place along the panel.
+face by a known depth): its points give the lever's depth, height and place along the panel,
+and the depth and height move from the surface the camera sees onto the handle's axis.
 """
 
 from __future__ import annotations
