@@ -123,7 +123,8 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
                         f"'{name}' has {existing.history_size} detections, fewer than "
                         f"{definition.minimum_history_size}"
                     )
-                parent, pose = str(existing.parent_frame_name), _pose(existing.pose).to_se3()
+                parent = str(existing.parent_frame_name)
+                pose = Pose3D.from_record(existing.pose).to_se3()
             else:
                 pose_in_world = Pose3D.from_se3(perceived.pose_in_world)
                 scene.put(
@@ -226,17 +227,6 @@ class SceneActionExecutor(ActionExecutor[SceneActionState]):
             scene.remove(name)
         if context.frames.has(name):
             context.frames.remove(name, recursive=True)
-
-
-def _pose(record: Mapping[str, float]) -> Pose3D:
-    return Pose3D(
-        record["x"],
-        record["y"],
-        record["z"],
-        record["yawInDegrees"],
-        record["pitchInDegrees"],
-        record["rollInDegrees"],
-    )
 
 
 def _perception_health(context: ExecutionContext) -> str:
