@@ -23,8 +23,9 @@ from pathlib import Path
 
 from figures import Figure, print_table
 
+from robot.process.private_network import in_private_network, private_network_command
+
 REPO = Path(__file__).resolve().parents[1]
-NETNS_MARKER = "HUMANOID_BENCH_IN_NETNS"
 URL = "udpm://239.255.76.67:7667?ttl=0"
 DEFAULT_DURATION_S = 60.0
 CHILDREN = (
@@ -39,12 +40,6 @@ def _cpu_s(pid: int) -> float:
     # utime + stime of /proc/PID/stat, fields 14 and 15, in clock ticks
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
-def _isolated(argv: list[str]) -> list[str]:
-    script = 'ip link set lo up && ip route add 239.0.0.0/8 dev lo && exec "$@"'
-    return ["unshare", "--net", "--map-root-user", "env", f"{NETNS_MARKER}=1", "bash", "-c",
-            script, "bash", sys.executable, str(Path(__file__).resolve()), *argv]
 
 
 def measure(duration_s: float) -> dict[str, object]:
@@ -116,9 +111,10 @@ def figures(result: dict[str, object]) -> list[Figure]:
 
 def run(duration_s: float = DEFAULT_DURATION_S) -> dict[str, object]:
     """The measurement, inside a private network namespace (re-executing there if needed)."""
-    if os.environ.get(NETNS_MARKER):
+    if in_private_network():
         return measure(duration_s)
-    completed = subprocess.run(_isolated(["--json", "--duration", str(duration_s)]),
+    command = [sys.executable, str(Path(__file__).resolve()), "--json", "--duration", str(duration_s)]
+    completed = subprocess.run(private_network_command(command),
                                capture_output=True, text=True, check=False)
     lines = [line for line in completed.stdout.splitlines() if line.startswith("{")]
     if completed.returncode != 0 or not lines:
