@@ -42,6 +42,8 @@ from robot.model.robot_frames import mid_feet_z_up
 FloatArray = npt.NDArray[np.float64]
 
 HAND_GROUPS = ("left_hand", "right_gripper")
+SHUT_MARGIN_M = 1e-4
+"""A gripper slide target this close to its closed end counts as commanded shut [m]."""
 SOLE_FRAMES = {side: f"{side.lower()}_sole" for side in SIDES}
 JOINT_WEIGHT_GROUPS = {
     "left_arm": "arm_joint_weight",
@@ -361,10 +363,17 @@ class WholeBodyController:
         )
         limits = self._hand_effort
         if targets.gripper_force_limit_n < math.inf:
+            force_limit_n = targets.gripper_force_limit_n
             limits = limits.copy()
-            limits[self._gripper_among_hands] = np.minimum(
-                limits[self._gripper_among_hands], targets.gripper_force_limit_n
+            gripper = self._gripper_among_hands
+            limits[gripper] = np.minimum(limits[gripper], force_limit_n)
+            # Commanded shut, the slides press at the force limit: a thin object (a 24 mm lever)
+            # stops them within millimetres of shut, where the PD alone squeezes only a few
+            # newtons and the object slips out.
+            shut = gripper & (
+                targets.joint_positions[joints] <= self._position_lower[joints] + SHUT_MARGIN_M
             )
+            torques[shut] = -force_limit_n
         np.minimum(torques, limits, out=torques)
         np.maximum(torques, -limits, out=torques)
         return torques

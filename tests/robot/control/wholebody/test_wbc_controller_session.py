@@ -253,6 +253,18 @@ def test_hand_and_gripper_reach_their_targets_within_the_force_limit(loop: Loop)
     assert abs(torques["right_gripper_left_finger"]) <= 20.0
 
 
+def test_a_gripper_commanded_shut_presses_at_its_force_limit(loop: Loop) -> None:
+    # what it holds (a 24 mm lever) stops the slides millimetres short of shut: the grip must not
+    # depend on how far short, so shut means pressing at the limit
+    loop.advance(0.1)
+    gripper = gripper_command_t()
+    gripper.command_id, gripper.side, gripper.aperture, gripper.force_limit = 24, 1, 0.0, 30.0
+    assert loop.session.command(channels.CONTROLLER_GRIPPER_COMMAND, gripper).accepted
+    loop.advance(1.5)
+    torques = dict(zip(loop.output.joint_command.joint_names, loop.output.joint_command.torque))
+    assert torques["right_gripper_left_finger"] == pytest.approx(-30.0)  # the driven slide
+
+
 def test_leaving_walking_mode_drops_the_walk_so_walking_again_starts_standing(
     loop: Loop,
 ) -> None:
