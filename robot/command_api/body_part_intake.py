@@ -117,13 +117,8 @@ class BodyPartIntake:
         self.pelvis_queue: TrajectoryQueue[pin.SE3] = TrajectoryQueue()
         self.pelvis_offset = pin.SE3.Identity()
         self.lifted: _LiftedFoot | None = None
-        self.gripper_force_limit_n = float(
-            description.effort_limits[
-                list(description.actuator_joint_names).index(
-                    description.joint_group("right_gripper")[0]
-                )
-            ]
-        )
+        # none until a gripper command sets one: the motor's own effort limit bounds the slides
+        self.gripper_force_limit_n = math.inf
         self.now_s = 0.0
         self.joints = self.hold.copy()
         self.poses: dict[str, pin.SE3] = {}
