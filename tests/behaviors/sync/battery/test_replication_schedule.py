@@ -146,10 +146,10 @@ def test_battery_catches_a_merge_that_drops_text_written_elsewhere(monkeypatch) 
     result = ReplicationSchedule(1, BatterySettings(ticks=60)).run()
 
     assert not result.converged and result.lost_edits > 0
-    # which disagreement shows first depends on the tree's content (door/RightPullDoor.json);
-    # the dropped text is what must be named
+    # which writes are lost depends on the tree's content (door/RightPullDoor.json): any text
+    # field (name, notes, executeAfterAction); what must be named is that the lost values are text
     lost = [problem for problem in result.problems if problem.startswith("write lost")]
-    assert lost and all("field='name'" in p or "field='notes'" in p for p in lost)
+    assert lost and all(", value='" in p for p in lost)
 
 
 def test_battery_catches_an_operator_cut_off_for_good(monkeypatch) -> None:
