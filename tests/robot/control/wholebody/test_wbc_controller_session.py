@@ -265,6 +265,14 @@ def test_a_gripper_commanded_shut_presses_at_its_force_limit(loop: Loop) -> None
     assert torques["right_gripper_left_finger"] == pytest.approx(-30.0)  # the driven slide
 
 
+def test_a_gripper_never_commanded_rests_shut_without_squeezing(loop: Loop) -> None:
+    loop.advance(0.5)
+    torques = dict(zip(loop.output.joint_command.joint_names, loop.output.joint_command.torque))
+    joints = dict(zip(loop.state.joint_names, loop.state.position))
+    assert abs(torques["right_gripper_left_finger"]) < 1.0
+    assert joints["right_gripper_left_finger"] == pytest.approx(0.0, abs=1e-3)
+
+
 def test_leaving_walking_mode_drops_the_walk_so_walking_again_starts_standing(
     loop: Loop,
 ) -> None:
