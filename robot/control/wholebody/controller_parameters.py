@@ -71,8 +71,8 @@ class ControllerParameters:
             at its position limits within this time [s].
         hand_kp_nm_per_rad: position gain of the finger and gripper motors (PD in the drive).
         hand_kd_nm_s_per_rad: their velocity gain.
-        gripper_kp_n_per_m: position gain of the gripper's finger slides: stiff, so that a
-            gripper closed on an object squeezes it at the commanded force limit.
+        gripper_kp_n_per_m: position gain of the gripper's finger slides (commanded shut, they
+            press at the commanded force limit instead).
         gripper_kd_n_s_per_m: their velocity gain.
     """
 

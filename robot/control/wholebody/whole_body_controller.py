@@ -240,7 +240,6 @@ class WholeBodyController:
                 side: sole_wrench_basis(self.model.corners_in_sole[side], p.friction_coefficient)
                 for side in SIDES
             },
-            # the gripper is stiff so that, closed on an object, it squeezes at its force limit
             hand_kp=np.where(self._gripper_among_hands, p.gripper_kp_n_per_m, p.hand_kp_nm_per_rad),
             hand_kd=np.where(
                 self._gripper_among_hands, p.gripper_kd_n_s_per_m, p.hand_kd_nm_s_per_rad
