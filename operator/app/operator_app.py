@@ -108,6 +108,10 @@ class OperatorApp:
         self.panels: list[Panel] = []
         self.frames = 0
         self.frame_times_s: list[float] = []
+        self.started_s = monotonic()
+        self.first_frame_after_s: float | None = None
+        self.robot_heard_after_s: float | None = None
+        self.mirrored_after_s: float | None = None
         self._built = False
         self._last_layout_save_s = monotonic()
         self._select_path: str | None = None
@@ -213,6 +217,12 @@ class OperatorApp:
         dpg.run_callbacks(dpg.get_callback_queue())
         self.frames += 1
         self.frame_times_s.append(time.perf_counter() - start_s)
+        if self.first_frame_after_s is None:
+            self.first_frame_after_s = self.monotonic() - self.started_s
+        if self.robot_heard_after_s is None and self.client.robot_snapshot is not None:
+            self.robot_heard_after_s = self.monotonic() - self.started_s
+        if self.mirrored_after_s is None and self.client.synced():
+            self.mirrored_after_s = self.monotonic() - self.started_s
         del self.frame_times_s[:-1000]
         if self.ui.view.reset_layout_requested:
             self.ui.view.reset_layout_requested = False
@@ -272,6 +282,14 @@ class OperatorApp:
             "frame_time_ms": {
                 "median": 1e3 * times[len(times) // 2] if times else None,
                 "p99": 1e3 * times[int(len(times) * 0.99)] if times else None,
+            },
+            # seconds from the app's start to its first frame, to the first frame after a robot
+            # message came, and to the first one drawn with the robot's whole tree and status
+            # mirrored (None: not yet)
+            "startup": {
+                "first_frame_after_s": self.first_frame_after_s,
+                "robot_heard_after_s": self.robot_heard_after_s,
+                "mirrored_after_s": self.mirrored_after_s,
             },
             "panels": {
                 panel.title: {
