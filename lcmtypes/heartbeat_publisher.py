@@ -47,7 +47,12 @@ class HeartbeatPublisher:
         return self._error
 
     def iteration(self, local_now_s: float, utime: int) -> None:
-        """Count one loop iteration; publish when the period is over."""
+        """Count one loop iteration; publish when the period is over.
+
+        ``utime`` is the process's clock [us]. An operator's estimate of robot time can read a
+        little below 0 just as the robot's clock starts; that is sent as 0, since receivers
+        refuse a heartbeat from before time 0.
+        """
         self._iterations += 1
         if self._period_start_s is None:
             self._period_start_s = local_now_s
@@ -56,7 +61,7 @@ class HeartbeatPublisher:
         if elapsed_s < PERIOD_S:
             return
         message = heartbeat_t()
-        message.utime = utime
+        message.utime = max(0, utime)
         message.process_name = self.process_name
         message.hostname = socket.gethostname()
         message.pid = os.getpid()

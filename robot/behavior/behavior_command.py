@@ -13,7 +13,7 @@ from behaviors.cli.outline import outline
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
-from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path, load_key
+from behaviors.link.operator_key import KEY_VARIABLE, OperatorKeyError, default_key_path
 from lcmtypes.connection import LcmUnavailableError, lcm_url, open_lcm, operator_link_url
 from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.behavior_host import BehaviorHost
@@ -69,23 +69,16 @@ def main(argv: list[str] | None = None) -> int:
     if args.dry_run:
         print("\n".join(outline(loaded.root, details=False)))
         return 0
-    bridge_key = None
-    if not args.no_operator_link:
-        try:
-            bridge_key = load_key(args.operator_key or default_key_path())
-        except OperatorKeyError as error:
-            print(f"behavior: {error} (or run with --no-operator-link)", file=sys.stderr)
-            return 2
     try:
         edge = GuardedEdge(open_lcm())
-        link_lc = None if args.no_operator_link else open_lcm(operator_link_url())
+        bridge = None if args.no_operator_link else OperatorBridge.open(edge, args.operator_key)
+    except OperatorKeyError as error:
+        print(f"behavior: {error} (or run with --no-operator-link)", file=sys.stderr)
+        return 2
     except LcmUnavailableError as error:
         print(f"behavior: {error}", file=sys.stderr)
         return 1
-    bridge = None
-    if link_lc is not None:
-        assert bridge_key is not None
-        bridge = OperatorBridge.on_link(edge, link_lc, bridge_key)
+    if bridge is not None:
         print(
             f"behavior: robot network {lcm_url()}; operator link {operator_link_url()} "
             f"(key {bridge.verifier.key_id})",

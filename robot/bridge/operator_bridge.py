@@ -6,12 +6,15 @@ import hashlib
 import time
 from collections import OrderedDict, deque
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import lcmtypes
+from behaviors.link.operator_key import default_key_path, load_key
 from behaviors.link.sender_limits import SenderLimits
 from behaviors.link.signature_verifier import SignatureVerifier
 from lcmtypes import channels, link_refusal_t, operator_link_status_t
+from lcmtypes.connection import open_lcm, operator_link_url
 from lcmtypes.guarded_edge import GuardedEdge
 from lcmtypes.message_checks import MessageRefused
 from robot.bridge.point_cloud_thinning import MAX_FORWARDED_POINTS, thin_point_cloud
@@ -101,6 +104,18 @@ class OperatorBridge:
         """
         link = GuardedEdge(link_lc, rejections=internal.rejections, label="link/")
         return cls(internal, link, SignatureVerifier(key))
+
+    @classmethod
+    def open(cls, internal: GuardedEdge, key_path: Path | None = None) -> OperatorBridge:
+        """The bridge on this environment's operator link (``operator_link_url``), verifying
+        with the key in ``key_path`` (default: the per-user key file).
+
+        Raises:
+            OperatorKeyError: no usable key there (``bin/operator-key new``).
+            LcmUnavailableError: the link's URL does not open.
+        """
+        key = load_key(key_path or default_key_path())
+        return cls.on_link(internal, open_lcm(operator_link_url()), key)
 
     # -- forwarding ----------------------------------------------------------------------------
 

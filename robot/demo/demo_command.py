@@ -8,8 +8,12 @@ runs inside a private network namespace, so its loopback multicast stays in this
 With ``--tree`` it runs those behaviors instead. The robot is then the dynamic stack (MuJoCo
 sim, state estimator, whole-body controller) in one process and in lockstep, or with
 ``--kinematic`` the kinematic robot; every line says which.
-With ``--ui`` the operator app (``bin/operator``) is attached: the robot gets the operator link
-bridge, as ``bin/behavior`` has it, and runs in real time; the first behavior waits (a few
+With ``--ui`` the operator app (``bin/operator``) is attached on the operator link. For the door
+traversal the app starts first and mirrors the stack's behavior process (bridged to the link as
+``bin/behavior`` always is) for the whole run, which stays in lockstep; at the end it stays on
+the standing robot until its window is closed, or, on a virtual display or with
+``--ui-snapshot``, writes its snapshot while the stack still runs. For ``--tree`` behaviors the
+robot gets the operator link bridge and runs in real time; the first behavior waits (a few
 seconds at most) for the app to connect, and the behaviors then run one after another on that
 one robot, each loaded as an operator would load it (so each starts where the last one left the
 robot, unlike without ``--ui``).
@@ -21,6 +25,7 @@ import argparse
 import os
 import signal
 import sys
+import time
 from pathlib import Path
 
 from behaviors.cli import library_demo
@@ -127,11 +132,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.ui_snapshot is not None and not args.ui:
         parser.error("--ui-snapshot is for --ui")
     door = args.tree is None and not args.explain
-    if door and (args.ui or args.kinematic):
+    if door and args.kinematic:
         parser.error(
-            f"{'--ui' if args.ui else '--kinematic'} is for the --tree behaviors: the door "
-            "traversal needs the dynamic stack, and attaching the operator app to it is not "
-            "built yet"
+            "--kinematic is for the --tree behaviors: the door traversal needs the dynamic "
+            "stack (contact with the door, perception from the sim's camera)"
         )
     try:
         variant = parse_variant(args.door) if args.door else variant_for_seed(args.seed)
@@ -180,22 +184,90 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run_door_demo(args: argparse.Namespace, variant: tuple[str, str], invalid: list[str]) -> int:
-    """The door traversal: the variant, each event as it comes, and what it came to."""
+    """The door traversal: the variant, each event as it comes, and what it came to; with
+    ``--ui``, the operator app attached to the stack's operator link for the whole run."""
     hinge, opening = variant
     picked = "--door" if args.door else "drawn from --seed"
     print(f"\n== door/DoorTraversal.json through a {hinge} {opening} door ({picked})", flush=True)
     echo = (lambda line: None) if args.quiet else (lambda line: print(line, flush=True))
+    app = None
+    if args.ui:
+        try:
+            app = OperatorAttachment(operator_link().url, args.ui_snapshot)
+        except (OperatorKeyError, LcmUnavailableError) as error:
+            print(f"demo: --ui needs the operator link: {error}", file=sys.stderr)
+            return 2
+    status = 1
     try:
+        if app is not None:
+            start_app(app)
         result = run_door(
-            hinge, opening, args.seed, detector=args.detector, limit_s=args.limit, echo=echo
+            hinge,
+            opening,
+            args.seed,
+            detector=args.detector,
+            limit_s=args.limit,
+            echo=echo,
+            on_end=lambda: end_with_app(app),
         )
+        if args.quiet:
+            verdict = "through the door" if result.success else "NOT through the door"
+            print(f"   {verdict} after {result.robot_time_s:.1f} s of robot time")
+        status = 0 if result.success and not invalid else 1
     except ScenarioError as error:
         print(f"demo: {error}", file=sys.stderr)
-        return 1
-    if args.quiet:
-        verdict = "through the door" if result.success else "NOT through the door"
-        print(f"   {verdict} after {result.robot_time_s:.1f} s of robot time")
-    return 0 if result.success and not invalid else 1
+    except (NoVirtualDisplayError, OperatorAttachmentError) as error:
+        print(f"demo: --ui: {error}", file=sys.stderr)
+    except KeyboardInterrupt:
+        status = 130
+    finally:
+        if app is not None:
+            status = snapshot_status(args, app.stop(), status)
+    return status
+
+
+def operator_link() -> OperatorLink:
+    """The operator link of this environment with this user's key, checked to open.
+
+    Raises:
+        OperatorKeyError: no usable key file (``bin/operator-key``).
+        LcmUnavailableError: the link's URL does not open.
+    """
+    link = OperatorLink(operator_link_url(), load_key(default_key_path()))
+    open_lcm(link.url)
+    return link
+
+
+def start_app(app: OperatorAttachment) -> None:
+    """Start the app and wait until it runs (its first heartbeat), saying so."""
+    where = app.start()
+    print(f"operator app: started on {where}; waiting for its heartbeat", flush=True)
+    app.wait_running(APP_START_TIMEOUT_S)
+    assert app.process is not None
+    print(f"operator app: running (pid {app.process.pid}) on {app.link_url}", flush=True)
+
+
+def end_with_app(app: OperatorAttachment | None) -> None:
+    """At the end of the door traversal, while the stack still runs: on a screen someone sees,
+    wait for the app's window to close; else stop the app (it writes its snapshot now)."""
+    if app is None:
+        return
+    if app.snapshot is None and app.virtual_display is None:
+        print("\nthe operator app stays on the robot: close its window (or Ctrl-C) to end")
+        while app.running():
+            time.sleep(0.2)
+    app.stop()
+
+
+def snapshot_status(args: argparse.Namespace, written: bool, status: int) -> int:
+    """Say where the app's snapshot is (``--ui-snapshot``); a missing one fails the run."""
+    if args.ui_snapshot is None:
+        return status
+    if written:
+        print(f"operator app: snapshot in {args.ui_snapshot}")
+        return status
+    print(f"demo: the operator app wrote no snapshot in {args.ui_snapshot}")
+    return status or 1
 
 
 def run_with_app(
@@ -206,18 +278,14 @@ def run_with_app(
 ) -> int:
     """``--ui``: start the operator app, run the behaviors bridged to it, stop it."""
     try:
-        link = OperatorLink(operator_link_url(), load_key(default_key_path()))
-        open_lcm(link.url)
+        link = operator_link()
     except (OperatorKeyError, LcmUnavailableError) as error:
         print(f"demo: --ui needs the operator link: {error}", file=sys.stderr)
         return 2
     app = OperatorAttachment(link.url, args.ui_snapshot)
     last: list[RobotSession] = []
     try:
-        where = app.start()
-        print(f"operator app: started on {where}; waiting for its heartbeat", flush=True)
-        app.wait_running(APP_START_TIMEOUT_S)
-        print(f"operator app: running (pid {app.process.pid}) on {link.url}", flush=True)
+        start_app(app)
 
         def attached(root: NodeDefinition) -> RobotSession:
             # one robot for every behavior, so that the app stays with it: a new robot each
@@ -252,13 +320,7 @@ def run_with_app(
         status = 130
     finally:
         snapshot_written = app.stop(*([last[0].step] if last else []))
-    if args.ui_snapshot is not None:
-        if snapshot_written:
-            print(f"operator app: snapshot in {args.ui_snapshot}")
-        else:
-            print(f"demo: the operator app wrote no snapshot in {args.ui_snapshot}")
-            status = status or 1
-    return status
+    return snapshot_status(args, snapshot_written, status)
 
 
 def run_trees(

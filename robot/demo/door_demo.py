@@ -109,8 +109,10 @@ def run_door(
     detector: str = DEFAULT_DETECTOR,
     limit_s: float | None = None,
     echo: Callable[[str], None] = print,
+    on_end: Callable[[], None] = lambda: None,
 ) -> ScenarioResult:
-    """Runs one traversal, printing the door, each event as it comes, and the summary."""
+    """Runs one traversal, printing the door, each event as it comes, and the summary;
+    ``on_end`` runs when the traversal is judged, while the stack still runs."""
     overrides: dict[str, str | float] = {"hinge": hinge, "opening": opening, "detector": detector}
     if limit_s is not None:
         overrides["duration_s"] = limit_s
@@ -127,7 +129,9 @@ def run_door(
         if line is not None:
             echo(line)
 
-    runner = DoorScenarioRunner(DOOR_SCENARIO, params, strings, seed=seed, on_event=on_event)
+    runner = DoorScenarioRunner(
+        DOOR_SCENARIO, params, strings, seed=seed, on_event=on_event, on_end=on_end
+    )
     result = runner.run()
     for line in summary_lines(result, f"{hinge}_{opening}"):
         echo(line)

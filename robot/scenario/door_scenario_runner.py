@@ -71,6 +71,8 @@ class DoorScenarioRunner(ScenarioRunner):
         seed: the seed of the door's draws.
         on_event: called with each event of the behavior (a leaf started, succeeded or failed,
             a node's log message, the end) as the run goes, within half a second of wall time.
+        on_end: called once the run is judged, before its processes are stopped (e.g. an
+            operator app's last snapshot, taken while the robot is still there).
     """
 
     def __init__(
@@ -81,9 +83,11 @@ class DoorScenarioRunner(ScenarioRunner):
         *,
         seed: int = 0,
         on_event: Callable[[dict[str, Any]], None] | None = None,
+        on_end: Callable[[], None] = lambda: None,
     ) -> None:
         super().__init__(definition, params, seed=seed)
         self.on_event = on_event
+        self.on_end = on_end
         self.events: list[dict[str, Any]] = []
         self._events_read = 0
         self.strings = dict(strings)
@@ -279,3 +283,4 @@ class DoorScenarioRunner(ScenarioRunner):
             if ended_at_s is not None and judge.robot_time_s - ended_at_s > STOPPED_GRACE_S:
                 break
             progress = self._check_progress(progress)
+        self.on_end()

@@ -2,7 +2,9 @@
 
 The door scenario starts this instead of ``bin/behavior`` when ``detector=ground_truth_scene``:
 the same behavior host, plus ``GroundTruthDoorScene`` fed from GROUND_TRUTH, so manipulation can
-be developed before perception fills the scene. Never used outside that scenario option.
+be developed before perception fills the scene. Never used outside that scenario option. Like
+``bin/behavior`` it bridges the operator link, with the per-user key, so that an operator app
+(``bin/demo --ui``) can watch; without a key it runs unbridged and says so.
 """
 
 from __future__ import annotations
@@ -17,9 +19,12 @@ from pathlib import Path
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
+from behaviors.link.operator_key import OperatorKeyError
 from lcmtypes import channels, ground_truth_t
 from lcmtypes.connection import LcmUnavailableError, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.behavior_host import BehaviorHost
+from robot.bridge.operator_bridge import OperatorBridge
 from robot.scenario.door_scenario import BRANCHES
 from robot.scenario.ground_truth_door_scene import GroundTruthDoorScene
 
@@ -56,6 +61,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         loaded = BehaviorFileLoader(BehaviorLibrary()).load(args.tree)
         lc = open_lcm()
+        edge = GuardedEdge(lc)
+        bridge: OperatorBridge | None = OperatorBridge.open(edge)
+    except OperatorKeyError as error:
+        LOG.info("no operator link: %s", error)
+        bridge = None
     except (BehaviorFileError, LcmUnavailableError) as error:
         print(f"ground-truth-behavior: {error}", file=sys.stderr)
         return 1
@@ -64,7 +74,11 @@ def main(argv: list[str] | None = None) -> int:
     with contextlib.ExitStack() as stack:
         events = stack.enter_context(args.events.open("w")) if args.events else None
         host = BehaviorHost(
-            lc, loaded.root, event_log=events, automatic_after_s=args.automatic_after
+            edge,
+            loaded.root,
+            bridge=bridge,
+            event_log=events,
+            automatic_after_s=args.automatic_after,
         )
 
         def on_truth(_: str, data: bytes) -> None:

@@ -164,6 +164,21 @@ def test_heartbeat_reports_the_edges_counts(lc: lcm.LCM) -> None:
     assert beats[-1].last_error.startswith("dropped ROBOT_STATE (unknown-fingerprint)")
 
 
+def test_a_heartbeat_from_a_clock_just_below_zero_goes_out_as_zero_and_is_taken(
+    lc: lcm.LCM,
+) -> None:
+    # an operator's estimate of robot time reads a little below 0 as the robot's clock starts
+    listener = GuardedEdge(lc)
+    beats: list[Any] = []
+    listener.subscribe(channels.HEARTBEAT, lambda _c, message: beats.append(message))
+    heartbeat = HeartbeatPublisher(GuardedEdge(lc), "operator", expected_rate_hz=1.0)
+    heartbeat.iteration(0.0, -555_699)
+    heartbeat.iteration(1.0, -555_699)
+    _handle_all(lc)
+    assert [beat.utime for beat in beats] == [0]
+    assert listener.rejections.total == 0
+
+
 def test_utime_order_with_a_max_step_refuses_a_jump_ahead_and_follows_a_run_of_them() -> None:
     order = UtimeOrder(restart_after=3, max_step_us=1_000_000)
     passed, refused = [], []

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -101,7 +103,6 @@ def test_the_summary_says_whether_the_branch_was_the_doors_type() -> None:
     [
         (["--door", "UP,PUSH"], "--door 'UP,PUSH' names no door"),
         (["--kinematic"], "--kinematic is for the --tree behaviors"),
-        (["--ui"], "--ui is for the --tree behaviors"),
     ],
 )
 def test_the_door_demo_refuses_what_it_cannot_run(
@@ -114,9 +115,13 @@ def test_the_door_demo_refuses_what_it_cannot_run(
 
 
 @pytest.mark.slow
-def test_the_door_demo_runs_the_stack_and_tells_each_event_as_it_comes() -> None:
+def test_the_door_demo_runs_the_stack_with_the_app_attached_and_tells_each_event(
+    tmp_path: Path,
+) -> None:
     # a few seconds of robot time: the stack starts, the traversal perceives the door and the
-    # approach begins; the run ends at --limit, short of the door, and says so
+    # approach begins; the run ends at --limit, short of the door, and says so; the operator
+    # app (on a virtual display) mirrors the stack's tree all along and writes its snapshot
+    # while the stack still runs
     result = subprocess.run(
         [
             sys.executable,
@@ -130,8 +135,12 @@ def test_the_door_demo_runs_the_stack_and_tells_each_event_as_it_comes() -> None
             "ground_truth_scene",
             "--limit",
             "4",
+            "--ui",
+            "--ui-snapshot",
+            str(tmp_path / "app"),
         ],
         cwd=REPO,
+        env={key: value for key, value in os.environ.items() if key != "DISPLAY"},
         capture_output=True,
         text=True,
         timeout=600,
@@ -146,3 +155,10 @@ def test_the_door_demo_runs_the_stack_and_tells_each_event_as_it_comes() -> None
     )
     assert "started   /Approach door/Head up" in out
     assert "NOT through the door after 4.0 s of robot time" in out
+    assert "operator app: running (pid" in out
+    state = json.loads((tmp_path / "app" / "state.json").read_text())
+    assert state["connection"]["robot_id"] != 0, state["connection"]
+    rows = {row["path"]: row for row in state["BehaviorTreePanel"]["rows"]}
+    assert rows["/"]["type"] == "DoorTraversalDefinition"
+    assert rows["/Approach door/Head up"]["status"] == "succeeded"
+    assert "DoorFrame" in state["ScenePanel"]["objects"], state["ScenePanel"]
