@@ -16,6 +16,7 @@ from operator_ui.twin.twin_renderer import TwinRenderer
 
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.base.node_state import NodeState
+from behaviors.tree.behavior_tree import BehaviorTree
 from lcmtypes import channels
 from robot.model.robot_description import load_robot_description
 
@@ -54,8 +55,9 @@ class TwinPanel(Panel):
     a hand goal's frame, a door object's frames) are drawn as axes, and one that does not
     resolve is said under the image; the latest ``POINT_CLOUD`` is drawn as small cubes, at
     most ``MAX_DRAWN_POINTS``. What cannot be drawn (a frame that does not resolve, a cloud in
-    another frame than World) is said under the image. The overlays are the live tree's, also
-    while the timeline shows a log.
+    another frame than World) is said under the image. While the timeline shows a log, the
+    robot, cloud, scene objects and leaves' overlays are the log's at its time (its tree's
+    executing leaves, and the selected node if the log's tree has it).
     """
 
     tag = window_tags.TWIN
@@ -111,7 +113,9 @@ class TwinPanel(Panel):
         if message is not None and message.utime != self._utime:
             self._utime = message.utime
             self._pose = robot_pose(message)
-        scene_objects = self.ui.client.scene.objects
+        # a log shown on the timeline: its tree's leaves and its scene, not the live ones
+        replay = self.ui.replay
+        scene_objects = self.ui.client.scene.objects if replay is None else replay.scene_objects
         self.live.update(message, scene_objects)
         frames = self.live.frames
         markers = [
@@ -121,10 +125,14 @@ class TwinPanel(Panel):
             for name in sorted(scene_objects)
             if frames.has(name)
         ]
-        overlays = leaf_overlays(self._leaves(), frames)
+        tree = self.ui.client.replica.tree if replay is None else replay.replica.tree
+        selected = self.ui.selected()
+        if replay is not None:  # the same node in the log's tree, if it has it
+            in_log = tree is not None and selected is not None and selected.id in tree
+            selected = tree.node(selected.id) if in_log else None  # type: ignore[union-attr]
+        overlays = leaf_overlays(self._leaves(tree, selected), frames)
         for overlay in overlays:
             markers.extend(overlay.markers)
-        selected = self.ui.selected()
         self._selected_frames = [] if selected is None else node_frames(selected, frames)
         markers.extend(reference_markers(self._selected_frames))
         self._frames_line = (
@@ -160,12 +168,11 @@ class TwinPanel(Panel):
         lines = [*self._notes, self._frames_line, *self._problems, cloud]
         dpg.set_value("twin-overlays", "\n".join(line for line in lines if line))
 
-    def _leaves(self) -> list[NodeState]:
+    @staticmethod
+    def _leaves(tree: BehaviorTree | None, selected: NodeState | None) -> list[NodeState]:
         """The selected leaf, then every executing one."""
-        tree = self.ui.client.replica.tree
         if tree is None:
             return []
-        selected = self.ui.selected()
         leaves = [selected] if selected is not None and selected.definition.is_leaf else []
         leaves += [
             leaf

@@ -8,7 +8,11 @@ from typing import Any
 
 from operator_ui.app.message_inbox import HISTORY_CHANNELS, HISTORY_S
 from operator_ui.timeline.log_index import ChannelIndex
+from operator_ui.timeline.log_scene import MOST_MESSAGES_BACK, is_robot_scene, scene_at
 
+from behaviors.fields.replica_role import ReplicaRole
+from behaviors.scene.scene_object import SceneObject
+from behaviors.sync.tree_replica import TreeReplica
 from lcmtypes import channels
 
 HISTORY_POINTS = 300
@@ -25,6 +29,9 @@ class LogMessages:
     channel at or before then, the histories and heartbeats of the window before it, and the
     plots panel's sampled rows; times are the log's [s from its first event].
 
+    It also answers what the twin draws from the replicas while a log is shown: the robot's
+    tree (``replica``) and scene (``scene_objects``) at the time shown.
+
     Each answer reads only the messages it needs, through the log index's file offsets, the
     first time it is asked for (a panel that is closed costs nothing), and is kept.
 
@@ -32,6 +39,8 @@ class LogMessages:
         index: where each channel's messages are (``LogIndex.channels``).
         read: decodes the message of a channel at a file offset.
         time_s: the time shown [s].
+        tree_at: the robot's tree replica at the time shown (``Timeline.tree_at``); None: an
+            operator replica with no tree.
     """
 
     def __init__(
@@ -39,10 +48,13 @@ class LogMessages:
         index: dict[str, ChannelIndex],
         read: Callable[[str, int], Any],
         time_s: float,
+        tree_at: Callable[[], TreeReplica] | None = None,
     ) -> None:
         self.time_s = time_s
         self._index = index
         self._read = read
+        self._tree_at = tree_at or (lambda: TreeReplica(ReplicaRole.OPERATOR))
+        self._scene: dict[str, SceneObject] | None = None
         self._latest: dict[str, tuple[Any, float] | None] = {}
         self._history: dict[str, list[tuple[float, Any]]] | None = None
         self._heartbeats: dict[str, tuple[Any, float]] | None = None
@@ -57,6 +69,19 @@ class LogMessages:
         """The newest message of ``channel`` at or before the time shown, or None."""
         found = self._newest(channel)
         return None if found is None else found[0]
+
+    @property
+    def replica(self) -> TreeReplica:
+        """The robot's tree as the log had it at the time shown (read it, do not keep it)."""
+        return self._tree_at()
+
+    @property
+    def scene_objects(self) -> dict[str, SceneObject]:
+        """The robot's behavior scene as the log had it at the time shown."""
+        if self._scene is None:
+            run = self._newest_back_to(channels.BEHAVIOR_SCENE, is_robot_scene, MOST_MESSAGES_BACK)
+            self._scene = scene_at(run, self.replica)
+        return self._scene
 
     def age_s(self, channel: str) -> float | None:
         """How long before the time shown the newest message of ``channel`` was logged."""
@@ -131,6 +156,21 @@ class LogMessages:
         if self._beat_series is None:
             self._beat_series = self._window(channels.HEARTBEAT, None)
         return self._beat_series
+
+    def _newest_back_to(self, channel: str, stop: Callable[[Any], bool], most: int) -> list[Any]:
+        """The messages of ``channel`` at or before the time shown, oldest first, from the
+        newest one for which ``stop`` holds (or from ``most`` back) on."""
+        index = self._index.get(channel)
+        if index is None:
+            return []
+        last = bisect.bisect_right(index.times_s, self.time_s)
+        run = []
+        for position in range(last - 1, max(-1, last - 1 - most), -1):
+            message = self._read(channel, index.offsets[position])
+            run.append(message)
+            if stop(message):
+                break
+        return run[::-1]
 
     def _window(self, channel: str, most: int | None) -> list[tuple[float, Any]]:
         """(time, message) of ``channel`` over the window, thinned evenly to ``most``."""

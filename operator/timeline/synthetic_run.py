@@ -14,7 +14,9 @@ from behaviors.fields.replica_role import ReplicaRole
 from behaviors.io import BehaviorFileLoader
 from behaviors.nodes.base.action_node_state import ActionNodeState
 from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
+from behaviors.sync import scene_message_codec
 from behaviors.sync import tree_message_codec as codec
+from behaviors.sync.scene_replica import SceneReplica
 from behaviors.sync.tree_replica import TreeReplica
 from lcmtypes import (
     camera_image_t,
@@ -33,6 +35,9 @@ LEAF_TICKS = 45
 HEARTBEAT_TICKS = 15
 """Each process beats twice a second, as ``HeartbeatPublisher`` does."""
 PROCESSES = (("behavior", 30.0), ("controller", 500.0))
+SCENE_OBJECT = "DoorPanel"
+SCENE_FROM_S = 2.0
+"""The robot's scene holds SCENE_OBJECT from then on, at x = 1 + 0.1 per second of the run."""
 
 
 def write_synthetic_run(
@@ -46,12 +51,14 @@ def write_synthetic_run(
     one CONTROLLER_STATUS (its QP time is ``1 + tick % 10`` hundred microseconds); operator
     publications for three ticks after each edit and once a second; one 32x24 CAMERA_COLOR per
     second (every byte ``tick % 256``) with a DETECTIONS of one door panel box at x = the
-    second; a HEARTBEAT of the behavior and the controller twice a second. The operator edits
-    every ``edit_every_s``: a field, a move, an insert or a delete, in turn."""
+    second; a HEARTBEAT of the behavior and the controller twice a second; per tick the robot's
+    BEHAVIOR_SCENE, empty before ``SCENE_FROM_S`` and then holding ``SCENE_OBJECT``. The
+    operator edits every ``edit_every_s``: a field, a move, an insert or a delete, in turn."""
     rng = random.Random(seed)
     robot = TreeReplica(ReplicaRole.ROBOT, 0x5EED, now_s=0.0)
     robot.replace_root(BehaviorFileLoader().load(tree).root)
     operator = TreeReplica(ReplicaRole.OPERATOR, 0x0BE, now_s=0.0)
+    scene = SceneReplica(robot)
     log = lcm.EventLog(str(path), "w", overwrite=True)
     state = robot_state_estimate_t()
     state.pelvis_pose.orientation.w = 1.0
@@ -84,6 +91,13 @@ def write_synthetic_run(
             operator_data = codec.encode(operator.publish(utime))
             log.write_event(utime + 100, channels.BEHAVIOR_TREE, operator_data)
             robot.receive(codec.decode(operator_data))
+        if now_s >= SCENE_FROM_S:
+            x = 1.0 + 0.1 * now_s
+            pose = {"x": x, "y": 0.0, "z": 1.0, "yawInDegrees": 0.0, "pitchInDegrees": 0.0,
+                    "rollInDegrees": 0.0}
+            scene.put(SCENE_OBJECT, pose=pose, is_established=True)
+        scene_data = scene_message_codec.encode(scene.publish(utime))
+        log.write_event(utime + 50, channels.BEHAVIOR_SCENE, scene_data)
         state.utime = utime
         state.pelvis_pose.position.x = 0.01 * now_s
         log.write_event(utime + 200, channels.ROBOT_STATE, state.encode())

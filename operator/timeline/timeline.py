@@ -57,8 +57,10 @@ class Timeline:
         count = self.index.publications_until(time_s)
         keyframe = self.index.keyframe_before(count - 1)
         previous = self._previous
-        if previous is not None and previous[0] <= count and (
-            keyframe is None or keyframe.publication < previous[0]
+        if (
+            previous is not None
+            and previous[0] <= count
+            and (keyframe is None or keyframe.publication < previous[0])
         ):
             start, replica = previous
         elif keyframe is None:
@@ -77,7 +79,7 @@ class Timeline:
 
     def messages_at(self, time_s: float) -> LogMessages:
         """The log's messages at ``time_s``, read as they are asked for."""
-        return LogMessages(self.index.channels, self._read, time_s)
+        return LogMessages(self.index.channels, self._read, time_s, lambda: self.tree_at(time_s))
 
     def step(
         self, time_s: float, forward: bool, kinds: frozenset[EventKind] = frozenset(EventKind)

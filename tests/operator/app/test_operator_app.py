@@ -524,6 +524,10 @@ def timeline_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert plots["qp/QP solve"] == 138  # every controller status of the log up to 4.6 s
     assert plots["rates/behavior"] >= 20 and plots["sync/received per s"] >= 20
     assert state["TimelinePanel"]["time_s"] == 4.6
+    markers = {marker["label"]: marker for marker in state["TwinPanel"]["markers"]}
+    # the log's scene, not the live one (empty): tick 137's, the last before 4.6 s (each tick's
+    # scene is logged 50 us after the tick)
+    assert markers["DoorPanel"]["position"] == pytest.approx([1.0 + 0.1 * 137 / 30, 0.0, 1.0])
     assert (tmp_path / "log" / SCREENSHOT).stat().st_size > 1000
     for tag in (window_tags.CAMERA, window_tags.TIMELINE):  # the tabs behind, to look at
         dpg.focus_item(tag)
@@ -535,6 +539,8 @@ def timeline_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     run_until(app, lambda: "robot at (0.01, 0.00) m" in app.state()["TwinPanel"]["status"])
     assert app.state()["CameraPanel"]["mean_intensity"] == pytest.approx(30 / 255)
     assert app.state()["PlotsPanel"]["qp/QP solve"] == 33
+    labels = [marker["label"] for marker in app.state()["TwinPanel"]["markers"]]
+    assert "DoorPanel" not in labels  # the log's robot perceived it only at 2 s
 
     dpg.get_item_callback("timeline-live")()
     run_until(app, lambda: "waiting for" in app.state()["TwinPanel"]["status"])
@@ -544,6 +550,7 @@ def timeline_panels(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert state["CameraPanel"]["mean_intensity"] == 0.0
     assert state["CameraPanel"]["detections"] == []
     assert state["PlotsPanel"]["qp/QP solve"] == 0
+    assert "DoorPanel" not in [marker["label"] for marker in state["TwinPanel"]["markers"]]
 
 
 def test_the_twin_draws_footsteps_hand_goals_and_the_point_cloud(

@@ -139,6 +139,17 @@ def test_the_view_has_the_panels_messages_at_that_time(timeline: Timeline) -> No
     assert messages.latest("NO_SUCH_CHANNEL") is None
 
 
+def test_the_view_has_the_robots_scene_and_tree_at_that_time(timeline: Timeline) -> None:
+    messages = timeline.messages_at(10.02)
+    panel = messages.scene_objects["DoorPanel"]  # the robot's newest scene: tick 300
+    assert panel.pose["x"] == pytest.approx(1.0 + 0.1 * 10.0)
+    assert panel.is_established is True
+    assert messages.replica.tree is not None
+    assert messages.replica.tree.root.name == "door/DoorTraversal.json"
+    assert timeline.messages_at(1.9).scene_objects == {}  # before the robot perceived it
+    assert timeline.messages_at(-1.0).scene_objects == {}
+
+
 def test_the_plots_read_the_window_before_that_time_thinned(timeline: Timeline) -> None:
     messages = timeline.messages_at(35.0)
     history = messages.history[channels.CONTROLLER_STATUS]
