@@ -13,6 +13,12 @@ import numpy as np
 import torch
 from torch import nn
 
+from robot.perception.confidence_calibration import (
+    ConfidenceCalibration,
+    InstanceOutcome,
+    calibration_table,
+    instance_outcomes,
+)
 from robot.perception.logit_offsets import class_iou, confusion, fit_logit_offsets
 from robot.perception.segmentation_net import LEARNED_CLASSES, SegmentationNet, network_input
 from robot.perception.training_crops import LEVER_CROP, SCENE_CROP, TrainingCrops, stack_renders
@@ -51,6 +57,13 @@ def intersection_over_union(net: nn.Module, renders: list[TrainingRender]) -> di
     return {name: float(value) for name, value in zip(LEARNED_CLASSES, class_iou(counts))}
 
 
+def _outcomes(net: nn.Module, renders: list[TrainingRender]) -> list[InstanceOutcome]:
+    """The instances the net finds in ``renders``, scored and judged by their labels."""
+    color, depth, labels = stack_renders(renders)
+    probabilities = _logits(net, color, depth).softmax(dim=1).numpy()
+    return instance_outcomes(probabilities, labels.numpy(), LEARNED_CLASSES)
+
+
 def segmentation_loss(
     logits: list[torch.Tensor], targets: list[torch.Tensor], weights: torch.Tensor
 ) -> torch.Tensor:
@@ -76,12 +89,6 @@ def segmentation_loss(
     return cross_entropy + (1.0 - dice).mean()
 
 
-def _spent_s(device: str, cpu_start_s: float, wall_start_s: float) -> float:
-    if device == "cpu":
-        return time.process_time() - cpu_start_s
-    return time.monotonic() - wall_start_s
-
-
 def _format_iou(iou: dict[str, float]) -> str:
     return " ".join(f"{name} {value:.2f}" for name, value in iou.items())
 
@@ -90,27 +97,30 @@ def train_detector(
     seed: int = 12,
     train_images: int = 640,
     held_out_images: int = 160,
-    budget_s: float = 420.0,
+    steps: int = 1500,
     threads: int = 1,
     device: str | None = None,
     model_dir: Path = MODEL_DIR,
     log: Callable[[str], None] = print,
 ) -> dict[str, Any]:
-    """Renders the data set, trains from scratch within ``budget_s``, evaluates, saves.
+    """Renders the data set, trains from scratch for ``steps``, evaluates, calibrates, saves.
 
     The held-out renders use another seed, so no held-out scene is in the training set. Each
     step trains on crops anywhere in the renders and on smaller crops around a lever pixel,
     mirrored at random, with :func:`segmentation_loss`; then per-class logit offsets fitted on
-    every tenth training render (``fit_logit_offsets``) go into the head's bias. The weights go to
-    ``model_dir/door_segmentation_net.pt``, the report (seeds, sizes, times, per-class IoU)
-    beside them as ``.json``.
+    every tenth training render (``fit_logit_offsets``) go into the head's bias. The instance
+    confidence curves (:class:`ConfidenceCalibration`) are fitted on a third set of renders
+    (seed + 2000, as many as held out), and the held-out renders measure both the IoU and how
+    well the confidences track precision. The weights go to
+    ``model_dir/door_segmentation_net.pt``, the report (seeds, sizes, times, per-class IoU, the
+    confidence curves and their table on the held-out renders) beside them as ``.json``. On
+    the CPU with the same seed, threads and torch the weights come out the same.
 
     Args:
         seed: seeds the training renders, the held-out ones (seed + 1000) and the training.
         train_images: training renders.
         held_out_images: held-out renders.
-        budget_s: training time: CPU time of this process on the CPU (all its threads), wall
-            time on CUDA [s].
+        steps: training steps.
         threads: CPU threads for torch.
         device: ``cuda`` or ``cpu``; None picks CUDA when present.
         model_dir: where the weights and the report go.
@@ -119,14 +129,20 @@ def train_detector(
     Returns:
         The report.
     """
+    if steps < 1:
+        raise ValueError(f"train_detector needs at least 1 step; got steps={steps}")
     torch.manual_seed(seed)
     torch.set_num_threads(threads)
     device = device or ("cuda" if torch.cuda.is_available() else "cpu")
     start = time.monotonic()
     data = TrainingCrops(list(training_renders(train_images, seed)))
     held_out = list(training_renders(held_out_images, seed + 1000))
+    calibration_renders = list(training_renders(held_out_images, seed + 2000))
     render_s = time.monotonic() - start
-    log(f"rendered {train_images} training, {held_out_images} held-out images in {render_s:.0f} s")
+    log(
+        f"rendered {train_images} training, {held_out_images} held-out and "
+        f"{held_out_images} calibration images in {render_s:.0f} s"
+    )
     counts = data.pixel_counts().astype(float)
     # rarer classes weigh more in the cross entropy (the Dice term does the rest)
     weights = torch.tensor((counts.sum() / np.maximum(counts, 1.0)) ** 0.25, dtype=torch.float32)
@@ -134,13 +150,11 @@ def train_detector(
     net = SegmentationNet().to(device)
     optimizer = torch.optim.AdamW(net.parameters(), lr=_PEAK_LR, weight_decay=1e-4)
     generator = torch.Generator().manual_seed(seed)
-    steps = 0
     train_start = time.monotonic()
     cpu_start = time.process_time()
     net.train()
-    # the budget is this process's CPU time, so a loaded machine trains as much, only slower
-    while (elapsed := _spent_s(device, cpu_start, train_start)) < budget_s:
-        progress = min(elapsed / budget_s, 1.0)
+    for step in range(steps):
+        progress = step / steps
         for group in optimizer.param_groups:
             # a short warm-up, then a cosine decay
             warm_up = min(1.0, progress / 0.03)
@@ -154,11 +168,13 @@ def train_detector(
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
-        steps += 1
-        if steps % 250 == 0:
+        if (step + 1) % 250 == 0:
             iou = intersection_over_union(net, held_out[:_PROGRESS_IMAGES])
             net.train()
-            log(f"step {steps}  {elapsed:.0f} s  loss {loss.item():.3f}  IoU {_format_iou(iou)}")
+            log(
+                f"step {step + 1}/{steps}  {time.monotonic() - train_start:.0f} s  "
+                f"loss {loss.item():.3f}  IoU {_format_iou(iou)}"
+            )
     train_s = time.monotonic() - train_start
     train_cpu_s = time.process_time() - cpu_start
     net = net.cpu()
@@ -172,19 +188,22 @@ def train_detector(
         net.head.bias += offsets
     iou = intersection_over_union(net, held_out)
     objects = [iou[name] for name in LEARNED_CLASSES[1:]]
+    calibration = ConfidenceCalibration.fit(_outcomes(net, calibration_renders))
+    table = calibration_table(_outcomes(net, held_out), calibration)
     report = {
         "model": "door_segmentation_net",
         "classes": list(LEARNED_CLASSES),
         "seed": seed,
         "held_out_seed": seed + 1000,
+        "calibration_seed": seed + 2000,
         "train_images": train_images,
         "held_out_images": held_out_images,
+        "calibration_images": held_out_images,
         "image_size": [int(data.labels.shape[2]), int(data.labels.shape[1])],
         "scene_crop": [SCENE_CROP[1], SCENE_CROP[0]],
         "lever_crop": [LEVER_CROP[1], LEVER_CROP[0]],
         "crops_per_step": {"scene": _SCENE_CROPS, "lever": _LEVER_CROPS},
         "steps": steps,
-        "budget_seconds": budget_s,
         "render_seconds": round(render_s, 1),
         "train_seconds": round(train_s, 1),
         "train_cpu_seconds": round(train_cpu_s, 1),
@@ -196,6 +215,8 @@ def train_detector(
         "logit_offset_renders": len(range(0, train_images, _OFFSET_RENDER_STRIDE)),
         "held_out_iou": {name: round(value, 4) for name, value in iou.items()},
         "mean_object_iou": round(float(np.mean(objects)), 4),
+        "confidence_calibration": calibration.to_json(),
+        "held_out_confidence_table": table,
     }
     model_dir.mkdir(parents=True, exist_ok=True)
     torch.save(net.state_dict(), model_dir / WEIGHTS_PATH.name)

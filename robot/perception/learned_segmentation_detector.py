@@ -9,6 +9,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from robot.perception.confidence_calibration import ConfidenceCalibration
 from robot.perception.detector import Detector, DetectorInput, InstanceMask
 from robot.perception.detector_registry import LEARNED_MODEL_NAME
 from robot.perception.detector_training import WEIGHTS_PATH
@@ -20,7 +21,10 @@ from robot.perception.segmentation_net import LEARNED_CLASSES, SegmentationNet, 
 class LearnedSegmentationDetector(Detector):
     """Instances from the trained net: per-pixel classes, one connected component each.
 
-    Each instance's confidence is the mean softmax probability of its class over its pixels.
+    Each instance's raw score is the mean softmax probability of its class over its pixels; its
+    confidence is that score through the class's calibration curve written beside the weights
+    (:class:`ConfidenceCalibration`: the precision measured at that score), or the raw score
+    when the report has no curves.
     The net runs traced and frozen, channels-last, on ``threads`` CPU threads (CUDA when
     present); images are padded to multiples of 16.
 
@@ -56,6 +60,9 @@ class LearnedSegmentationDetector(Detector):
         self._traced: dict[tuple[int, int], torch.jit.ScriptModule] = {}
         report = weights_path.with_suffix(".json")
         self.report = json.loads(report.read_text()) if report.is_file() else {}
+        self.calibration = ConfidenceCalibration.from_json(
+            self.report.get("confidence_calibration", {})
+        )
 
     def _module(self, height: int, width: int) -> torch.jit.ScriptModule:
         key = (height, width)
@@ -85,10 +92,11 @@ class LearnedSegmentationDetector(Detector):
 
     def detect(self, inputs: DetectorInput) -> list[InstanceMask]:
         probabilities = self.probabilities(inputs.color, inputs.depth_m)
-        confidence, labels = probabilities.max(dim=0)
+        score, labels = probabilities.max(dim=0)
         labels_np = labels.numpy().astype(np.uint8)
-        confidence_np = confidence.numpy()
+        score_np = score.numpy()
+        calibrated = self.calibration.confidence
         return [
-            InstanceMask(name, float(confidence_np[mask].mean()), mask)
+            InstanceMask(name, calibrated(name, float(score_np[mask].mean())), mask)
             for name, mask in components(labels_np, LEARNED_CLASSES)
         ]

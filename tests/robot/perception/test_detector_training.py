@@ -79,8 +79,9 @@ def test_a_short_training_run_writes_weights_the_detector_loads(
         return [render(seed + i) for i in range(count)]
 
     monkeypatch.setattr(detector_training, "training_renders", renders)
-    report = train_detector(5, 4, 2, budget_s=1.0, model_dir=tmp_path, log=lambda _: None)
-    assert report["steps"] >= 1 and report["held_out_seed"] == 1005
+    report = train_detector(5, 4, 2, steps=2, model_dir=tmp_path, log=lambda _: None)
+    assert report["steps"] == 2 and report["held_out_seed"] == 1005
+    assert report["calibration_seed"] == 2005 and "confidence_calibration" in report
     assert set(report["held_out_iou"]) == set(LEARNED_CLASSES)
     written = json.loads((tmp_path / REPORT_PATH.name).read_text())
     assert written["held_out_iou"] == report["held_out_iou"]

@@ -16,6 +16,7 @@ from robot.perception.learned_segmentation_detector import LearnedSegmentationDe
 from robot.perception.perception_errors import DetectorError
 from robot.perception.segmentation_net import LEARNED_CLASSES, SegmentationNet
 from robot.perception.training_renders import LABEL_MAP
+from robot.scene.persistent_detection import DetectionSettings
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.simulation import Simulation
 
@@ -47,7 +48,7 @@ def test_the_shipped_weights_load_by_model_name_and_report_their_training() -> N
 
 
 @pytest.mark.skipif(not WEIGHTS_PATH.is_file(), reason="no trained weights shipped")
-def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_in_a_door_render() -> None:
+def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_confidently() -> None:
     report = json.loads(REPORT_PATH.read_text())
     assert report["mean_object_iou"] >= 0.8 and report["held_out_iou"]["door_lever"] > 0.5
     sim = Simulation("door", 3)
@@ -59,7 +60,10 @@ def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_in_a_door_re
     assert frame.segmentation is not None
     truth = LABEL_MAP[frame.segmentation] == LEARNED_CLASSES.index("door_lever")
     found = make_detector(LEARNED_MODEL_NAME).detect(DetectorInput(frame.color, frame.depth_m))
-    levers = [d.mask for d in found if d.class_name == "door_lever"]
+    levers = [d for d in found if d.class_name == "door_lever"]
     assert truth.any() and levers
-    best = max(float((mask & truth).sum() / (mask | truth).sum()) for mask in levers)
-    assert best > 0.4
+    iou, confidence = max(
+        (float((d.mask & truth).sum() / (d.mask | truth).sum()), d.confidence) for d in levers
+    )
+    # the lever found is confident enough to become a persistent object
+    assert iou > 0.4 and confidence >= DetectionSettings().stable_confidence
