@@ -97,7 +97,7 @@ def train_detector(
     seed: int = 12,
     train_images: int = 640,
     held_out_images: int = 160,
-    steps: int = 1500,
+    steps: int = 1514,
     threads: int = 1,
     device: str | None = None,
     model_dir: Path = MODEL_DIR,

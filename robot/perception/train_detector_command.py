@@ -15,7 +15,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=12, help="seeds renders and training")
     parser.add_argument("--images", type=int, default=640, help="training renders")
     parser.add_argument("--held-out", type=int, default=160, help="held-out renders")
-    parser.add_argument("--steps", type=int, default=1500, help="training steps")
+    parser.add_argument("--steps", type=int, default=1514, help="training steps")
     parser.add_argument("--threads", type=int, default=1, help="CPU threads")
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: CUDA when present")
     args = parser.parse_args(argv)

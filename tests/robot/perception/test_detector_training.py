@@ -87,3 +87,18 @@ def test_a_short_training_run_writes_weights_the_detector_loads(
     assert written["held_out_iou"] == report["held_out_iou"]
     detector = LearnedSegmentationDetector(tmp_path / WEIGHTS_PATH.name)
     assert detector.report["seed"] == 5
+
+
+def test_the_same_seed_trains_the_same_weights(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def renders(count: int, seed: int) -> list[TrainingRender]:
+        return [render(seed + i) for i in range(count)]
+
+    monkeypatch.setattr(detector_training, "training_renders", renders)
+    weights = []
+    for run in ("a", "b"):
+        train_detector(7, 4, 2, steps=3, model_dir=tmp_path / run, log=lambda _: None)
+        weights.append(torch.load(tmp_path / run / WEIGHTS_PATH.name, weights_only=True))
+    assert weights[0].keys() == weights[1].keys()
+    assert all(torch.equal(weights[0][key], weights[1][key]) for key in weights[0])

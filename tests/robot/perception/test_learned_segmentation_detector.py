@@ -67,3 +67,19 @@ def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_confidently(
     )
     # the lever found is confident enough to become a persistent object
     assert iou > 0.4 and confidence >= DetectionSettings().stable_confidence
+
+
+@pytest.mark.skipif(not WEIGHTS_PATH.is_file(), reason="no trained weights shipped")
+def test_the_shipped_confidences_track_precision_on_the_held_out_renders() -> None:
+    report = json.loads(REPORT_PATH.read_text())
+    assert set(report["confidence_calibration"]) <= set(LEARNED_CLASSES[1:])
+    rows = report["held_out_confidence_table"]
+    assert {row["class"] for row in rows} >= {"door_panel", "door_lever", "door_frame"}
+    # curves fitted on other renders hold on these: in each bin of 30 or more instances the
+    # share right is within three standard deviations (of a binomial at the confidence) of
+    # the mean confidence, plus 0.05 for the curve's own fitting error
+    for row in rows:
+        if row["instances"] >= 30:
+            confidence = row["mean_confidence"]
+            sigma = np.sqrt(confidence * (1.0 - confidence) / row["instances"])
+            assert abs(row["precision"] - confidence) <= 3.0 * sigma + 0.05, row
