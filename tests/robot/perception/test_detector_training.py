@@ -40,6 +40,10 @@ def render(seed: int) -> TrainingRender:
     return TrainingRender(color, np.full((240, 320), 2.0, dtype=np.float32), labels)
 
 
+def fake_renders(count: int, seed: int) -> list[TrainingRender]:
+    return [render(seed + i) for i in range(count)]
+
+
 class LabelReader(nn.Module):
     """Reads the class back from the red channel: a perfect net for ``render``."""
 
@@ -75,10 +79,7 @@ def test_a_lever_predicted_where_there_is_none_costs_as_missing_it_does() -> Non
 def test_a_short_training_run_writes_weights_the_detector_loads(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    def renders(count: int, seed: int) -> list[TrainingRender]:
-        return [render(seed + i) for i in range(count)]
-
-    monkeypatch.setattr(detector_training, "training_renders", renders)
+    monkeypatch.setattr(detector_training, "training_renders", fake_renders)
     report = train_detector(5, 4, 2, steps=2, model_dir=tmp_path, log=lambda _: None)
     assert report["steps"] == 2 and report["held_out_seed"] == 1005
     assert report["calibration_seed"] == 2005 and "confidence_calibration" in report
@@ -89,13 +90,11 @@ def test_a_short_training_run_writes_weights_the_detector_loads(
     assert detector.report["seed"] == 5
 
 
+@pytest.mark.slow
 def test_the_same_seed_trains_the_same_weights(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    def renders(count: int, seed: int) -> list[TrainingRender]:
-        return [render(seed + i) for i in range(count)]
-
-    monkeypatch.setattr(detector_training, "training_renders", renders)
+    monkeypatch.setattr(detector_training, "training_renders", fake_renders)
     weights = []
     for run in ("a", "b"):
         train_detector(7, 4, 2, steps=3, model_dir=tmp_path / run, log=lambda _: None)
