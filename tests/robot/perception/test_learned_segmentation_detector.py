@@ -16,6 +16,7 @@ from robot.perception.learned_segmentation_detector import LearnedSegmentationDe
 from robot.perception.perception_errors import DetectorError
 from robot.perception.segmentation_net import LEARNED_CLASSES, SegmentationNet
 from robot.perception.training_renders import LABEL_MAP
+from robot.scene.persistent_detection import DetectionSettings
 from robot.sim.camera_renderer import CameraRenderer
 from robot.sim.simulation import Simulation
 
@@ -47,7 +48,7 @@ def test_the_shipped_weights_load_by_model_name_and_report_their_training() -> N
 
 
 @pytest.mark.skipif(not WEIGHTS_PATH.is_file(), reason="no trained weights shipped")
-def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_in_a_door_render() -> None:
+def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_confidently() -> None:
     report = json.loads(REPORT_PATH.read_text())
     assert report["mean_object_iou"] >= 0.8 and report["held_out_iou"]["door_lever"] > 0.5
     sim = Simulation("door", 3)
@@ -59,7 +60,26 @@ def test_the_shipped_weights_meet_the_iou_target_and_find_the_lever_in_a_door_re
     assert frame.segmentation is not None
     truth = LABEL_MAP[frame.segmentation] == LEARNED_CLASSES.index("door_lever")
     found = make_detector(LEARNED_MODEL_NAME).detect(DetectorInput(frame.color, frame.depth_m))
-    levers = [d.mask for d in found if d.class_name == "door_lever"]
+    levers = [d for d in found if d.class_name == "door_lever"]
     assert truth.any() and levers
-    best = max(float((mask & truth).sum() / (mask | truth).sum()) for mask in levers)
-    assert best > 0.4
+    iou, confidence = max(
+        (float((d.mask & truth).sum() / (d.mask | truth).sum()), d.confidence) for d in levers
+    )
+    # the lever found is confident enough to become a persistent object
+    assert iou > 0.4 and confidence >= DetectionSettings().stable_confidence
+
+
+@pytest.mark.skipif(not WEIGHTS_PATH.is_file(), reason="no trained weights shipped")
+def test_the_shipped_confidences_track_precision_on_the_held_out_renders() -> None:
+    report = json.loads(REPORT_PATH.read_text())
+    assert set(report["confidence_calibration"]) <= set(LEARNED_CLASSES[1:])
+    rows = report["held_out_confidence_table"]
+    assert {row["class"] for row in rows} >= {"door_panel", "door_lever", "door_frame"}
+    # curves fitted on other renders hold on these: in each bin of 30 or more instances the
+    # share right is within three standard deviations (of a binomial at the confidence) of
+    # the mean confidence, plus 0.05 for the curve's own fitting error
+    for row in rows:
+        if row["instances"] >= 30:
+            confidence = row["mean_confidence"]
+            sigma = np.sqrt(confidence * (1.0 - confidence) / row["instances"])
+            assert abs(row["precision"] - confidence) <= 3.0 * sigma + 0.05, row
