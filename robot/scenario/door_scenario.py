@@ -33,6 +33,8 @@ PERCEPTION_MODELS = MappingProxyType(
 CAMERA_RATE_HZ = 10.0
 """Head camera frames per second of robot time when perception runs."""
 DRAWN = "drawn from the seed"
+MAX_MISSED_GRASPS = 5
+"""The most grasps ``miss_first_grasp`` makes miss."""
 
 # what the seed draws, and from where: (low, high) of a uniform draw
 DRAWS: Mapping[str, tuple[float, float]] = MappingProxyType(
@@ -57,8 +59,12 @@ def _check(params: Mapping[str, float]) -> None:
                 f"parameter {key!r} of scenario 'door' must be within [{low:g}, {high:g}] "
                 f"(the issue's range), got {value:g}"
             )
-    if params["miss_first_grasp"] not in (0.0, 1.0):
-        raise ScenarioParameterError("parameter 'miss_first_grasp' of scenario 'door' is 0 or 1")
+    misses = params["miss_first_grasp"]
+    if misses != int(misses) or not 0 <= misses <= MAX_MISSED_GRASPS:
+        raise ScenarioParameterError(
+            "parameter 'miss_first_grasp' of scenario 'door' is a whole number of grasps from 0 "
+            f"to {MAX_MISSED_GRASPS}, got {misses:g}"
+        )
     if not 0.0 <= params["start_open_deg"] <= 90.0:
         raise ScenarioParameterError(
             f"parameter 'start_open_deg' of scenario 'door' must be within [0, 90], got "
@@ -91,8 +97,9 @@ DOOR_SCENARIO = ScenarioDefinition(
             "duration_s": "robot time the traversal may take [s]",
             "min_pelvis_height_m": "a true pelvis below this height means the robot fell [m]",
             "start_open_deg": "the panel's angle at the start; 0 is closed and latched [deg]",
-            "miss_first_grasp": "1 puts the first door panel estimate 10 cm low, "
-            "so the first grasp misses (ground_truth_scene only)",
+            "miss_first_grasp": "N puts the door panel estimate 10 cm low for the first N "
+            "grasps, so they miss: 1 exercises the branch's authored retry, 3 uses up its two "
+            "retries (with any detector)",
             "settle_s": "robot time the controller balances before the behavior starts [s]",
             **{
                 key: f"{DRAWN} within [{low:g}, {high:g}] unless given"

@@ -29,7 +29,6 @@ from robot.scenario.door_scenario import (
 )
 from robot.scenario.door_traversal_judge import DoorTraversalJudge
 from robot.scenario.scenario_definition import ScenarioDefinition
-from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_runner import (
     HANDLE_TIMEOUT_MS,
     LOCKSTEP_WAIT_S,
@@ -39,8 +38,6 @@ from robot.scenario.scenario_runner import (
 
 STOPPED_GRACE_S = 2.0
 """Robot time the run goes on after the behavior stopped or finished, to see the robot settle."""
-MISS_OFFSET_M = 0.10
-"""How far below the lever ``miss_first_grasp`` puts the first door panel estimate [m]."""
 EVENTS_PERIOD_S = 0.5
 """Wall time between looks at the behavior's event file [s]."""
 WRIST_BASELINE_SAMPLES = 200
@@ -98,21 +95,15 @@ class DoorScenarioRunner(ScenarioRunner):
     def _behavior_command(self) -> tuple[str, list[str]]:
         args = [DOOR_TREE, "--events", str(self.events_path)]
         args += ["--automatic-after", f"{self.params['settle_s']:g}"]
-        detector = self.strings["detector"]
-        if detector == "ground_truth_scene":
-            door = {
-                key: self.world[key] for key in ("hinge", "opening", "width_m", "lever_height_m")
-            }
-            if self.params["miss_first_grasp"]:
-                door["miss_first_grasp_m"] = MISS_OFFSET_M
-            for key, value in door.items():
-                args += ["--door", f"{key}={value}"]
+        misses = int(self.params["miss_first_grasp"])
+        if misses:
+            args += ["--miss-grasps", str(misses)]
+        if self.strings["detector"] == "ground_truth_scene":
+            for key in ("hinge", "opening", "width_m", "lever_height_m"):
+                args += ["--door", f"{key}={self.world[key]}"]
             return "robot.scenario.ground_truth_behavior_process", args
-        if self.params["miss_first_grasp"]:
-            raise ScenarioError(
-                "miss_first_grasp needs detector=ground_truth_scene for now: the miss is put "
-                "into the ground-truth scene, not into perception"
-            )
+        if misses:
+            return "robot.scenario.grasp_miss_behavior_process", args
         return "robot.behavior.behavior_command", args
 
     def _on_sensors(self, data: bytes) -> None:

@@ -7,65 +7,49 @@ be developed before perception fills the scene. Never used outside that scenario
 
 from __future__ import annotations
 
-import argparse
-import contextlib
 import logging
-import signal
 import sys
-from pathlib import Path
+from typing import Any
 
-from behaviors.io.behavior_file_loader import BehaviorFileLoader
-from behaviors.io.behavior_library import BehaviorLibrary
-from behaviors.io.load_problem import BehaviorFileError
 from lcmtypes import channels, ground_truth_t
-from lcmtypes.connection import LcmUnavailableError, open_lcm
 from robot.behavior.behavior_host import BehaviorHost
-from robot.scenario.door_scenario import BRANCHES
+from robot.scenario.grasp_miss import MISS_OFFSET_M, GraspMiss
 from robot.scenario.ground_truth_door_scene import GroundTruthDoorScene
+from robot.scenario.harness_behavior_host import harness_parser, host_tree
 
 LOG = logging.getLogger(__name__)
+PROG = "ground-truth-behavior"
+DOOR_KEYS = ("hinge", "opening", "width_m", "lever_height_m")
 
 
 def main(argv: list[str] | None = None) -> int:
     """Host a tree with the ground-truth door scene; returns the exit status."""
-    parser = argparse.ArgumentParser(prog="ground-truth-behavior", description=__doc__)
-    parser.add_argument("tree", metavar="TREE", help="a library name or a path")
-    parser.add_argument("--events", type=Path, metavar="FILE", help="leaf events as JSON lines")
-    parser.add_argument("--automatic-after", type=float, metavar="SECONDS")
+    parser = harness_parser(PROG, __doc__)
     parser.add_argument(
         "--door",
         action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="door world parameter: hinge, opening, width_m, lever_height_m; and "
-        "miss_first_grasp_m (the door panel put that far off until a door branch leaf fails)",
+        help="door world parameter: " + ", ".join(DOOR_KEYS),
     )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="behavior: %(message)s")
-    door = dict(pair.split("=", 1) for pair in args.door)
-    missing = {"hinge", "opening", "width_m", "lever_height_m"} - set(door)
-    unknown = set(door) - {"hinge", "opening", "width_m", "lever_height_m", "miss_first_grasp_m"}
+    door: dict[str, Any] = dict(pair.split("=", 1) for pair in args.door)
+    missing = set(DOOR_KEYS) - set(door)
+    unknown = set(door) - set(DOOR_KEYS)
     if unknown:
-        print(
-            f"ground-truth-behavior: unknown --door {', '.join(sorted(unknown))}", file=sys.stderr
-        )
+        print(f"{PROG}: unknown --door {', '.join(sorted(unknown))}", file=sys.stderr)
         return 2
     if missing:
-        print(f"ground-truth-behavior: --door needs {', '.join(sorted(missing))}", file=sys.stderr)
+        print(f"{PROG}: --door needs {', '.join(sorted(missing))}", file=sys.stderr)
         return 2
-    try:
-        loaded = BehaviorFileLoader(BehaviorLibrary()).load(args.tree)
-        lc = open_lcm()
-    except (BehaviorFileError, LcmUnavailableError) as error:
-        print(f"ground-truth-behavior: {error}", file=sys.stderr)
-        return 1
+    miss = GraspMiss(args.miss_grasps)
+    if miss.grasps:
+        door["miss_first_grasp_m"] = MISS_OFFSET_M
     door_scene = GroundTruthDoorScene(door)
-    decode_failures = 0
-    with contextlib.ExitStack() as stack:
-        events = stack.enter_context(args.events.open("w")) if args.events else None
-        host = BehaviorHost(
-            lc, loaded.root, event_log=events, automatic_after_s=args.automatic_after
-        )
+
+    def attach(lc: Any, host: BehaviorHost) -> None:
+        decode_failures = 0
 
         def on_truth(_: str, data: bytes) -> None:
             nonlocal decode_failures
@@ -76,19 +60,14 @@ def main(argv: list[str] | None = None) -> int:
                 LOG.warning("undecodable GROUND_TRUTH dropped (%d so far)", decode_failures)
                 return
             # the approach's own checks may fail by design; the miss lasts until the branch fails
-            if door_scene.miss_m and any(
-                event == "failed" and any(f"/{name}/" in path for name in BRANCHES)
-                for _, event, path in host.progress
-            ):
+            if door_scene.miss_m and not miss.active(host.progress):
                 door_scene.clear_miss()
             door_scene.update(host.scene, truth)
 
         lc.subscribe(channels.GROUND_TRUTH, on_truth)
         LOG.info("door scene from GROUND_TRUTH (development aid, not perception)")
-        signal.signal(signal.SIGTERM, lambda *_: host.stop())
-        signal.signal(signal.SIGINT, lambda *_: host.stop())
-        host.run()
-    return 0
+
+    return host_tree(PROG, args, attach)
 
 
 if __name__ == "__main__":

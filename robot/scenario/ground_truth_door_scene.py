@@ -116,9 +116,9 @@ class GroundTruthDoorScene:
     deriving them from perception) and always follow the ground truth.
 
     With ``miss_first_grasp_m`` the door panel object is put that much too low (the lever's own
-    detection stays true) until ``clear_miss`` (the harness calls it when a leaf of the door
-    branch first fails), as a perception error would, so the first grasp misses and the tree's
-    own retry must recover.
+    detection stays true) until ``clear_miss`` (the harness calls it once the grasps that are to
+    miss have failed, ``robot.scenario.grasp_miss``), as a perception error would, so the grasps
+    miss and the tree's own retry must recover.
 
     Args:
         params: the door world's parameters (``hinge``, ``opening``, ``width_m``,

@@ -13,7 +13,7 @@ from robot.scenario.door_scenario import (
     draw_door,
 )
 from robot.scenario.door_scenario_runner import DoorScenarioRunner
-from robot.scenario.scenario_errors import ScenarioError, ScenarioParameterError
+from robot.scenario.scenario_errors import ScenarioParameterError
 
 
 def test_draws_come_from_the_seed_within_the_issue_ranges() -> None:
@@ -39,7 +39,9 @@ def test_values_outside_the_ranges_and_bad_flags_are_refused() -> None:
     with pytest.raises(ScenarioParameterError, match="width_m.*0.8, 0.95"):
         DOOR_SCENARIO.parameters({"width_m": "1.2"})
     with pytest.raises(ScenarioParameterError, match="miss_first_grasp"):
-        DOOR_SCENARIO.parameters({"miss_first_grasp": "2"})
+        DOOR_SCENARIO.parameters({"miss_first_grasp": "1.5"})
+    with pytest.raises(ScenarioParameterError, match="miss_first_grasp.*0 to 5"):
+        DOOR_SCENARIO.parameters({"miss_first_grasp": "6"})
     with pytest.raises(ScenarioParameterError, match="detector.*ground_truth_scene"):
         DOOR_SCENARIO.string_parameters({"detector": "yolo"})
 
@@ -60,12 +62,16 @@ def test_the_default_detector_runs_the_plain_behavior_process() -> None:
     runner = DoorScenarioRunner(DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0)
     module, args = runner._behavior_command()
     assert module == "robot.behavior.behavior_command" and "--automatic-after" in args
-    with pytest.raises(ScenarioError, match="miss_first_grasp needs detector=ground_truth"):
-        DoorScenarioRunner(
-            DOOR_SCENARIO,
-            DOOR_SCENARIO.parameters({"miss_first_grasp": "1"}),
-            DOOR_SCENARIO.string_parameters({}),
-        )._behavior_command()
+    assert "--miss-grasps" not in args
+    runner._logs.cleanup()
+
+
+def test_a_missed_grasp_on_the_perception_path_runs_the_miss_harness() -> None:
+    params = DOOR_SCENARIO.parameters({"miss_first_grasp": "3"})
+    runner = DoorScenarioRunner(DOOR_SCENARIO, params, DOOR_SCENARIO.string_parameters({}), seed=0)
+    module, args = runner._behavior_command()
+    assert module == "robot.scenario.grasp_miss_behavior_process"
+    assert args[args.index("--miss-grasps") + 1] == "3" and "--door" not in args
     runner._logs.cleanup()
 
 
@@ -76,7 +82,7 @@ def test_ground_truth_scene_runs_the_harness_with_the_drawn_door() -> None:
     module, args = runner._behavior_command()
     assert module == "robot.scenario.ground_truth_behavior_process"
     assert "hinge=RIGHT" in args and f"width_m={runner.drawn['width_m']}" in args
-    assert "miss_first_grasp_m=0.1" in args
+    assert args[args.index("--miss-grasps") + 1] == "1"
     runner._logs.cleanup()
 
 
