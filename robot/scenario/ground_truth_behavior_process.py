@@ -2,7 +2,9 @@
 
 The door scenario starts this instead of ``bin/behavior`` when ``detector=ground_truth_scene``:
 the same behavior host, plus ``GroundTruthDoorScene`` fed from GROUND_TRUTH, so manipulation can
-be developed before perception fills the scene. Never used outside that scenario option.
+be developed before perception fills the scene. Never used outside that scenario option. Like
+``bin/behavior`` it bridges the operator link (see ``harness_behavior_host``), so that an
+operator app (``bin/demo --ui``) can watch.
 """
 
 from __future__ import annotations

@@ -3,12 +3,15 @@
 ``ground_truth_behavior_process`` (the door objects from ground truth) and
 ``grasp_miss_behavior_process`` (perception's objects, with the injected grasp miss) share the
 command line and the hosting here; each attaches its aid to the LCM instance and the host.
+Like ``bin/behavior`` the host bridges the operator link, with the per-user key, so that an
+operator app (``bin/demo --ui``) can watch; without a key it runs unbridged and says so.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import logging
 import signal
 import sys
 from collections.abc import Callable
@@ -17,8 +20,13 @@ from typing import Any
 from behaviors.io.behavior_file_loader import BehaviorFileLoader
 from behaviors.io.behavior_library import BehaviorLibrary
 from behaviors.io.load_problem import BehaviorFileError
+from behaviors.link.operator_key import OperatorKeyError
 from lcmtypes.connection import LcmUnavailableError, open_lcm
+from lcmtypes.guarded_edge import GuardedEdge
 from robot.behavior.behavior_host import BehaviorHost
+from robot.bridge.operator_bridge import OperatorBridge
+
+LOG = logging.getLogger(__name__)
 
 
 def harness_parser(prog: str, description: str) -> argparse.ArgumentParser:
@@ -58,13 +66,22 @@ def host_tree(
     try:
         loaded = BehaviorFileLoader(BehaviorLibrary()).load(args.tree)
         lc = open_lcm()
+        edge = GuardedEdge(lc)
+        bridge: OperatorBridge | None = OperatorBridge.open(edge)
+    except OperatorKeyError as error:
+        LOG.info("no operator link: %s", error)
+        bridge = None
     except (BehaviorFileError, LcmUnavailableError) as error:
         print(f"{prog}: {error}", file=sys.stderr)
         return 1
     with contextlib.ExitStack() as stack:
         events = stack.enter_context(args.events) if args.events else None
         host = BehaviorHost(
-            lc, loaded.root, event_log=events, automatic_after_s=args.automatic_after
+            edge,
+            loaded.root,
+            bridge=bridge,
+            event_log=events,
+            automatic_after_s=args.automatic_after,
         )
         if attach is not None:
             attach(lc, host)
