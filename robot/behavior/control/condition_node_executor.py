@@ -39,7 +39,15 @@ class ConditionNodeExecutor(ActionExecutor[ConditionNodeState]):
         if kind == "FAIL":
             return False
         if kind == "COUNTER":
-            return bool(self.state.count <= definition.counter_limit)
+            if self.state.count <= definition.counter_limit:
+                return True
+            self.state.log(
+                "ERROR",
+                f"counted {self.state.count} of its limit {definition.counter_limit}: the "
+                "retries are used up",
+                context.now_s,
+            )
+            return False
         transform_a_to_b = context.frames.transform(
             str(definition.frame_name_a), str(definition.frame_name_b)
         )

@@ -288,6 +288,8 @@ def test_a_counter_loop_runs_a_bounded_number_of_times() -> None:
     runner.run()
     assert [name for name in runner.started() if name == "work"] == ["work"] * 3
     assert runner.executor.finished and runner.control.automatic_execution
+    # the failed count says why in the node log, for the operator who takes over
+    assert "counted 3 of its limit 2" in runner.leaf("more").recent_log_messages[-1]["message"]
 
 
 def test_manual_steps_start_one_leaf_each() -> None:
