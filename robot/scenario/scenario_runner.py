@@ -28,8 +28,9 @@ from robot.scenario.scenario_errors import ScenarioError
 from robot.scenario.scenario_metrics import ScenarioMetrics
 
 REPO = Path(__file__).resolve().parents[2]
-# how long a child may take to import and subscribe before it prints its start line [s]
-READY_TIMEOUT_S = 60.0
+# how long a child may take to import and subscribe before it prints its start line [s]; perception
+# (torch) took over 60 s to start at a host load of 25
+READY_TIMEOUT_S = 180.0
 # lockstep wait of the sim for each joint command; generous, the PD stand is up before it starts
 SIM_COMMAND_TIMEOUT_S = 1.0
 LOCKSTEP_WAIT_S = 5.0
