@@ -102,17 +102,16 @@ def build_qp(
     n = nv + n_rho
     stacked = np.concatenate([centroidal_matrix, *(task.jacobian for task in motion_tasks)])
     target = np.concatenate(
-        [
-            momentum.desired_rate - centroidal_drift,
-            *(task.desired_acceleration - task.drift for task in motion_tasks),
-        ]
+        [momentum.desired_rate, *(task.desired_acceleration for task in motion_tasks)]
     )
+    target -= np.concatenate([centroidal_drift, *(task.drift for task in motion_tasks)])
     weights = np.concatenate([momentum.weights, *(task.weights for task in motion_tasks)])
     weighted = stacked * weights[:, np.newaxis]
     hessian = np.zeros((n, n))
-    hessian[:nv, :nv] = weighted.T @ stacked
+    np.matmul(weighted.T, stacked, out=hessian[:nv, :nv])
     gradient = np.zeros(n)
-    gradient[:nv] = -(target @ weighted)
+    np.matmul(target, weighted, out=gradient[:nv])
+    np.negative(gradient[:nv], out=gradient[:nv])
     diagonal = np.full(n, regularization.rho)
     diagonal[:nv] = regularization.joint_acceleration
     # each joint task selects distinct joints, so plain fancy indexing adds correctly
@@ -125,12 +124,11 @@ def build_qp(
     equality_matrix[:, :nv] = mass_matrix[:6]
     np.negative(contact_force_map[:6], out=equality_matrix[:, nv:])
     equality_vector = -nonlinear_effects[:6]
-    lower = np.empty(n)
+    lower = np.full(n, rho_min)
     upper = np.full(n, np.inf)
     lower[:6] = -np.inf
     lower[6:nv] = joint_acceleration_lower
     upper[6:nv] = joint_acceleration_upper
-    lower[nv:] = rho_min
     return QpProblem(hessian, gradient, equality_matrix, equality_vector, lower, upper, nv)
 
 

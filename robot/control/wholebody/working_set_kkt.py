@@ -80,20 +80,16 @@ class _System(NamedTuple):
     target: FloatArray  # b + A H^-1 g of the equality rows
 
 
-def _solve_hessian(factor: FloatArray, diagonal: FloatArray, right: FloatArray) -> FloatArray:
+def _solve_hessian(
+    factor: FloatArray, diagonal: FloatArray, right: FloatArray, out: FloatArray | None = None
+) -> FloatArray:
     # H^-1 times the columns of right, H = blockdiag(R^T R, diag(diagonal))
     k = len(factor)
-    out = np.empty_like(right)
+    if out is None:
+        out = np.empty_like(right)
     out[:k] = lapack.dpotrs(factor, right[:k], lower=0)[0]
     np.divide(right[k:], diagonal, out=out[k:])
     return out
-
-
-def _selector(n: int, rows: BoundRows, chosen: npt.NDArray[np.int64], columns: int) -> FloatArray:
-    # columns of zeros, then one column per chosen bound row: sign at its variable
-    right = np.zeros((n, columns + len(chosen)))
-    right[rows.variable[chosen], columns + np.arange(len(chosen))] = rows.sign[chosen]
-    return right
 
 
 def solve_with_working_set(
@@ -123,33 +119,39 @@ def solve_with_working_set(
     factor, info = lapack.dpotrf(hessian[:k, :k], lower=0, clean=0)
     curvature = hessian.diagonal()
     diagonal = curvature[k:, np.newaxis]
-    if info != 0 or not np.all(diagonal > 0.0):
+    # written so that a NaN on the diagonal also refuses
+    if info != 0 or not diagonal.min(initial=np.inf) > 0.0:
         return None
     equality, gradient = problem.equality_matrix, problem.gradient
     n, m = len(gradient), len(equality)
     sign, variable, value = rows
     working = guess
     chosen = np.flatnonzero(working)
-    # the first guess's bound rows are solved with H together with the shared columns
-    right = _selector(n, rows, chosen, m + 1)
+    # one solve with H for the equality rows, the gradient and the first guess's bound rows
+    right = np.zeros((n, m + 1 + len(chosen)))
     right[:, :m] = equality.T
     right[:, m] = gradient
-    solved = _solve_hessian(factor, diagonal, right)
+    right[variable[chosen], m + 1 + np.arange(len(chosen))] = sign[chosen]
+    solved = _solve_hessian(factor, diagonal, right, right)
     equality_solved, unconstrained = solved[:, :m], solved[:, m]
+    shared = equality @ solved
     system = _System(
         factor,
         diagonal,
         equality_solved,
         unconstrained,
-        equality @ equality_solved,
-        problem.equality_vector + equality @ unconstrained,
+        shared[:, :m],
+        problem.equality_vector + shared[:, m],
     )
-    bound_solved = solved[:, m + 1 :]
-    scale = float(np.abs(problem.equality_vector).max(initial=0.0))
+    bound_solved, cross = solved[:, m + 1 :], shared[:, m + 1 :]
+    limit = EQUALITY_TOLERANCE * max(1.0, float(np.abs(problem.equality_vector).max(initial=0.0)))
     for guesses in range(1, MAX_GUESSES + 1):
         if guesses > 1:
-            bound_solved = _solve_hessian(factor, diagonal, _selector(n, rows, chosen, 0))
-        solved_guess = _solve_guess(system, equality, rows, chosen, bound_solved)
+            selector = np.zeros((n, len(chosen)))
+            selector[variable[chosen], np.arange(len(chosen))] = sign[chosen]
+            bound_solved = _solve_hessian(factor, diagonal, selector, selector)
+            cross = equality @ bound_solved
+        solved_guess = _solve_guess(system, rows, chosen, bound_solved, cross)
         if solved_guess is None:
             return None
         solution, multipliers = solved_guess
@@ -159,7 +161,7 @@ def solve_with_working_set(
         if not broken.any() and not pulling.any():
             # the solve itself is checked too: the equality rows must hold to rounding
             residual = np.abs(equality @ solution - problem.equality_vector).max(initial=0.0)
-            if residual > EQUALITY_TOLERANCE * max(1.0, scale):
+            if residual > limit:
                 return None
             return VerifiedSolution(solution, working, guesses)
         working = working.copy()
@@ -171,27 +173,27 @@ def solve_with_working_set(
 
 def _solve_guess(
     system: _System,
-    equality: FloatArray,
     rows: BoundRows,
     chosen: npt.NDArray[np.int64],
     bound_solved: FloatArray,
+    cross: FloatArray,
 ) -> tuple[FloatArray, FloatArray] | None:
     # KKT of min 1/2 x'Hx + g'x s.t. A x = b: x = H^-1 (A' lambda - g), (A H^-1 A') lambda =
-    # b + A H^-1 g; A is the equality rows, then sign e_i' of each chosen bound row
-    m, w = len(equality), len(chosen)
+    # b + A H^-1 g; A is the equality rows, then sign e_i' of each chosen bound row; cross is
+    # A_eq H^-1 of the chosen rows
+    m, w = len(system.schur), len(chosen)
     if w == 0:
         schur, target = system.schur, system.target
     else:
         sign, variable = rows.sign[chosen], rows.variable[chosen]
         schur = np.empty((m + w, m + w))
         schur[:m, :m] = system.schur
-        cross = equality @ bound_solved
         schur[:m, m:] = cross
         schur[m:, :m] = cross.T
         schur[m:, m:] = sign[:, np.newaxis] * bound_solved[variable]
-        target = np.concatenate(
-            [system.target, rows.value[chosen] + sign * system.unconstrained[variable]]
-        )
+        target = np.empty(m + w)
+        target[:m] = system.target
+        target[m:] = rows.value[chosen] + sign * system.unconstrained[variable]
     factor, info = lapack.dpotrf(schur, lower=0, clean=0)
     if info != 0:
         return None
