@@ -33,8 +33,8 @@ class ControllerProcess(EdgeLoop):
     """Owns the LCM handle of a ControllerSession.
 
     Each ROBOT_STATE is answered by one JOINT_COMMAND with its utime (the lockstep sim steps on
-    it), a CONTROLLER_STATUS and the FOOTSTEP_STATUS events of the tick; TASK_STATUS goes out
-    at 50 Hz and on footstep events.
+    it), sent before anything else is built, then a CONTROLLER_STATUS and the FOOTSTEP_STATUS
+    events of the tick; TASK_STATUS goes out at 50 Hz and on footstep events.
     Commands are decoded and handed to the session; a refusal is logged. When ROBOT_STATE goes
     silent for ``state_timeout_s``, the controller enters DAMPING and sends a damping command
     for the next tick. Messages come through the guarded edge: undecodable or unusable ones,
@@ -81,19 +81,21 @@ class ControllerProcess(EdgeLoop):
 
     def _on_state(self, channel: str, state: Any) -> None:
         try:
-            output = self.session.tick(state)
+            command = self.session.answer(state)
         except StackError as error:
             raise MessageRefused("refused", str(error)) from error
         self._last_state_s = self._monotonic()
         self._silent = False
-        self.edge.publish(channels.JOINT_COMMAND, output.joint_command)
-        self.edge.publish(channels.CONTROLLER_STATUS, output.status)
-        if output.task_status is not None:
-            self.edge.publish(channels.TASK_STATUS, output.task_status)
-        for event in output.footstep_events:
+        # the drives wait on the command: it goes out before the reports are even built
+        self.edge.publish(channels.JOINT_COMMAND, command)
+        status, task, events = self.session.report()
+        self.edge.publish(channels.CONTROLLER_STATUS, status)
+        if task is not None:
+            self.edge.publish(channels.TASK_STATUS, task)
+        for event in events:
             self.edge.publish(channels.FOOTSTEP_STATUS, event)
         self.published += 1
-        self.heartbeat.iteration(self._monotonic(), output.joint_command.utime)
+        self.heartbeat.iteration(self._monotonic(), command.utime)
 
     def _on_command(self, channel: str, message: Any) -> None:
         outcome = self.session.command(channel, message)

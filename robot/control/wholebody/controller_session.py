@@ -117,6 +117,8 @@ class ControllerSession:
         self._actuator_names = list(description.actuator_joint_names)
         self._poses: dict[str, pin.SE3] = {}
         self._joints = np.array(description.standing_posture, dtype=float)
+        self._events: list[FootstepEvent] = []
+        self._report_task = False
 
     @property
     def mode(self) -> int:
@@ -150,7 +152,18 @@ class ControllerSession:
     # ---------------------------------------------------------------------------------- tick
 
     def tick(self, state_message: Any) -> ControllerOutput:
-        """The messages answering one decoded ROBOT_STATE.
+        """The messages answering one decoded ROBOT_STATE: ``answer``, then ``report``.
+
+        Raises:
+            ControllerError: the state message is unusable (it is dropped; nothing changes).
+        """
+        command = self.answer(state_message)
+        return ControllerOutput(command, *self.report())
+
+    def answer(self, state_message: Any) -> joint_command_t:
+        """The JOINT_COMMAND of one decoded ROBOT_STATE: the tick, with nothing else built.
+
+        The drives wait for this message, so a process sends it before it asks for ``report``.
 
         Raises:
             ControllerError: the state message is unusable (it is dropped; nothing changes).
@@ -187,13 +200,18 @@ class ControllerSession:
                 elif result.timing.total_s > self._period_s > 0.0:
                     self.ticks_overrun += 1
         self.intake.footstep_events(events)
-        report = self.ticks % TASK_STATUS_EVERY_TICKS == 0 or bool(events)
+        self._events = events
+        self._report_task = self.ticks % TASK_STATUS_EVERY_TICKS == 0 or bool(events)
         self.ticks += 1
-        return ControllerOutput(
-            self._joint_command(state.utime, state.v[6:]),
-            self._status(state.utime),
-            task_status(self.intake, state.utime) if report else None,
-            [footstep_status_message(event) for event in events],
+        return self._joint_command(state.utime, state.v[6:])
+
+    def report(self) -> tuple[controller_status_t, task_status_t | None, list[footstep_status_t]]:
+        """CONTROLLER_STATUS, TASK_STATUS (or None) and FOOTSTEP_STATUS of the latest answer."""
+        utime = self._last_utime or 0
+        return (
+            self._status(utime),
+            task_status(self.intake, utime) if self._report_task else None,
+            [footstep_status_message(event) for event in self._events],
         )
 
     def _damp(self, reason: str) -> None:
