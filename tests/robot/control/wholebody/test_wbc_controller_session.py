@@ -269,3 +269,22 @@ def test_leaving_walking_mode_drops_the_walk_so_walking_again_starts_standing(
     walking = loop.session.controller.walking
     assert not walking.walking and walking.swing_footstep is None
     assert loop.session.mode_reason == "requested"
+
+
+def test_answer_then_report_gives_the_messages_of_tick(description: RobotDescription) -> None:
+    loop = Loop(description)
+    split = ControllerSession(description)
+    for _ in loop.run(0.05):
+        command = split.answer(loop.state)
+        status, task, events = split.report()
+        output = loop.output
+        assert command.utime == output.joint_command.utime
+        assert command.torque == output.joint_command.torque
+        for message in (status, output.status):  # compute times (and overruns) differ by run
+            message.qp_setup_time_s = message.qp_solve_time_s = message.tick_compute_time_s = 0.0
+            message.ticks_overrun = 0
+        assert status.encode() == output.status.encode()
+        assert (task is None) == (output.task_status is None)
+        if task is not None:
+            assert task.encode() == output.task_status.encode()
+        assert [e.encode() for e in events] == [e.encode() for e in output.footstep_events]
