@@ -245,13 +245,17 @@ def _decode_payloads(message: Any, headers: list[NodeHeader]) -> dict[int, NodeP
                     f"{row.json_type} payload for node {payload.id}, which the headers do not "
                     "announce as a full payload of that type",
                 )
+            # every value is checked here; the definition object is built only if it is used
+            definition_class = row.definition_class
             try:
-                definition, status = row.state_class.read_payload(payload)
+                definition_class.check_type_byte(payload.definition)
+                values, records = definition_class.read_lcm(payload.definition)
+                status = row.state_class.read_status(payload)
             except InvalidValueError as error:
                 raise SyncMessageError(
                     "bad-value", f"node {payload.id} ({row.json_type}): {error}"
                 ) from None
-            payloads[payload.id] = NodePayload(definition, status)
+            payloads[payload.id] = NodePayload.decoded(definition_class, values, records, status)
     missing = set(flagged) - set(payloads)
     if missing:
         raise SyncMessageError("bad-payload", f"announced payloads missing for {sorted(missing)}")

@@ -461,12 +461,12 @@ class TreeReplica:
             self._merged.add(node_id)
             if state is None:
                 self._peer_types[node_id] = header.type_byte
-                self._states[node_id] = state = self._build(node_id, payload.definition.copy())
+                self._states[node_id] = state = self._build(node_id, payload.new_definition())
                 self._topology_dirty = True
             else:
                 merge_field = state.definition.merge_field
-                for name, field in payload.definition.fields.items():
-                    merge_field(name, field.value, field.modified)  # type: ignore[union-attr]
+                for name, value, record in payload.writes():
+                    merge_field(name, value, record)
             if (
                 from_robot
                 and self.role is ReplicaRole.OPERATOR

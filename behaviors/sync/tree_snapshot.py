@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
+from behaviors.fields.bidirectional_field import BidirectionalField
 from behaviors.fields.last_modified import LastModified
 from behaviors.fields.replica_role import ReplicaRole
 from behaviors.nodes.base.node_definition import NodeDefinition
@@ -31,17 +33,72 @@ class NodeHeader(NamedTuple):
     needs_full_data: bool = False
 
 
-@dataclass(frozen=True)
 class NodePayload:
     """The full typed payload of one node.
 
-    Attributes:
+    A received payload keeps its checked field values and records and builds a definition
+    object only when one is asked for: merging into a node the replica has needs only the
+    values and records (``writes``), and most payloads a replica receives are of such nodes.
+
+    Args:
         definition: the definition with its field records, detached from any tree.
+        status: JSON name -> value of each robot-owned status field.
+
+    Attributes:
         status: JSON name -> value of each robot-owned status field.
     """
 
-    definition: NodeDefinition
-    status: dict[str, Any]
+    __slots__ = ("_definition", "_definition_class", "_values", "_records", "status")
+
+    def __init__(self, definition: NodeDefinition, status: dict[str, Any]) -> None:
+        self._definition: NodeDefinition | None = definition
+        self._definition_class: type[NodeDefinition] = type(definition)
+        self._values: dict[str, Any] = {}
+        self._records: dict[str, LastModified] = {}
+        self.status = status
+
+    @classmethod
+    def decoded(
+        cls,
+        definition_class: type[NodeDefinition],
+        values: dict[str, Any],
+        records: dict[str, LastModified],
+        status: dict[str, Any],
+    ) -> NodePayload:
+        """A payload from a message's checked parts (``FieldHolder.read_lcm``) and status."""
+        payload = cls.__new__(cls)
+        payload._definition = None
+        payload._definition_class = definition_class
+        payload._values, payload._records = values, records
+        payload.status = status
+        return payload
+
+    @property
+    def definition(self) -> NodeDefinition:
+        """The definition with its field records (built once, on first use)."""
+        if self._definition is None:
+            self._definition = self.new_definition()
+        return self._definition
+
+    def new_definition(self) -> NodeDefinition:
+        """A definition of its own with the payload's fields and records, for a new node."""
+        if self._definition is not None:
+            return self._definition.copy()
+        records = self._records
+        fields: dict[str, Any] = {
+            name: BidirectionalField(value, records[name]) for name, value in self._values.items()
+        }
+        return self._definition_class(decoded_fields=fields)
+
+    def writes(self) -> Iterator[tuple[str, Any, LastModified]]:
+        """JSON name, value and record of every definition field."""
+        if self._definition is not None:
+            for name, held in self._definition.fields.items():
+                yield name, held.value, held.modified  # type: ignore[union-attr]
+            return
+        records = self._records
+        for name, value in self._values.items():
+            yield name, value, records[name]
 
 
 @dataclass

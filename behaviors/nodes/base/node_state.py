@@ -102,14 +102,18 @@ class NodeState(FieldHolder, Generic[DefinitionT]):
     @classmethod
     def read_payload(cls, message: Any) -> tuple[NodeDefinition, dict[str, Any]]:
         """The definition and status carried by a payload; raises InvalidValueError."""
-        definition = cls.definition_type.from_lcm(message.definition)
+        return cls.definition_type.from_lcm(message.definition), cls.read_status(message)
+
+    @classmethod
+    def read_status(cls, message: Any) -> dict[str, Any]:
+        """The status carried by a payload; raises InvalidValueError."""
         status = {}
         for spec in cls.specs:
             try:
                 status[spec.json_name] = spec.value_type.from_lcm(message, spec.lcm_name)
             except InvalidValueError as error:
                 raise error.under(spec.json_name) from None
-        return definition, status
+        return status
 
     def mirror(self, status: dict[str, Any]) -> None:
         """Take the robot's status values (operator side)."""
