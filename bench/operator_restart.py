@@ -23,10 +23,11 @@ import time
 from pathlib import Path
 
 from figures import Figure, print_table
+from private_run import result_in_private_network
 
 from behaviors.link.operator_key import new_key, write_key
 from lcmtypes.connection import OPERATOR_LINK_URL_VARIABLE
-from robot.process.private_network import in_private_network, private_network_command
+from robot.process.private_network import in_private_network
 from robot.process.virtual_display import VirtualDisplay
 
 REPO = Path(__file__).resolve().parents[1]
@@ -189,17 +190,8 @@ def run(starts: int = DEFAULT_STARTS) -> dict[str, object]:
     """The measurement, inside a private network namespace (re-executing there if needed)."""
     if in_private_network():
         return measure(starts)
-    command = [sys.executable, str(Path(__file__).resolve()), "--json", "--starts", str(starts)]
-    completed = subprocess.run(
-        private_network_command(command), capture_output=True, text=True, check=False
-    )
-    lines = [line for line in completed.stdout.splitlines() if line.startswith("{")]
-    if completed.returncode != 0 or not lines:
-        raise RuntimeError(
-            f"bench operator_restart failed:\n{completed.stdout[-2000:]}"
-            f"\n{completed.stderr[-2000:]}"
-        )
-    return dict(json.loads(lines[-1])["result"])
+    script = str(Path(__file__).resolve())
+    return result_in_private_network("operator_restart", script, ["--starts", str(starts)])
 
 
 def main() -> None:

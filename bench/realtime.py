@@ -22,8 +22,9 @@ import time
 from pathlib import Path
 
 from figures import Figure, print_table
+from private_run import result_in_private_network
 
-from robot.process.private_network import in_private_network, private_network_command
+from robot.process.private_network import in_private_network
 
 REPO = Path(__file__).resolve().parents[1]
 URL = "udpm://239.255.76.67:7667?ttl=0"
@@ -113,14 +114,8 @@ def run(duration_s: float = DEFAULT_DURATION_S) -> dict[str, object]:
     """The measurement, inside a private network namespace (re-executing there if needed)."""
     if in_private_network():
         return measure(duration_s)
-    command = [sys.executable, str(Path(__file__).resolve()), "--json", "--duration", str(duration_s)]
-    completed = subprocess.run(private_network_command(command),
-                               capture_output=True, text=True, check=False)
-    lines = [line for line in completed.stdout.splitlines() if line.startswith("{")]
-    if completed.returncode != 0 or not lines:
-        raise RuntimeError(f"bench realtime failed:\n{completed.stdout[-2000:]}"
-                           f"\n{completed.stderr[-2000:]}")
-    return dict(json.loads(lines[-1])["result"])
+    script = str(Path(__file__).resolve())
+    return result_in_private_network("realtime", script, ["--duration", str(duration_s)])
 
 
 def main() -> None:
