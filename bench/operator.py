@@ -78,6 +78,7 @@ def percentile(values: list[float], fraction: float) -> float:
 
 def run_empty(layout: Path) -> dict[str, float]:
     import dearpygui.dearpygui as dpg
+    from operator_ui.app import dock_background
     from operator_ui.app.layout_files import DEFAULT_LAYOUT
     from operator_ui.app.operator_app import VIEWPORT_SIZE
 
@@ -92,6 +93,7 @@ def run_empty(layout: Path) -> dict[str, float]:
     dpg.create_viewport(title="empty", width=VIEWPORT_SIZE[0], height=VIEWPORT_SIZE[1], vsync=False)
     dpg.setup_dearpygui()
     dpg.show_viewport()
+    dock_background.install()  # as the app's viewport is
     times = []
     for frame in range(WARMUP_FRAMES + FRAMES):
         start = time.perf_counter()

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import dearpygui.dearpygui as dpg
-from operator_ui.app import window_tags
+from operator_ui.app import dock_background, window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
 from operator_ui.app.layout_files import LayoutFiles
@@ -115,6 +115,7 @@ class OperatorApp:
         self._built = False
         self._last_layout_save_s = monotonic()
         self._select_path: str | None = None
+        self.dock_background_problem = ""
 
     # ------------------------------------------------------------------ UI lifetime
 
@@ -158,6 +159,7 @@ class OperatorApp:
         self.library_dialog.build()
         dpg.setup_dearpygui()
         dpg.show_viewport()
+        self.dock_background_problem = dock_background.install()
         self._built = True
         if self.layout.fresh:
             dpg.render_dearpygui_frame()  # docking happens on the first frame
@@ -296,11 +298,18 @@ class OperatorApp:
                     "tag": panel.tag,
                     "shown": panel.shown(),
                     "visible": bool(dpg.get_item_state(panel.tag).get("visible")),
+                    # x, y, width, height in the viewport [px]
+                    "rect": [
+                        *dpg.get_item_state(panel.tag)["pos"],
+                        *dpg.get_item_state(panel.tag)["rect_size"],
+                    ],
                 }
                 for panel in self.panels
             },
             "connection": connection_status(self.client, self.monotonic()).as_json(),
             "operator_link": link_standing(self.client).as_json(),
+            # why the dock space still fills the viewport under the docked windows ("" if not)
+            "dock_background_problem": self.dock_background_problem,
             "menu": self.menu.state(),
             "selected": self.ui.view.selected_id,
             **{type(panel).__name__: panel.state() for panel in self.panels},

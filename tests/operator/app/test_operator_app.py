@@ -10,10 +10,12 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+import cv2
 import dearpygui.dearpygui as dpg
 import lcm
 import pytest
 from operator_ui.app import window_tags
+from operator_ui.app.dock_background import WINDOW_BG
 from operator_ui.app.layout_files import DEFAULT_LAYOUT, LayoutFiles
 from operator_ui.app.message_inbox import HISTORY_STEP_S
 from operator_ui.app.operator_app import OperatorApp
@@ -144,6 +146,12 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     assert (own["process"], own["pid"], own["health"]) == ("operator", str(os.getpid()), "degraded")
     assert own["last error"] == "UNKEYED: edits are sent unsigned"
     assert (tmp_path / "snap" / SCREENSHOT).stat().st_size > 1000
+    # the dock space's own fill, hidden under the docked windows, is not drawn; the windows
+    # still draw their background: an empty part of the inspector is the window colour
+    assert state["dock_background_problem"] == ""
+    screenshot = cv2.imread(str(tmp_path / "snap" / SCREENSHOT))
+    x, y, width, height = state["panels"]["Node inspector"]["rect"]
+    assert tuple(screenshot[y + height - 5, x + width - 20][::-1]) == WINDOW_BG[:3]
 
 
 def test_the_menu_says_when_the_app_is_unkeyed_and_when_the_robot_refuses_it(
