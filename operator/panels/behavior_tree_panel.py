@@ -39,17 +39,19 @@ LINE_COLOR = (170, 170, 245)
 LANE_PX = 7
 """Spacing of the execute-after lines in the right margin [px]."""
 SCROLLBAR_PX = 16
+VIEW_MARGIN_ROWS = 5
+"""Rows beyond those in view that are kept up to date each frame (a short scroll)."""
 
 
 class BehaviorTreePanel(Panel):
     """A file-browser-like tree of the replica's nodes.
 
     Rows are rebuilt only when the visible structure changes; labels, colours and progress
-    bars are updated in place every frame. Row tags derive from node ids (``row-<id>``). A
-    right click on a row opens its context menu (``RowMenu``). Each leaf whose
-    ``executeAfterAction`` is not Previous gets a line in the right margin to the leaf it
-    waits for (``wait_lines``), a dot at the waiting leaf; one that waits for nothing
-    (Beginning) gets a ring alone. The lines are drawn on the window's own draw list from the
+    bars are updated in place every frame, for the rows scrolled into view. Row tags derive
+    from node ids (``row-<id>``). A right click on a row opens its context menu (``RowMenu``).
+    Each leaf whose ``executeAfterAction`` is not Previous gets a line in the right margin to
+    the leaf it waits for (``wait_lines``), a dot at the waiting leaf; one that waits for
+    nothing (Beginning) gets a ring alone. The lines are drawn on the window's own draw list from the
     rows' positions of the last frame, cut to the part of the rows that is scrolled into view.
     """
 
@@ -66,6 +68,7 @@ class BehaviorTreePanel(Panel):
         self._lines_key: tuple[Any, ...] = ()
         self._lines: list[WaitLine] = []
         self._lines_drawn: set[int] = set()
+        self._view_first = 0  # the first row in view on the last frame
         self.menu = RowMenu(ui, self._hovered_row, self._delete)
 
     # ------------------------------------------------------------------ build
@@ -188,8 +191,24 @@ class BehaviorTreePanel(Panel):
         if rows != self._structure:
             self._build_rows(rows)
             self._structure = rows
+            self._update_rows(rows)  # every row is new: none has been laid out yet
+        else:
+            self._update_rows(self._rows_in_view(rows))
+        key = tuple(
+            (row.node_id, getattr(tree.node(row.node_id).definition, "execute_after_action", ""))
+            for row in rows
+            if row.is_leaf
+        )
+        if key != self._lines_key:
+            self._lines_key, self._lines = key, wait_lines(tree, rows)
+        self._draw_lines(self._lines)
+
+    def _update_rows(self, rows: list[Row]) -> None:
+        """Bring these rows' labels, colours, selection and progress bars up to date."""
+        tree = self.ui.client.replica.tree
+        assert tree is not None
         leaves = {state.id: index for index, state in enumerate(tree.leaves())}
-        next_index = replica.control.next_execution_index
+        next_index = self.ui.client.replica.control.next_execution_index
         flash = int(self.ui.monotonic() / FLASH_PERIOD_S) % 2 == 1
         selected = self.ui.view.selected_id
         for row in rows:
@@ -218,14 +237,33 @@ class BehaviorTreePanel(Panel):
                     if fraction is not None:
                         dpg.set_value(bar, fraction)
                     self._bars[row.node_id] = fraction
-        key = tuple(
-            (row.node_id, getattr(tree.node(row.node_id).definition, "execute_after_action", ""))
-            for row in rows
-            if row.is_leaf
-        )
-        if key != self._lines_key:
-            self._lines_key, self._lines = key, wait_lines(tree, rows)
-        self._draw_lines(self._lines)
+
+    def _rows_in_view(self, rows: list[Row]) -> list[Row]:
+        """The rows the clipper drew on the last frame, and ``VIEW_MARGIN_ROWS`` either side.
+
+        Rows scrolled out of view are not drawn, so they are not updated either (at 500 rows
+        updating every row was most of this panel's frame); a row scrolled into view is
+        brought up to date on its first frame. Nothing is in view while the panel is behind
+        another tab or collapsed.
+        """
+        count = len(rows)
+
+        def shown(index: int) -> bool:
+            return bool(dpg.is_item_visible(f"row-{rows[index].node_id}"))
+
+        first = min(self._view_first, count - 1)
+        if not shown(first):  # scrolled further than the margin, or the panel came back
+            in_view = [index for index in range(count) if shown(index)]
+            if not in_view:
+                return []
+            first = in_view[0]
+        while first > 0 and shown(first - 1):
+            first -= 1
+        last = first
+        while last + 1 < count and shown(last + 1):
+            last += 1
+        self._view_first = first
+        return rows[max(0, first - VIEW_MARGIN_ROWS) : last + VIEW_MARGIN_ROWS + 1]
 
     def _draw_lines(self, lines: list[WaitLine]) -> None:
         """Redraw the margin lines where the rows were laid out on the last frame."""
@@ -281,6 +319,8 @@ class BehaviorTreePanel(Panel):
 
     def state(self) -> dict[str, Any]:
         tree = self.ui.client.replica.tree
+        if tree is not None and self._structure:
+            self._update_rows(self._structure)  # rows out of view too, as they will be drawn
         rows = []
         for row in self._structure:
             if tree is None or row.node_id not in tree:

@@ -35,6 +35,7 @@ from behaviors.nodes.motion.screw_primitive_action_definition import (
     ScrewPrimitiveActionDefinition,
 )
 from behaviors.nodes.motion.spine_action_definition import SpineActionDefinition
+from behaviors.nodes.motion.wait_action_definition import WaitActionDefinition
 from behaviors.nodes.motion.walk_action_definition import WalkActionDefinition
 from behaviors.nodes.scene.door_traversal_definition import DoorTraversalDefinition
 from behaviors.sync.replica_link import ReplicaLink
@@ -159,6 +160,38 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     screenshot = cv2.imread(str(tmp_path / "snap" / SCREENSHOT))
     x, y, width, height = state["panels"]["Node inspector"]["rect"]
     assert tuple(screenshot[y + height - 5, x + width - 20][::-1]) == WINDOW_BG[:3]
+
+
+def test_rows_scrolled_out_of_view_show_the_robot_when_scrolled_back(
+    display: str, tmp_path: Path
+) -> None:
+    run_scenario(__file__, "scrolled_rows", tmp_path)
+
+
+def scrolled_rows(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
+    root = ActionSequenceDefinition(name="long.json")
+    root.children = [WaitActionDefinition(name=f"wait {index}") for index in range(120)]
+    robot = Robot(lc, root)
+    run_until(app, lambda: app.client.synced() and "/wait 119" in rows(app), robot)
+    tree = robot.replica.tree
+    assert tree is not None
+    first, last = tree.find("/wait 0"), tree.find("/wait 119")
+
+    def drawn(node: Any) -> tuple[str, bool]:  # as on screen, not via state(): that updates all
+        return dpg.get_item_label(f"row-{node.id}"), dpg.is_item_visible(f"row-{node.id}")
+
+    run_until(app, lambda: drawn(first)[1] and not drawn(last)[1], robot)
+    last.is_executing = True
+    robot.replica.set_field(last.id, "name", "wait last")
+    first.has_failed = True
+    run_until(app, lambda: "wait last" in app.client.replica.tree.node(last.id).name, robot)
+    run_until(app, lambda: drawn(first)[0].endswith("wait 0") and drawn(first)[1], robot)
+    dpg.set_y_scroll("tree-rows", dpg.get_y_scroll_max("tree-rows"))
+    # renamed since the last save: the row says so with its star
+    run_until(app, lambda: drawn(last) == ("WaitAction  wait last *", True), robot)
+    assert not drawn(first)[1]
+    assert rows(app)["/wait last"]["status"] == "executing"
+    assert rows(app)["/wait 0"]["status"] == "failed"  # state.json has every row, in view or not
 
 
 def test_the_menu_says_when_the_app_is_unkeyed_and_when_the_robot_refuses_it(
