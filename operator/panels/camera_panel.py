@@ -7,7 +7,6 @@ from typing import Any
 import dearpygui.dearpygui as dpg
 import numpy as np
 from operator_ui.app import window_tags
-from operator_ui.panels.image_texture import ImageTexture
 from operator_ui.panels.panel import Panel
 
 from lcmtypes import channels
@@ -38,14 +37,14 @@ def image_rgb(message: Any) -> np.ndarray:
 
 
 class CameraPanel(Panel):
-    """The newest image in a static texture, replaced when a new one arrives (``ImageTexture``)."""
+    """A raw float texture updated in place when a new image arrives (not every frame)."""
 
     tag = window_tags.CAMERA
     title = "Camera"
 
     def build_content(self) -> None:
         self._size: tuple[int, int] | None = None
-        self._texture: ImageTexture | None = None
+        self._buffer: np.ndarray | None = None
         self._image_utime = -1
         self._detections_utime = -1
         self._boxes: list[dict[str, Any]] = []
@@ -55,16 +54,23 @@ class CameraPanel(Panel):
         dpg.add_drawlist(1, 1, tag="camera-drawlist", show=False)
 
     def _make_texture(self, width: int, height: int) -> None:
-        if self._texture is not None:
+        if dpg.does_item_exist("camera-texture"):
             dpg.delete_item("camera-drawlist", children_only=True)
-            self._texture.delete()
-        self._texture = ImageTexture(self._registry, width, height)
+            dpg.delete_item("camera-texture")
+        self._buffer = np.zeros(width * height * 3, dtype=np.float32)
+        dpg.add_raw_texture(
+            width,
+            height,
+            self._buffer,
+            format=dpg.mvFormat_Float_rgb,
+            tag="camera-texture",
+            parent=self._registry,
+        )
         shown_height = round(SHOWN_WIDTH * height / width)
         dpg.configure_item("camera-drawlist", width=SHOWN_WIDTH, height=shown_height, show=True)
-        drawn = dpg.draw_image(
-            self._texture.tag, (0, 0), (SHOWN_WIDTH, shown_height), parent="camera-drawlist"
+        dpg.draw_image(
+            "camera-texture", (0, 0), (SHOWN_WIDTH, shown_height), parent="camera-drawlist"
         )
-        self._texture.use(lambda tag: dpg.configure_item(drawn, texture_tag=tag))
         dpg.add_draw_layer(tag="camera-boxes", parent="camera-drawlist")
         self._size = (width, height)
 
@@ -73,8 +79,8 @@ class CameraPanel(Panel):
         image = messages.latest(channels.CAMERA_COLOR)
         if messages is not self._source:  # the timeline moved, or closed: back to live
             self._source = messages
-            if image is None and self._texture is not None:
-                self._texture.show(np.zeros_like(self._texture.rgb))
+            if image is None and self._buffer is not None:
+                self._buffer[:] = 0.0
                 self._image_utime = -1
                 dpg.set_value("camera-status", f"waiting for {channels.CAMERA_COLOR}")
             if messages.latest(channels.DETECTIONS) is None and self._size is not None:
@@ -89,8 +95,8 @@ class CameraPanel(Panel):
                 return
             if self._size != (image.width, image.height):
                 self._make_texture(image.width, image.height)
-            assert self._texture is not None
-            self._texture.show(rgb)
+            assert self._buffer is not None
+            self._buffer[:] = rgb.ravel()
             age = messages.age_s(channels.CAMERA_COLOR) or 0.0
             dpg.set_value(
                 "camera-status",
@@ -131,6 +137,6 @@ class CameraPanel(Panel):
         return {
             "status": dpg.get_value("camera-status"),
             "image_size": list(self._size) if self._size else None,
-            "mean_intensity": float(self._texture.rgb.mean()) if self._texture else None,
+            "mean_intensity": float(self._buffer.mean()) if self._buffer is not None else None,
             "detections": self._boxes,
         }

@@ -7,7 +7,6 @@ from typing import Any
 import dearpygui.dearpygui as dpg
 import numpy as np
 from operator_ui.app import window_tags
-from operator_ui.panels.image_texture import ImageTexture
 from operator_ui.panels.panel import Panel
 from operator_ui.twin.frame_references import ResolvedFrame, reference_markers, references_line
 from operator_ui.twin.leaf_overlays import leaf_overlays, node_frames
@@ -45,8 +44,7 @@ class TwinPanel(Panel):
     """Feeds the render thread the robot, the scene, the leaves' overlays and the cloud.
 
     Before the first ``ROBOT_STATE`` the robot is drawn in its nominal stance at the origin.
-    The image is a static texture replaced only when the thread has a new frame
-    (``ImageTexture``).
+    The image is a raw float texture updated in place only when the thread has a new frame.
     Drag with the left button to orbit, the right to pan; the wheel zooms. Poses resolve in
     the live frames (``LiveFrames``: robot frames from ``ROBOT_STATE``, scene objects from the
     scene replica), as the robot's executor resolves them: scene objects are drawn as yellow
@@ -83,14 +81,22 @@ class TwinPanel(Panel):
 
     def build_content(self) -> None:
         width, height = self.renderer.width_px, self.renderer.height_px
+        self._buffer = np.zeros(width * height * 3, dtype=np.float32)
         self._version = 0
         self._utime = -1
         self._pose: RobotPose | None = None
         self._source: Any = None
-        self.texture = ImageTexture(dpg.add_texture_registry(), width, height)
+        registry = dpg.add_texture_registry()
+        dpg.add_raw_texture(
+            width,
+            height,
+            self._buffer,
+            format=dpg.mvFormat_Float_rgb,
+            tag="twin-texture",
+            parent=registry,
+        )
         dpg.add_text("waiting for ROBOT_STATE", tag="twin-status")
-        dpg.add_image(self.texture.tag, tag="twin-image")
-        self.texture.use(lambda tag: dpg.configure_item("twin-image", texture_tag=tag))
+        dpg.add_image("twin-texture", tag="twin-image")
         dpg.add_text("", tag="twin-overlays", wrap=width)
         with dpg.handler_registry():
             dpg.add_mouse_wheel_handler(callback=self._wheel)
@@ -144,7 +150,7 @@ class TwinPanel(Panel):
         latest = self.renderer.frame(self._version)
         if latest is not None:
             image, self._version = latest
-            self.texture.show(image)
+            self._buffer[:] = image.ravel() / 255.0
         if self.renderer.error:
             status = self.renderer.error
         elif self._pose is None:
@@ -227,8 +233,7 @@ class TwinPanel(Panel):
             "render_time_ms": 1e3 * self.renderer.render_time_s,
             "error": self.renderer.error,
             "camera": self.camera._asdict(),
-            "mean_intensity": float(self.texture.rgb.mean()),
-            "texture_uploads": self.texture.uploads,
+            "mean_intensity": float(self._buffer.mean()),
             "overlays": list(self._notes),
             "problems": list(self._problems),
             "markers": [

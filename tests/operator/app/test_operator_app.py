@@ -127,13 +127,6 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
         app.step()
     # the twin draws the robot standing at the origin, not a black image
     run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.05)
-    # the image is uploaded once per new render, not every frame
-    before = app.state()["TwinPanel"]
-    for _ in range(20):
-        app.step()
-    after = app.state()["TwinPanel"]
-    uploads = after["texture_uploads"] - before["texture_uploads"]
-    assert 0 <= uploads <= after["frames_rendered"] - before["frames_rendered"] < 20
     # the app's own heartbeat, heard back on its link: unkeyed, so degraded, and it says why
     run_until(app, lambda: bool(app.state()["SystemPanel"]["processes"]))
     app.snapshot(tmp_path / "snap")
