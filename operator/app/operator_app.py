@@ -210,10 +210,10 @@ class OperatorApp:
                 pass  # not here yet (or the robot's tree has no such node): keep looking
         self.menu.draw()
         for panel in self.panels:
-            if panel.shown():
-                panel.draw()
-            else:
+            if not panel.shown():
                 panel.hidden()
+            elif panel.draws_while_hidden or panel.visible():
+                panel.draw()
         self.library_dialog.draw()
         dpg.render_dearpygui_frame()
         dpg.run_callbacks(dpg.get_callback_queue())
@@ -278,6 +278,9 @@ class OperatorApp:
 
     def state(self) -> dict[str, Any]:
         """What the app shows: panels, connection, tree rows, inspector, toolbar."""
+        for panel in self.panels:  # a panel behind a tab reports what it would show
+            if panel.shown() and not panel.draws_while_hidden and not panel.visible():
+                panel.draw()
         times = sorted(self.frame_times_s)
         return {
             "frames": self.frames,

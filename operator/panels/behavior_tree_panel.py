@@ -51,8 +51,8 @@ class BehaviorTreePanel(Panel):
     from node ids (``row-<id>``). A right click on a row opens its context menu (``RowMenu``).
     Each leaf whose ``executeAfterAction`` is not Previous gets a line in the right margin to
     the leaf it waits for (``wait_lines``), a dot at the waiting leaf; one that waits for
-    nothing (Beginning) gets a ring alone. The lines are drawn on the window's own draw list from the
-    rows' positions of the last frame, cut to the part of the rows that is scrolled into view.
+    nothing (Beginning) gets a ring alone. The lines are drawn on the window's own draw list
+    from the rows' positions of the last frame, cut to the part of the rows scrolled into view.
     """
 
     tag = window_tags.BEHAVIOR_TREE

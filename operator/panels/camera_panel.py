@@ -41,6 +41,7 @@ class CameraPanel(Panel):
 
     tag = window_tags.CAMERA
     title = "Camera"
+    draws_while_hidden = False
 
     def build_content(self) -> None:
         self._size: tuple[int, int] | None = None

@@ -43,6 +43,7 @@ class LogsPanel(Panel):
 
     tag = window_tags.LOGS
     title = "Logs"
+    draws_while_hidden = False
 
     def build_content(self) -> None:
         self._shown: list[tuple[str, str]] = []

@@ -22,6 +22,10 @@ class Panel(abc.ABC):
 
     tag: ClassVar[int]
     title: ClassVar[str]
+    draws_while_hidden: ClassVar[bool] = True
+    """False: while the window is open but not visible (behind another tab of its dock, or
+    collapsed), ``draw`` is skipped; the panel draws again on the frame it is shown, and
+    before ``state``. Only for panels whose ``draw`` just shows (no sampling, no sending)."""
 
     def __init__(self, ui: AppContext) -> None:
         self.ui = ui
@@ -49,3 +53,7 @@ class Panel(abc.ABC):
     def shown(self) -> bool:
         """Whether the window is open (closed windows are skipped each frame)."""
         return bool(dpg.get_item_configuration(self.tag)["show"])
+
+    def visible(self) -> bool:
+        """Whether the window was drawn on the last frame (open, its tab in front)."""
+        return bool(dpg.get_item_state(self.tag).get("visible"))

@@ -23,6 +23,7 @@ class ScenePanel(Panel):
 
     tag = window_tags.SCENE
     title = "Scene"
+    draws_while_hidden = False
 
     def build_content(self) -> None:
         self._names: list[str] = []

@@ -30,6 +30,7 @@ class SystemPanel(Panel):
 
     tag = window_tags.SYSTEM
     title = "System"
+    draws_while_hidden = False
 
     def build_content(self) -> None:
         self._rows: list[list[str]] = []

@@ -150,7 +150,7 @@ class TwinPanel(Panel):
         latest = self.renderer.frame(self._version)
         if latest is not None:
             image, self._version = latest
-            self._buffer[:] = image.ravel() / 255.0
+            np.multiply(image.ravel(), np.float32(1 / 255), out=self._buffer, casting="unsafe")
         if self.renderer.error:
             status = self.renderer.error
         elif self._pose is None:

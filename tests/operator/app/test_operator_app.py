@@ -127,6 +127,18 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
         app.step()
     # the twin draws the robot standing at the origin, not a black image
     run_until(app, lambda: app.state()["TwinPanel"]["mean_intensity"] > 0.05)
+    # the logs sit behind the plots' tab: they are not drawn until their tab is in front
+    logs = next(panel for panel in app.panels if panel.tag == window_tags.LOGS)
+    draws = []
+    logs.draw = lambda: draws.append(1)  # type: ignore[method-assign]
+    for _ in range(5):
+        app.step()
+    assert not logs.visible() and draws == []
+    dpg.focus_item(window_tags.LOGS)
+    run_until(app, lambda: len(draws) >= 2)
+    assert logs.visible()
+    del logs.draw
+    dpg.focus_item(window_tags.PLOTS)
     # the app's own heartbeat, heard back on its link: unkeyed, so degraded, and it says why
     run_until(app, lambda: bool(app.state()["SystemPanel"]["processes"]))
     app.snapshot(tmp_path / "snap")
