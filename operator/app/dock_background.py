@@ -10,6 +10,10 @@ ImGui's style (``ImGui::GetStyle()``, exported by Dear PyGui's module) and binds
 that gives the app's windows the same colour opaque: windows, docked or floating, look as before,
 and only the hidden layer is gone. An empty dock node still draws ``DockingEmptyBg``.
 
+A window docked in the dock space is then a second full layer no one needs either: the viewport
+is cleared to the same colour, so ``DockedBackgrounds`` gives each docked window a transparent
+background, and a floating one (which lies over other panels) its opaque one back.
+
 The style is found by its first three default colours (Text, TextDisabled, WindowBg) as Dear
 PyGui sets them; if they are not found exactly once (another Dear PyGui version), nothing is
 written and ``install`` says why.
@@ -55,7 +59,30 @@ def install() -> str:
         with dpg.theme_component(dpg.mvAll):
             dpg.add_theme_color(dpg.mvThemeCol_WindowBg, WINDOW_BG)
     dpg.bind_theme(theme)
+    dpg.set_viewport_clear_color(WINDOW_BG)
     return ""
+
+
+class DockedBackgrounds:
+    """Transparent backgrounds for the windows docked in the dock space, opaque for the rest.
+
+    Args:
+        tags: the windows to manage.
+    """
+
+    def __init__(self, tags: list[int]) -> None:
+        self.tags = list(tags)
+        self.docked: set[int] = set()
+        with dpg.theme() as self._transparent:
+            with dpg.theme_component(dpg.mvAll):
+                dpg.add_theme_color(dpg.mvThemeCol_WindowBg, (*WINDOW_BG[:3], 0))
+
+    def update(self, docked: set[int]) -> None:
+        """Make the windows in ``docked`` transparent and every other one opaque."""
+        for tag in self.tags:
+            if (tag in docked) != (tag in self.docked):
+                dpg.bind_item_theme(tag, self._transparent if tag in docked else 0)
+        self.docked = docked & set(self.tags)
 
 
 def native_function(symbol: str) -> Any:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -12,6 +13,7 @@ import dearpygui.dearpygui as dpg
 from operator_ui.app import dock_background, window_tags
 from operator_ui.app.app_context import AppContext
 from operator_ui.app.connection_status import connection_status
+from operator_ui.app.docked_windows import docked_windows
 from operator_ui.app.layout_files import LayoutFiles
 from operator_ui.app.link_standing import link_standing
 from operator_ui.app.message_inbox import MessageInbox
@@ -50,6 +52,8 @@ DEFAULT_TABS = (
 )
 """The tab of each dock brought forward in the default layout."""
 LAYOUT_SAVE_PERIOD_S = 2.0
+DOCK_CHECK_PERIOD_S = 0.5
+"""How often the app reads which windows are docked (their background is left out)."""
 RESET_FLUSH_S = 1.0
 DRAIN_LIMIT = 5000
 """Most messages handled between two frames (a flood cannot stall the UI)."""
@@ -160,6 +164,13 @@ class OperatorApp:
         dpg.setup_dearpygui()
         dpg.show_viewport()
         self.dock_background_problem = dock_background.install()
+        self.docked_backgrounds = dock_background.DockedBackgrounds(
+            [panel.tag for panel in self.panels]
+        )
+        handle, probe = tempfile.mkstemp(prefix="operator-docking-", suffix=".ini")
+        os.close(handle)
+        self._dock_probe = Path(probe)
+        self._last_dock_check_s = -1e9
         self._built = True
         if self.layout.fresh:
             dpg.render_dearpygui_frame()  # docking happens on the first frame
@@ -173,6 +184,7 @@ class OperatorApp:
             dpg.destroy_context()
             self._built = False
             self.twin.close()
+            self._dock_probe.unlink(missing_ok=True)
 
     def save_layout(self) -> None:
         """Write the current docking layout to the user's file."""
@@ -192,6 +204,7 @@ class OperatorApp:
         dpg.destroy_context()  # it writes the current layout; the default replaces it next
         self._built = False
         self.twin.close()
+        self._dock_probe.unlink(missing_ok=True)
         self.layout.reset()
         self.restart()
 
@@ -232,6 +245,14 @@ class OperatorApp:
         elif self.monotonic() - self._last_layout_save_s >= LAYOUT_SAVE_PERIOD_S:
             self._last_layout_save_s = self.monotonic()
             self.save_layout()
+        if self._built and self.monotonic() - self._last_dock_check_s >= DOCK_CHECK_PERIOD_S:
+            self._last_dock_check_s = self.monotonic()
+            self.check_docking()
+
+    def check_docking(self) -> None:
+        """Leave out the background of the windows docked now (a floating one keeps it)."""
+        dpg.save_init_file(str(self._dock_probe))
+        self.docked_backgrounds.update(docked_windows(self._dock_probe.read_text()))
 
     def running(self) -> bool:
         """Whether the viewport is open and nobody asked to quit."""
@@ -313,6 +334,8 @@ class OperatorApp:
             "operator_link": link_standing(self.client).as_json(),
             # why the dock space still fills the viewport under the docked windows ("" if not)
             "dock_background_problem": self.dock_background_problem,
+            # windows docked in the dock space, drawn without a background of their own
+            "docked_without_background": sorted(self.docked_backgrounds.docked),
             "menu": self.menu.state(),
             "selected": self.ui.view.selected_id,
             **{type(panel).__name__: panel.state() for panel in self.panels},

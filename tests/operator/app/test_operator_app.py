@@ -162,6 +162,7 @@ def no_robot(app: OperatorApp, lc: lcm.LCM, tmp_path: Path) -> None:
     # the dock space's own fill, hidden under the docked windows, is not drawn; the windows
     # still draw their background: an empty part of the inspector is the window colour
     assert state["dock_background_problem"] == ""
+    assert set(state["docked_without_background"]) == {panel.tag for panel in app.panels}
     screenshot = cv2.imread(str(tmp_path / "snap" / SCREENSHOT))
     x, y, width, height = state["panels"]["Node inspector"]["rect"]
     assert tuple(screenshot[y + height - 5, x + width - 20][::-1]) == WINDOW_BG[:3]
