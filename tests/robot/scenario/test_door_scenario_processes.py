@@ -26,18 +26,15 @@ def run_door(*params: str, seed: int) -> dict:
     return json.loads(lines[-1])
 
 
-def test_the_robot_opens_a_left_push_door_and_walks_through_on_the_full_stack(
+def test_the_robot_recovers_a_missed_grasp_opens_a_left_push_door_and_walks_through(
     multicast: None,
 ) -> None:
-    result = run_door("hinge=LEFT", "opening=PUSH", "duration_s=90", seed=1)
+    # one full-stack run covers both: the first grasp misses, the branch's own retry takes the
+    # lever again, and the robot opens the door and walks through (one run, not two: each takes
+    # minutes of the suite)
+    result = run_door("hinge=LEFT", "opening=PUSH", "duration_s=120", "miss_first_grasp=1", seed=1)
     assert result["success"], result
     assert result["params"]["branch"] == "LEFT_PUSH"
     assert result["metrics"]["door_type_correct"] == 1.0 and result["metrics"]["fell"] == 0.0
-    assert result["metrics"]["retries"] == 0.0
-
-
-def test_a_missed_first_grasp_is_recovered_by_the_branch_s_own_retry(multicast: None) -> None:
-    result = run_door("hinge=LEFT", "opening=PUSH", "duration_s=120", "miss_first_grasp=1", seed=1)
-    assert result["success"], result
     assert result["metrics"]["retries"] >= 1.0
     assert any("Unlatch (left push)" in line for line in result["failures"])

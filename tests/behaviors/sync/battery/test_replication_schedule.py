@@ -37,7 +37,9 @@ _env_seed = os.environ.get("BATTERY_SEED")
 FAST_SEEDS = [int(_env_seed)] if _env_seed else list(range(20))
 QUICK_SEEDS = 4
 """The first seeds run in ``bin/test --fast``; the rest are slow, so that it stays short."""
-SLOW_SEEDS = [int(_env_seed)] if _env_seed else list(range(1000, 1030))
+SLOW_SEEDS = [int(_env_seed)] if _env_seed else list(range(1000, 1016))
+"""Heavy seeds run on ``door/DoorTraversal.json``, whose branches grow as they are authored (a
+seed costs several seconds); the search at scale is ``bin/bench battery``, thousands of schedules."""
 HEAVY = BatterySettings(
     ticks=400, quiet_ticks=90, max_delay=8, settle_ticks=10, tree="door/DoorTraversal.json"
 )
