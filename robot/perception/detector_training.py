@@ -30,6 +30,8 @@ REPORT_PATH = MODEL_DIR / "door_segmentation_net.json"
 # crops of each kind per step [-]
 _SCENE_CROPS, _LEVER_CROPS = 6, 16
 _PEAK_LR = 3e-3
+# the training steps of the shipped weights: bin/train-detector with no arguments makes them [-]
+DEFAULT_STEPS = 2000
 # held-out renders the training log measures IoU on, as it goes (not used to pick anything) [-]
 _PROGRESS_IMAGES = 32
 # every this many-th training render is one the logit offsets are fitted on [-]
@@ -97,7 +99,7 @@ def train_detector(
     seed: int = 12,
     train_images: int = 640,
     held_out_images: int = 160,
-    steps: int = 1514,
+    steps: int = DEFAULT_STEPS,
     threads: int = 1,
     device: str | None = None,
     model_dir: Path = MODEL_DIR,
@@ -190,6 +192,7 @@ def train_detector(
     objects = [iou[name] for name in LEARNED_CLASSES[1:]]
     calibration = ConfidenceCalibration.fit(_outcomes(net, calibration_renders))
     table = calibration_table(_outcomes(net, held_out), calibration)
+    total_s = time.monotonic() - start
     report = {
         "model": "door_segmentation_net",
         "classes": list(LEARNED_CLASSES),
@@ -207,6 +210,7 @@ def train_detector(
         "render_seconds": round(render_s, 1),
         "train_seconds": round(train_s, 1),
         "train_cpu_seconds": round(train_cpu_s, 1),
+        "total_seconds": round(total_s, 1),
         "device": device,
         "threads": threads,
         "torch": torch.__version__,

@@ -25,10 +25,11 @@ class SegmentationNet(nn.Module):
     The skips keep thin objects (a lever is 2 to 6 pixels wide at 320 x 240) that a plain
     encoder loses; the last stage, at full resolution, sees the input itself beside the
     upsampled features, so a lever's edges are placed to the pixel rather than to the pixel
-    pair (at half resolution its mask had no interior left). The decoder's wide stages are 1x1
-    convolutions and the full-resolution one is 8 channels wide, so the cost stays near the
-    encoder's. Input: N x 4 x H x W (RGB in 0..1, depth / ``DEPTH_SCALE_M``), H and W multiples
-    of 16. Output: N x classes x H x W logits.
+    pair (at half resolution its mask had no interior left). That last stage is linear (its
+    features are not rectified), so every class, the lever too, can take any logit margin. The
+    decoder's wide stages are 1x1 convolutions and the full-resolution one is 8 channels wide,
+    so the cost stays near the encoder's. Input: N x 4 x H x W (RGB in 0..1, depth /
+    ``DEPTH_SCALE_M``), H and W multiples of 16. Output: N x classes x H x W logits.
 
     Args:
         classes: number of classes, background included.
@@ -43,7 +44,13 @@ class SegmentationNet(nn.Module):
         self.up3 = nn.Sequential(nn.Conv2d(64 + 48, 48, 1, bias=False), _conv(48, 48))
         self.up2 = nn.Sequential(nn.Conv2d(48 + 32, 32, 1, bias=False), _conv(32, 32))
         self.up1 = nn.Sequential(nn.Conv2d(32 + 16, 16, 1, bias=False), _conv(16, 16))
-        self.up0 = nn.Sequential(nn.Conv2d(16 + 4, 8, 1, bias=False), _conv(8, 8))
+        # no ReLU before the head: with 8 rectified channels the lever was the class of "no
+        # channel on", its probability capped by the biases near 0.5
+        self.up0 = nn.Sequential(
+            nn.Conv2d(16 + 4, 8, 1, bias=False),
+            nn.Conv2d(8, 8, 3, padding=1, bias=False),
+            nn.BatchNorm2d(8),
+        )
         self.head = nn.Conv2d(8, classes, 1)
 
     @staticmethod

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
-from robot.perception.detector_training import REPORT_PATH, WEIGHTS_PATH, train_detector
+from robot.perception.detector_training import (
+    DEFAULT_STEPS,
+    REPORT_PATH,
+    WEIGHTS_PATH,
+    train_detector,
+)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -15,11 +19,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=12, help="seeds renders and training")
     parser.add_argument("--images", type=int, default=640, help="training renders")
     parser.add_argument("--held-out", type=int, default=160, help="held-out renders")
-    parser.add_argument("--steps", type=int, default=1514, help="training steps")
+    parser.add_argument("--steps", type=int, default=DEFAULT_STEPS, help="training steps")
     parser.add_argument("--threads", type=int, default=1, help="CPU threads")
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: CUDA when present")
     args = parser.parse_args(argv)
-    start = time.monotonic()
     report = train_detector(
         args.seed,
         args.images,
@@ -31,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(
         f"train-detector: mean object IoU {report['mean_object_iou']:.3f} on "
-        f"{report['held_out_images']} held-out renders; {time.monotonic() - start:.0f} s in all "
+        f"{report['held_out_images']} held-out renders; {report['total_seconds']:.0f} s in all "
         f"(render {report['render_seconds']:.0f} s, train {report['train_seconds']:.0f} s, "
         f"{report['train_cpu_seconds']:.0f} s of CPU); "
         f"wrote {WEIGHTS_PATH} and {REPORT_PATH}",

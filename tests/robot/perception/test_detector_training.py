@@ -83,6 +83,7 @@ def test_a_short_training_run_writes_weights_the_detector_loads(
     report = train_detector(5, 4, 2, steps=2, model_dir=tmp_path, log=lambda _: None)
     assert report["steps"] == 2 and report["held_out_seed"] == 1005
     assert report["calibration_seed"] == 2005 and "confidence_calibration" in report
+    assert report["total_seconds"] >= report["render_seconds"] + report["train_seconds"]
     assert set(report["held_out_iou"]) == set(LEARNED_CLASSES)
     written = json.loads((tmp_path / REPORT_PATH.name).read_text())
     assert written["held_out_iou"] == report["held_out_iou"]

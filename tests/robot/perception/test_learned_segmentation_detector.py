@@ -26,6 +26,15 @@ def test_the_net_gives_class_logits_at_full_resolution() -> None:
     assert logits.shape == (2, len(LEARNED_CLASSES), 240, 320)
 
 
+def test_the_features_the_head_reads_are_not_rectified_so_no_class_is_capped() -> None:
+    # with rectified features a class the head encodes as "every channel off" (the lever was)
+    # can never be more than its bias makes it
+    net = SegmentationNet().eval()
+    with torch.inference_mode():
+        features = net.up0(torch.randn(1, 20, 32, 32))
+    assert float(features.min()) < 0.0 < float(features.max())
+
+
 def test_missing_weights_say_how_to_make_them(tmp_path: Path) -> None:
     with pytest.raises(DetectorError, match="run bin/train-detector"):
         LearnedSegmentationDetector(tmp_path / "none.pt")
