@@ -8,9 +8,15 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-# points whose depth is further than this many standard deviations from the instance's mean
-# depth are background seen through the mask's edge, not the object
-OUTLIER_Z_SCORE = 2.0
+# points whose depth is further from the instance's median depth than this many median
+# absolute deviations (scaled to a standard deviation), or than the floor where that is less,
+# are background seen through the mask's edge, not the object. Median and deviation hold where
+# a mean and standard deviation do not: a lever seen nearly end-on is 9 pixels, of which a
+# learned mask's edge puts 3 on a wall 4 m behind it, and those 3 pull the mean and the
+# deviation so far that every point is within 2 standard deviations [-], [m]
+OUTLIER_DEVIATIONS = 3.0
+_DEVIATION_SCALE = 1.4826
+OUTLIER_FLOOR_M = 0.05
 
 
 class InstanceGeometry(NamedTuple):
@@ -53,10 +59,12 @@ def instance_geometry(
     rows, columns, z_m = rows[valid], columns[valid], z_m[valid]
     if len(z_m) == 0:
         return InstanceGeometry(box, None, 0)
-    spread = float(z_m.std())
-    if spread > 0.0:
-        inlier = np.abs(z_m - z_m.mean()) < OUTLIER_Z_SCORE * spread
-        rows, columns, z_m = rows[inlier], columns[inlier], z_m[inlier]
+    offset_m = np.abs(z_m - np.median(z_m))
+    band_m = max(
+        OUTLIER_DEVIATIONS * _DEVIATION_SCALE * float(np.median(offset_m)), OUTLIER_FLOOR_M
+    )
+    inlier = offset_m <= band_m
+    rows, columns, z_m = rows[inlier], columns[inlier], z_m[inlier]
     points = np.stack(
         [
             (columns - intrinsics.cx) / intrinsics.fx * z_m,
