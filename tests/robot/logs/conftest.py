@@ -28,12 +28,19 @@ class Processes:
     def env(self) -> dict[str, str]:
         return {**os.environ, "LCM_DEFAULT_URL": self.url}
 
-    def start(self, name: str, *command: str) -> subprocess.Popen[bytes]:
-        """``command`` is a module (``robot.sim.sim_process``) or a path to an executable."""
+    def start(
+        self, name: str, *command: str, env: dict[str, str] | None = None
+    ) -> subprocess.Popen[bytes]:
+        """``command`` is a module (``robot.sim.sim_process``) or a path to an executable;
+        ``env`` adds variables to the child's environment (this process's stays as it is)."""
         argv = list(command) if "/" in command[0] else [sys.executable, "-m", *command]
         with open(self.folder / f"{name}.txt", "wb") as output:
             process = subprocess.Popen(
-                argv, cwd=REPO, env=self.env, stdout=output, stderr=subprocess.STDOUT
+                argv,
+                cwd=REPO,
+                env={**self.env, **(env or {})},
+                stdout=output,
+                stderr=subprocess.STDOUT,
             )
         self.started.append(process)
         return process

@@ -241,16 +241,15 @@ def test_bin_log_player_opens_lcms_player_gui_and_plays_the_log(
     lc = lcm.LCM(processes.url)
     trees: list[bytes] = []
     lc.subscribe("BEHAVIOR_TREE", lambda _, data: trees.append(data))
-    os.environ["DISPLAY"] = f":{display}"
-    try:
-        processes.start(
-            "log-player",
-            str(REPO / "bin" / "log-player"),
-            str(recorded_run.log),
-            f"--lcm-url={processes.url}",
-        )
-    finally:
-        del os.environ["DISPLAY"]
+    # the player's display goes in its own environment: this process's DISPLAY may be the
+    # operator tests' virtual display, set for the whole session
+    processes.start(
+        "log-player",
+        str(REPO / "bin" / "log-player"),
+        str(recorded_run.log),
+        f"--lcm-url={processes.url}",
+        env={"DISPLAY": f":{display}"},
+    )
 
     def playing() -> bool:
         lc.handle_timeout(50)
