@@ -321,7 +321,7 @@ class OperatorApp:
                 panel.title: {
                     "tag": panel.tag,
                     "shown": panel.shown(),
-                    "visible": bool(dpg.get_item_state(panel.tag).get("visible")),
+                    "visible": panel.visible(),
                     # x, y, width, height in the viewport [px]
                     "rect": [
                         *dpg.get_item_state(panel.tag)["pos"],
